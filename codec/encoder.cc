@@ -31,6 +31,7 @@
 #include "pca/basis_shared.h"
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
+#include "pca/trajectory_rows.h"
 
 namespace ddc {
 namespace codec {
@@ -60,33 +61,18 @@ double FirstFrameDiagonal(const AnimatedMesh& animation) {
 }
 
 // Per-vertex temporal mean of the trajectories (V x 3F) -> V x 3.
-Eigen::MatrixXd AverageFrame(const Eigen::MatrixXd& trajectories, uint32_t num_frames) {
+Eigen::MatrixXd AverageFrame(const pca::TrajectoryRows& trajectories) {
+  const uint32_t num_frames = trajectories.num_frames();
   Eigen::MatrixXd average(trajectories.rows(), 3);
-  for (int k = 0; k < 3; ++k) {
-    average.col(k) = trajectories.middleCols(Eigen::Index{k} * num_frames, num_frames).rowwise().mean();
-  }
+  constexpr Eigen::Index kBlockRows = 1024;
+  pca::ForEachRowBlock(trajectories, 0, trajectories.rows(), kBlockRows,
+                       [&](Eigen::Index first, const Eigen::MatrixXd& block) {
+                         for (int k = 0; k < 3; ++k) {
+                           average.block(first, k, block.rows(), 1) =
+                               block.middleCols(Eigen::Index{k} * num_frames, num_frames).rowwise().mean();
+                         }
+                       });
   return average;
-}
-
-// The animation in the order the decoder will see it: the input itself when the order is
-// kept, otherwise permuted into the connectivity coder's order.
-AnimatedMesh DecoderOrderAnimation(const AnimatedMesh& input,
-                                   const connectivity::DecodedConnectivity& view,
-                                   const std::vector<uint32_t>& new_to_input) {
-  AnimatedMesh out;
-  out.num_vertices = view.num_vertices;
-  out.num_frames = input.num_frames;
-  out.triangles = view.triangles;
-  out.frame_names = input.frame_names;
-  out.positions.resize(input.positions.size());
-  for (uint32_t f = 0; f < input.num_frames; ++f) {
-    const float* src = input.frame(f);
-    float* dst = out.frame(f);
-    for (uint32_t v = 0; v < out.num_vertices; ++v) {
-      for (int k = 0; k < 3; ++k) dst[3 * v + k] = src[3 * size_t{new_to_input[v]} + k];
-    }
-  }
-  return out;
 }
 
 void AddSection(EncodeStats* stats, const char* name, uint64_t bytes, double vertex_frames) {
@@ -168,49 +154,53 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   DDC_ASSIGN_OR_RETURN(connectivity::DecodedConnectivity view,
                        connectivity::DecodeConnectivity(connectivity.payload.data(),
                                                         connectivity.payload.size(), {}));
-  const AnimatedMesh animation =
-      options.keep_vertex_order ? AnimatedMesh() : DecoderOrderAnimation(input, view, connectivity.vertex_order);
-  const AnimatedMesh& mesh = options.keep_vertex_order ? input : animation;
+  // The mesh in the order the decoder will see it: the input itself when the order is kept,
+  // otherwise the connectivity coder's order. Trajectories are gathered from the float input
+  // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
+  const uint32_t num_vertices = input.num_vertices;
+  const std::vector<uint32_t>& triangles = options.keep_vertex_order ? input.triangles : view.triangles;
+  DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories,
+                       pca::TrajectoryRows::OfAnimation(
+                           input, options.keep_vertex_order ? std::vector<uint32_t>() : connectivity.vertex_order));
   timer.Lap("connectivity");
 
   // 2. PCA; the coefficients are taken against the *dequantized* basis, which is what the
   // decoder multiplies them with.
-  DDC_ASSIGN_OR_RETURN(const Eigen::MatrixXd trajectories, pca::BuildTrajectoryMatrix(mesh));
   pca::PcaOptions pca_options;
   pca_options.rank = options.basis_size > 0
                          ? pca::RankChoice::Explicit(static_cast<int>(options.basis_size))
                          : pca::RankChoice::TargetKg(options.target_pca_kg);
   pca_options.num_threads = static_cast<int>(options.threads);
-  DDC_ASSIGN_OR_RETURN(const pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
+  DDC_ASSIGN_OR_RETURN(pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
   const auto basis_size = static_cast<uint32_t>(pca_result.rank());
   DDC_FAIL_IF(basis_size == 0, kInvalidArgument, "the animation has no motion to encode (PCA rank 0)");
-  const double mean_step = pca::DefaultMeanStep(trajectories, num_frames);
+  const double mean_step = pca::DefaultMeanStep(trajectories);
   DDC_ASSIGN_OR_RETURN(const pca::QuantizedBasis quantized_basis,
                        pca::QuantizeBasis(pca_result.mean, pca_result.basis,
                                           static_cast<int>(options.basis_bits), mean_step));
+  pca_result.coefficients.resize(0, 0);  // projected again below, on the dequantized basis
   bitstream::ByteWriter basis_out;
   DDC_ASSIGN_OR_RETURN(const pca::BasisCodingStats basis_stats,
                        pca::EncodeBasis(quantized_basis, {}, &basis_out));
   const std::vector<uint8_t> basis_payload = basis_out.Take();
   const Eigen::VectorXd mean_hat = pca::DequantizeMean(quantized_basis);
   const Eigen::MatrixXd basis_hat = pca::DequantizeBasis(quantized_basis);
-  DDC_ASSIGN_OR_RETURN(const Eigen::MatrixXd coefficients,
-                       pca::ProjectOnBasis(trajectories, mean_hat, basis_hat));
+  DDC_ASSIGN_OR_RETURN(Eigen::MatrixXd coefficients, pca::ProjectOnBasis(trajectories, mean_hat, basis_hat));
   stats.basis_size = basis_size;
   stats.pca_kg = pca::KgErrorOfModel(trajectories, mean_hat, basis_hat, coefficients);
   timer.Lap("pca");
 
   // 3. Laplacian.
   DDC_ASSIGN_OR_RETURN(const laplacian::MeshTopology topology,
-                       laplacian::MeshTopology::Build(mesh.num_vertices, mesh.triangles));
-  const Eigen::MatrixXd average_frame = AverageFrame(trajectories, num_frames);
+                       laplacian::MeshTopology::Build(num_vertices, triangles));
+  const Eigen::MatrixXd average_frame = AverageFrame(trajectories);
   DDC_ASSIGN_OR_RETURN(LaplacianChoice laplacian_choice,
                        ChooseLaplacian(options, topology, coefficients, average_frame, &stats));
   timer.Lap("laplacian");
 
   // 4. Anchors: one per component first, then farthest points on the average frame.
   const uint32_t requested_anchors =
-      options.anchor_count > 0 ? options.anchor_count : std::max(1u, mesh.num_vertices / 50);
+      options.anchor_count > 0 ? options.anchor_count : std::max(1u, num_vertices / 50);
   const std::vector<uint32_t> anchors = SelectAnchors(
       average_frame, topology.components(), topology.num_components(), requested_anchors);
   stats.anchor_count = static_cast<uint32_t>(anchors.size());
@@ -225,12 +215,15 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   DDC_FAIL_IF(!(step > 0) || !std::isfinite(step), kInvalidArgument,
               "the first frame has no extent: give an absolute delta_step");
   stats.delta_step = step;
-  const Eigen::MatrixXd deltas = laplacian_choice.L * coefficients;
+  Eigen::MatrixXd deltas = laplacian_choice.L * coefficients;
   Eigen::MatrixXd anchor_values(static_cast<Eigen::Index>(anchors.size()), coefficients.cols());
   for (size_t a = 0; a < anchors.size(); ++a) anchor_values.row(static_cast<Eigen::Index>(a)) = coefficients.row(anchors[a]);
   UniformDeltaQuantizer quantizer;
-  DDC_ASSIGN_OR_RETURN(const QuantizedDeltas quantized,
+  DDC_ASSIGN_OR_RETURN(QuantizedDeltas quantized,
                        quantizer.Quantize({laplacian_choice.L, anchors, kAnchorWeight, step, deltas, anchor_values}));
+  // The V x r matrices are done with; free them before the self-check decodes the stream.
+  coefficients.resize(0, 0);
+  deltas.resize(0, 0);
   timer.Lap("quantize");
 
   // 6. Chunks.
@@ -238,6 +231,7 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   EncodeIntegerColumns(quantized.deltas, ColumnContexts::kPreviousColumn, &delta_out);
   const std::vector<uint8_t> delta_payload = delta_out.Take();
   const std::vector<uint8_t> anchor_payload = EncodeAnchors(anchors, quantized.anchor_values);
+  quantized = QuantizedDeltas();
   StreamParameters parameters;
   parameters.laplacian = options.laplacian;
   parameters.basis_bits = static_cast<uint8_t>(options.basis_bits);
@@ -252,8 +246,8 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
 
   bitstream::ContainerHeader header;
   header.flags = HeaderFlags(options.laplacian, options.keep_vertex_order);
-  header.num_vertices = mesh.num_vertices;
-  header.num_triangles = static_cast<uint32_t>(mesh.num_triangles());
+  header.num_vertices = num_vertices;
+  header.num_triangles = static_cast<uint32_t>(triangles.size() / 3);
   header.num_frames = num_frames;
   header.basis_size = basis_size;
   bitstream::ContainerWriter writer(header);

@@ -17,6 +17,7 @@
 #include "ddcodec/decoder.h"
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
+#include "pca/trajectory_rows.h"
 
 namespace ddc {
 namespace codec {
@@ -453,7 +454,7 @@ Status Searcher::Run() {
   DDC_FAIL_IF(!(diagonal_ > 0) || !std::isfinite(diagonal_), kInvalidArgument,
               "the first frame has no extent: rate control needs a nonzero bounding box");
   {
-    DDC_ASSIGN_OR_RETURN(const Eigen::MatrixXd trajectories, pca::BuildTrajectoryMatrix(animation_));
+    DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories, pca::TrajectoryRows::OfAnimation(animation_));
     pca::PcaOptions pca_options;
     pca_options.rank = pca::RankChoice::Explicit(0);
     pca_options.num_threads = static_cast<int>(base_.threads);

@@ -5,4 +5,5 @@ target_sources(ddcodec PRIVATE
   basis_shared.cc
   streaming_pca.cc
   trajectory_layout.cc
-  trajectory_pca.cc)
+  trajectory_pca.cc
+  trajectory_rows.cc)

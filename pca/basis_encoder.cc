@@ -12,6 +12,8 @@
 namespace ddc::pca {
 namespace {
 
+constexpr double kRelativeMeanStep = 1.0 / 65536.0;
+
 Status Invalid(const std::string& message) { return Status(StatusCode::kInvalidArgument, message); }
 
 Status CheckQuantized(const QuantizedBasis& q) {
@@ -123,19 +125,25 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
 }
 
 double DefaultMeanStep(const Eigen::MatrixXd& trajectories, uint32_t num_frames) {
-  constexpr double kRelativeStep = 1.0 / 65536.0;
   if (num_frames == 0 || trajectories.rows() == 0 ||
       trajectories.cols() != 3 * Eigen::Index{num_frames}) {
-    return kRelativeStep;
+    return kRelativeMeanStep;
   }
+  return DefaultMeanStep(TrajectoryRows::OfMatrix(trajectories));
+}
+
+double DefaultMeanStep(const TrajectoryRows& trajectories) {
+  const uint32_t num_frames = trajectories.num_frames();
+  if (num_frames == 0 || trajectories.rows() == 0) return kRelativeMeanStep;
   double diagonal2 = 0.0;
+  Eigen::VectorXd column;
   for (int k = 0; k < 3; ++k) {
-    const auto column = trajectories.col(TrajectoryColumn(num_frames, k, 0));
+    trajectories.GatherColumn(TrajectoryColumn(num_frames, k, 0), &column);
     const double extent = column.maxCoeff() - column.minCoeff();
     diagonal2 += extent * extent;
   }
   const double diagonal = std::sqrt(diagonal2);
-  return (diagonal > 0.0 && std::isfinite(diagonal)) ? diagonal * kRelativeStep : kRelativeStep;
+  return (diagonal > 0.0 && std::isfinite(diagonal)) ? diagonal * kRelativeMeanStep : kRelativeMeanStep;
 }
 
 double BasisCodingStats::BitsPerBasisValue(const BasisLayout& layout) const {

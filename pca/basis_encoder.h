@@ -21,6 +21,7 @@
 #include "bitstream/byte_io.h"
 #include "ddcodec/status.h"
 #include "pca/basis_shared.h"
+#include "pca/trajectory_rows.h"
 
 namespace ddc::pca {
 
@@ -38,6 +39,7 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
 // coordinate is at most half of it). trajectories: V × 3F (pca/trajectory_layout.h). Returns
 // 2^-16 for a degenerate first frame (all vertices at one point).
 double DefaultMeanStep(const Eigen::MatrixXd& trajectories, uint32_t num_frames);
+double DefaultMeanStep(const TrajectoryRows& trajectories);
 
 // How the temporal prediction order of each vector is chosen.
 enum class PredictionChoice {

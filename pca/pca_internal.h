@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "ddcodec/status.h"
+#include "pca/trajectory_rows.h"
 
 namespace ddc::pca::internal {
 
@@ -19,7 +20,7 @@ void NormalizeSigns(Eigen::MatrixXd* basis);
 Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& m);
 
 // (T − 1·meanᵀ)·basis (V × r), in row blocks, the two halves of the rows on two threads.
-Eigen::MatrixXd CentredTimesBasis(const Eigen::MatrixXd& trajectories, const Eigen::VectorXd& mean,
+Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
                                   const Eigen::MatrixXd& basis, int num_threads);
 
 // C = product·(basisᵀ·basis)⁻¹ (least-squares coefficients from product = X·basis).

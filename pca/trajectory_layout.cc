@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "pca/trajectory_layout.h"
 
+#include "pca/trajectory_rows.h"
+
 #include <algorithm>
 
 #include <cassert>
@@ -84,24 +86,7 @@ double KgError(const Eigen::MatrixXd& original, const Eigen::MatrixXd& reconstru
 
 double KgErrorOfModel(const Eigen::MatrixXd& original, const Eigen::VectorXd& mean,
                       const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients) {
-  assert(mean.size() == original.cols() && basis.rows() == original.cols() &&
-         coefficients.rows() == original.rows() && coefficients.cols() == basis.cols());
-  // Column blocks: the reconstruction is never held whole (V x 3F doubles).
-  constexpr Eigen::Index kColumnsPerBlock = 64;
-  double spread = 0.0;
-  double error = 0.0;
-  Eigen::MatrixXd block;
-  for (Eigen::Index c0 = 0; c0 < original.cols(); c0 += kColumnsPerBlock) {
-    const Eigen::Index n = std::min(kColumnsPerBlock, original.cols() - c0);
-    const auto columns = original.middleCols(c0, n);
-    spread += (columns.rowwise() - columns.colwise().mean()).squaredNorm();
-    block.noalias() = coefficients * basis.middleRows(c0, n).transpose();
-    block.rowwise() += mean.segment(c0, n).transpose();
-    error += (columns - block).squaredNorm();
-  }
-  if (error == 0.0) return 0.0;
-  if (spread == 0.0) return std::numeric_limits<double>::infinity();
-  return 100.0 * std::sqrt(error / spread);
+  return KgErrorOfModel(TrajectoryRows::OfMatrix(original), mean, basis, coefficients);
 }
 
 }  // namespace ddc::pca

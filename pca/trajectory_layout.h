@@ -58,8 +58,9 @@ Eigen::MatrixXd ReconstructTrajectories(const Eigen::VectorXd& mean, const Eigen
 // Precondition: equal dimensions (asserted).
 double KgError(const Eigen::MatrixXd& original, const Eigen::MatrixXd& reconstructed);
 
-// KgError(original, ReconstructTrajectories(mean, basis, coefficients)), computed by column
-// blocks without holding the reconstruction: O(V · 64) extra memory instead of O(V · 3F).
+// KgError(original, ReconstructTrajectories(mean, basis, coefficients)), computed by row
+// blocks without holding the reconstruction (the TrajectoryRows overload of
+// pca/trajectory_rows.h): O(1024 · 3F) extra memory instead of O(V · 3F).
 double KgErrorOfModel(const Eigen::MatrixXd& original, const Eigen::VectorXd& mean,
                       const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients);
 

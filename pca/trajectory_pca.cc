@@ -13,6 +13,7 @@
 #include "base/status_macros.h"
 #include "pca/parallel.h"
 #include "pca/pca_internal.h"
+#include "pca/trajectory_rows.h"
 
 namespace ddc::pca {
 namespace internal {
@@ -44,7 +45,7 @@ Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& m) {
   return q;
 }
 
-Eigen::MatrixXd CentredTimesBasis(const Eigen::MatrixXd& trajectories, const Eigen::VectorXd& mean,
+Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
                                   const Eigen::MatrixXd& basis, int num_threads) {
   const Eigen::Index num_vertices = trajectories.rows();
   Eigen::MatrixXd product(num_vertices, basis.cols());
@@ -53,11 +54,10 @@ Eigen::MatrixXd CentredTimesBasis(const Eigen::MatrixXd& trajectories, const Eig
   auto rows = [&](Eigen::Index begin, Eigen::Index end) {
     constexpr Eigen::Index kBlockRows = 1024;
     Eigen::MatrixXd centred;
-    for (Eigen::Index b = begin; b < end; b += kBlockRows) {
-      const Eigen::Index n = std::min(kBlockRows, end - b);
-      centred = trajectories.middleRows(b, n).rowwise() - mean.transpose();
-      product.middleRows(b, n).noalias() = centred * basis;
-    }
+    ForEachRowBlock(trajectories, begin, end, kBlockRows, [&](Eigen::Index b, const Eigen::MatrixXd& block) {
+      centred = block.rowwise() - mean.transpose();
+      product.middleRows(b, block.rows()).noalias() = centred * basis;
+    });
   };
   RunTwo(
       num_threads, [&] { rows(0, half); }, [&] { rows(half, num_vertices); });
@@ -101,7 +101,7 @@ constexpr Eigen::Index kBlockRows = 1024;
 // half of the rows is centred block by block (kBlockRows rows) and accumulated by a symmetric
 // rank update; the halves' sums are added in a fixed order, so the result does not depend on
 // the thread count.
-Eigen::MatrixXd Autocorrelation(const Eigen::MatrixXd& trajectories, const Eigen::VectorXd& mean,
+Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
                                 int num_threads, double* total_energy) {
   const Eigen::Index n = trajectories.cols();
   const Eigen::Index num_vertices = trajectories.rows();
@@ -110,13 +110,12 @@ Eigen::MatrixXd Autocorrelation(const Eigen::MatrixXd& trajectories, const Eigen
   Eigen::MatrixXd second = Eigen::MatrixXd::Zero(n, n);
   double first_energy = 0.0, second_energy = 0.0;
   auto rows = [&](Eigen::Index begin, Eigen::Index end, Eigen::MatrixXd* a, double* energy) {
-    Eigen::MatrixXd block;
-    for (Eigen::Index b = begin; b < end; b += kBlockRows) {
-      const Eigen::Index count = std::min(kBlockRows, end - b);
-      block = trajectories.middleRows(b, count).rowwise() - mean.transpose();
-      *energy += block.squaredNorm();
-      a->selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
-    }
+    Eigen::MatrixXd centred;
+    ForEachRowBlock(trajectories, begin, end, kBlockRows, [&](Eigen::Index, const Eigen::MatrixXd& block) {
+      centred = block.rowwise() - mean.transpose();
+      *energy += centred.squaredNorm();
+      a->selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
+    });
   };
   RunTwo(
       num_threads, [&] { rows(0, half, &first, &first_energy); },
@@ -155,11 +154,10 @@ Status SymmetricEigen(const Eigen::MatrixXd& lower, Eigen::VectorXd* values,
   return OkStatus();
 }
 
-Result<PcaResult> ComputePcaImpl(const Eigen::MatrixXd& trajectories, const PcaOptions& options) {
+Result<PcaResult> ComputePcaImpl(const TrajectoryRows& trajectories, const PcaOptions& options) {
   const Eigen::Index num_vertices = trajectories.rows();
   const Eigen::Index width = trajectories.cols();
   if (num_vertices == 0 || width == 0) return Invalid("empty trajectory matrix");
-  if (!trajectories.allFinite()) return Invalid("trajectory matrix holds a non-finite value");
   const Eigen::Index max_rank = std::min(num_vertices, width);
   DDC_RETURN_IF_ERROR(CheckRankChoice(options.rank, max_rank));
 
@@ -168,7 +166,9 @@ Result<PcaResult> ComputePcaImpl(const Eigen::MatrixXd& trajectories, const PcaO
   if (result.route == PcaRoute::kAuto) {
     result.route = width <= num_vertices ? PcaRoute::kAutocorrelation : PcaRoute::kGram;
   }
-  result.mean = trajectories.colwise().mean().transpose();
+  bool all_finite = true;
+  result.mean = MeanTrajectory(trajectories, &all_finite);
+  if (!all_finite) return Invalid("trajectory matrix holds a non-finite value");
 
   Eigen::MatrixXd centred;  // X, only for the routes that need it whole
   Eigen::MatrixXd vectors;  // route-specific eigenvectors
@@ -180,14 +180,16 @@ Result<PcaResult> ComputePcaImpl(const Eigen::MatrixXd& trajectories, const PcaO
       break;
     }
     case PcaRoute::kGram: {
-      centred = trajectories.rowwise() - result.mean.transpose();
+      DDC_ASSIGN_OR_RETURN(centred, trajectories.Materialize());
+      centred.rowwise() -= result.mean.transpose();
       result.total_energy = centred.squaredNorm();
       const Eigen::MatrixXd g = Gram(centred, options.num_threads);
       DDC_RETURN_IF_ERROR(SymmetricEigen(g, &result.spectrum, &vectors));
       break;
     }
     case PcaRoute::kThinSvd: {
-      centred = trajectories.rowwise() - result.mean.transpose();
+      DDC_ASSIGN_OR_RETURN(centred, trajectories.Materialize());
+      centred.rowwise() -= result.mean.transpose();
       result.total_energy = centred.squaredNorm();
       Eigen::BDCSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinV);
       if (svd.info() != Eigen::Success) {
@@ -226,6 +228,10 @@ Result<PcaResult> ComputePcaImpl(const Eigen::MatrixXd& trajectories, const PcaO
 }  // namespace
 
 Result<PcaResult> ComputePca(const Eigen::MatrixXd& trajectories, const PcaOptions& options) {
+  return ComputePca(TrajectoryRows::OfMatrix(trajectories), options);
+}
+
+Result<PcaResult> ComputePca(const TrajectoryRows& trajectories, const PcaOptions& options) {
   try {
     return ComputePcaImpl(trajectories, options);
   } catch (const std::bad_alloc&) {
@@ -322,6 +328,11 @@ Result<Eigen::MatrixXd> SolveAgainstGram(const Eigen::MatrixXd& basis, Eigen::Ma
 }  // namespace internal
 
 Result<Eigen::MatrixXd> ProjectOnBasis(const Eigen::MatrixXd& trajectories,
+                                       const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis) {
+  return ProjectOnBasis(TrajectoryRows::OfMatrix(trajectories), mean, basis);
+}
+
+Result<Eigen::MatrixXd> ProjectOnBasis(const TrajectoryRows& trajectories,
                                        const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis) {
   if (trajectories.cols() != mean.size() || basis.rows() != mean.size()) {
     return Invalid("ProjectOnBasis: trajectories are " + std::to_string(trajectories.rows()) +

@@ -29,6 +29,7 @@
 
 #include "ddcodec/status.h"
 #include "pca/trajectory_layout.h"
+#include "pca/trajectory_rows.h"
 
 namespace ddc::pca {
 
@@ -94,6 +95,10 @@ struct PcaResult {
 // Memory beyond T, in doubles: autocorrelation ~4·(3F)² + 2·1024·3F + V·r (T is centred in row
 // blocks); Gram ~V·3F + 4·V²; thin SVD ~2·V·3F. Thread-safe (no shared state).
 Result<PcaResult> ComputePca(const Eigen::MatrixXd& trajectories, const PcaOptions& options = {});
+// The same from row blocks (pca/trajectory_rows.h): with an animation source, the
+// autocorrelation route never holds T (the Gram and thin-SVD routes materialize it).
+// Bit-identical to the matrix overload on the same values.
+Result<PcaResult> ComputePca(const TrajectoryRows& trajectories, const PcaOptions& options = {});
 
 // --- Spectrum queries, for rate control. spectrum: λ descending; total_energy: Σ λ (= ‖X‖_F²).
 // Residual energy ‖X − X·B_r·B_rᵀ‖_F² = total − Σ_{i<=r} λ_i, clamped at 0. r is clamped to
@@ -123,6 +128,8 @@ int ChooseRank(const RankChoice& choice, const Eigen::VectorXd& spectrum, double
 // kNumericalFailure when basisᵀ·basis is not positive definite (linearly dependent columns, e.g.
 // a basis vector quantized to zero). Thread-safe.
 Result<Eigen::MatrixXd> ProjectOnBasis(const Eigen::MatrixXd& trajectories,
+                                       const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis);
+Result<Eigen::MatrixXd> ProjectOnBasis(const TrajectoryRows& trajectories,
                                        const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis);
 
 }  // namespace ddc::pca

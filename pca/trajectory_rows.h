@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: Apache-2.0
+// Row blocks of the trajectory matrix T (V × 3F, layout of pca/trajectory_layout.h) without
+// holding T. The encoder's input is frame-major float positions; widening them into T would
+// cost V·3F doubles, twice the input again (samba: 42 MB next to the 21 MB input). Every pass
+// of the exact PCA route, the projection on the basis and the error measurement only ever
+// touch T a block of rows at a time, so they gather those rows on demand instead.
+//
+// Two sources, one interface: a TrajectoryRows over an existing matrix (the pca/ functions
+// that take a MatrixXd wrap it in one, so there is a single implementation of each
+// computation) and one over an AnimatedMesh's positions, optionally through a vertex order.
+#ifndef DDC_PCA_TRAJECTORY_ROWS_H_
+#define DDC_PCA_TRAJECTORY_ROWS_H_
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "ddcodec/animation.h"
+#include "ddcodec/status.h"
+
+namespace ddc::pca {
+
+class TrajectoryRows {
+ public:
+  // Rows of `trajectories` itself (which must outlive this object).
+  static TrajectoryRows OfMatrix(const Eigen::MatrixXd& trajectories);
+
+  // Rows gathered from `animation`'s positions (which must outlive this object): row v is the
+  // trajectory of input vertex order[v], or of vertex v when `order` is empty. Errors:
+  // kInvalidArgument when the animation has no vertices or frames, positions.size() is not
+  // F·V·3, or `order` is neither empty nor a permutation of 0..V−1.
+  static Result<TrajectoryRows> OfAnimation(const AnimatedMesh& animation,
+                                            std::vector<uint32_t> order = {});
+
+  Eigen::Index rows() const { return rows_; }
+  Eigen::Index cols() const { return cols_; }
+  uint32_t num_frames() const { return static_cast<uint32_t>(cols_ / 3); }
+
+  // *block = T.middleRows(first_row, count) (resized as needed). Precondition:
+  // 0 <= first_row, count >= 0, first_row + count <= rows() (asserted). Thread-safe: const and
+  // touches nothing but *block.
+  void Gather(Eigen::Index first_row, Eigen::Index count, Eigen::MatrixXd* block) const;
+
+  // *column = T.col(column). Precondition: 0 <= column < cols() (asserted). Thread-safe.
+  void GatherColumn(Eigen::Index column, Eigen::VectorXd* out) const;
+
+  // The wrapped matrix, or null for an animation source (for routes that need T whole).
+  const Eigen::MatrixXd* matrix() const { return matrix_; }
+
+  // T whole (a copy for either source). kResourceExhausted when it cannot be allocated.
+  Result<Eigen::MatrixXd> Materialize() const;
+
+ private:
+  TrajectoryRows() = default;
+
+  const Eigen::MatrixXd* matrix_ = nullptr;
+  const AnimatedMesh* animation_ = nullptr;
+  std::vector<uint32_t> order_;
+  Eigen::Index rows_ = 0;
+  Eigen::Index cols_ = 0;
+};
+
+// Calls visit(first_row, block) for consecutive row blocks of at most block_rows rows covering
+// [begin, end), in increasing order, reusing one buffer.
+template <typename Visit>
+void ForEachRowBlock(const TrajectoryRows& rows, Eigen::Index begin, Eigen::Index end,
+                     Eigen::Index block_rows, Visit&& visit) {
+  Eigen::MatrixXd block;
+  for (Eigen::Index b = begin; b < end; b += block_rows) {
+    const Eigen::Index count = std::min(block_rows, end - b);
+    rows.Gather(b, count, &block);
+    visit(b, static_cast<const Eigen::MatrixXd&>(block));
+  }
+}
+
+// Column means of T (the mean trajectory μ, 3F), summed over row blocks in a fixed order;
+// *all_finite tells whether every entry of T is finite.
+Eigen::VectorXd MeanTrajectory(const TrajectoryRows& trajectories, bool* all_finite);
+
+// The KG error (pca/trajectory_layout.h) of the model 1·meanᵀ + C·Bᵀ against T, in two passes
+// over row blocks: O(block · 3F) extra memory. Precondition: dimensions agree (asserted).
+double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
+                      const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients);
+
+}  // namespace ddc::pca
+
+#endif  // DDC_PCA_TRAJECTORY_ROWS_H_
