@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "codec/anchored_solver_shared.h"
 
+#include <algorithm>
+
 #include "base/status_macros.h"
 
 namespace ddc::codec {
@@ -22,15 +24,27 @@ Result<AnchoredSolver> AnchoredSolver::Factor(const Eigen::SparseMatrix<double>&
   return AnchoredSolver(L, anchors, anchor_weight, std::move(solver));
 }
 
-Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXd& deltas,
-                                              const Eigen::MatrixXd& anchor_values) const {
-  Eigen::MatrixXd rhs = L_.transpose() * deltas;
+Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXi& deltas,
+                                              const Eigen::MatrixXi& anchor_values, double step) const {
+  DDC_FAIL_IF(deltas.rows() != L_.rows() || anchor_values.rows() != static_cast<Eigen::Index>(anchors_.size()) ||
+                  anchor_values.cols() != deltas.cols(),
+              kInvalidArgument, "anchored solve: deltas or anchor values of the wrong shape");
   const double w2 = anchor_weight_ * anchor_weight_;
-  for (size_t a = 0; a < anchors_.size(); ++a) {
-    rhs.row(anchors_[a]) += w2 * anchor_values.row(static_cast<Eigen::Index>(a));
+  Eigen::MatrixXd coefficients(deltas.rows(), deltas.cols());
+  // A few columns at a time: the right-hand sides and CHOLMOD's solution then cost
+  // O(V · kColumnsPerSolve) doubles instead of three more V x r matrices next to the factor.
+  constexpr Eigen::Index kColumnsPerSolve = 16;
+  Eigen::MatrixXd rhs, solution;
+  for (Eigen::Index c0 = 0; c0 < deltas.cols(); c0 += kColumnsPerSolve) {
+    const Eigen::Index n = std::min(kColumnsPerSolve, deltas.cols() - c0);
+    rhs.noalias() = L_.transpose() * (deltas.middleCols(c0, n).cast<double>() * step);
+    for (size_t a = 0; a < anchors_.size(); ++a) {
+      rhs.row(anchors_[a]) +=
+          w2 * (anchor_values.block(static_cast<Eigen::Index>(a), c0, 1, n).cast<double>() * step);
+    }
+    DDC_RETURN_IF_ERROR(solver_.Solve(rhs, &solution));
+    coefficients.middleCols(c0, n) = solution;
   }
-  Eigen::MatrixXd coefficients;
-  DDC_RETURN_IF_ERROR(solver_.Solve(rhs, &coefficients));
   return coefficients;
 }
 

@@ -29,8 +29,11 @@ class AnchoredSolver {
                                        const std::vector<uint32_t>& anchors, double anchor_weight,
                                        laplacian::SolverBackend backend = laplacian::SolverBackend::kDefault);
 
-  // deltas: V x r; anchor_values: A x r. Returns C, V x r.
-  Result<Eigen::MatrixXd> Solve(const Eigen::MatrixXd& deltas, const Eigen::MatrixXd& anchor_values) const;
+  // deltas: V x r and anchor_values: A x r, quantized, in units of `step` (the decoder's
+  // δ̃ = step · deltas). Returns C = N⁻¹ (Lᵀ δ̃ + ω² Pᵀ ã), V x r. kInvalidArgument for
+  // wrong shapes; whatever the factor's solve returns.
+  Result<Eigen::MatrixXd> Solve(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
+                                double step) const;
 
  private:
   AnchoredSolver(Eigen::SparseMatrix<double> L, std::vector<uint32_t> anchors, double anchor_weight,

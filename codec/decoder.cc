@@ -306,8 +306,7 @@ Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols) {
   const double step = parameters.delta_step;
   DecodedModel model;
   DDC_ASSIGN_OR_RETURN(model.coefficients,
-                       solver.Solve(symbols.deltas.cast<double>() * step,
-                                    symbols.anchors.quantized_coefficients.cast<double>() * step));
+                       solver.Solve(symbols.deltas, symbols.anchors.quantized_coefficients, step));
   model.mean = pca::DequantizeMean(symbols.basis);
   model.basis = pca::DequantizeBasis(symbols.basis);
   return model;
