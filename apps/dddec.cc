@@ -107,16 +107,19 @@ int Main(int argc, char** argv) {
       return ddc::cli::Fail(kTool, ExitCode::kUsage, error);
     }
   }
-  std::optional<ddc::Result<ddc::AnimatedMesh>> decoded;
+  // Decoding proper (parse, solve) happens once here; frames are synthesized one at a time
+  // by the writer threads, so the whole animation is never held in memory.
+  std::optional<ddc::Result<ddc::FrameDecoder>> decoded;
   ddc::cli::RunWithProgress(&progress, "decoding", nullptr, [&] {
-    decoded.emplace(ddc::DecodeFrames(data.data(), data.size(), first, count));
+    decoded.emplace(ddc::FrameDecoder::Open(data.data(), data.size()));
   });
   if (!decoded->ok()) return ddc::cli::Fail(kTool, decoded->status(), Phase::kReadStream);
-  ddc::AnimatedMesh& animation = decoded->value();
+  const ddc::FrameDecoder& decoder = decoded->value();
   const double decode_seconds = ddc::cli::SecondsSince(start);
   progress.Done("decoding", std::to_string(count) + " frames in " +
                                 std::to_string(decode_seconds).substr(0, 5) + " s");
-  if (animation.frame_names.empty()) {
+  std::vector<std::string> frame_names;
+  if (decoder.frame_names().empty()) {
     // Number by the frame's index in the whole stream, so that ranges fit together.
     const uint32_t total = info.value().num_frames;
     int digits = 4;
@@ -124,14 +127,19 @@ int Main(int argc, char** argv) {
     for (uint32_t f = 0; f < count; ++f) {
       char name[32];
       std::snprintf(name, sizeof name, "%0*u", digits, first + f);
-      animation.frame_names.push_back(name);
+      frame_names.push_back(name);
     }
+  } else {
+    frame_names.assign(decoder.frame_names().begin() + first, decoder.frame_names().begin() + first + count);
   }
 
   start = std::chrono::steady_clock::now();
   ddc::WriteOptions write_options;
   write_options.overwrite = force;
   write_options.threads = threads;
+  const ddc::FrameProducer produce = [&decoder, first](uint32_t f, float* positions) {
+    return decoder.DecodeFrames(first + f, 1, positions);
+  };
   ddc::Status written;
   {
     // An interrupt during the write waits until the folder is complete; the folder is then
@@ -143,16 +151,17 @@ int Main(int argc, char** argv) {
       }
     });
     ddc::cli::RunWithProgress(&progress, "writing", nullptr, [&] {
-      written = ddc::WriteAnimationFolder(animation, output, format.value(), write_options);
+      written = ddc::WriteAnimationFolder(decoder.num_vertices(), count, decoder.triangles(), frame_names,
+                                          produce, output, format.value(), write_options);
     });
   }
   if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
   progress.Done("writing", output);
   if (!quiet) {
     std::printf("%s: %s -> %s: %u frames (%u..%u of %u) x %u vertices, %zu triangles, as %s "
-                "(decode %.2f s, write %.2f s)\n",
+                "(decode %.2f s, synthesize and write %.2f s)\n",
                 kTool, input.c_str(), output.c_str(), count, first, first + count - 1,
-                info.value().num_frames, animation.num_vertices, animation.num_triangles(),
+                info.value().num_frames, decoder.num_vertices(), decoder.triangles().size() / 3,
                 ddc::MeshFormatName(format.value()), decode_seconds, ddc::cli::SecondsSince(start));
   }
   return 0;

@@ -4,6 +4,7 @@
 #include "ddcodec/decoder.h"
 
 #include <algorithm>
+#include <memory>
 #include <new>
 
 #include <xxhash.h>
@@ -200,52 +201,27 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
   return model;
 }
 
-// Frame f of the model: mean plus the row block of C·Bᵀ for f (trajectory layout of
+// Frames [first_frame, first_frame + frame_count) of the model into `out` (frame-major
+// floats): the mean plus the row block of C·Bᵀ for each frame (trajectory layout of
 // pca/trajectory_layout.h: coordinate k of frame f is column k·F + f).
-AnimatedMesh Materialize(const DecodedSymbols& symbols, const DecodedModel& model,
-                         uint32_t first_frame, uint32_t frame_count) {
-  AnimatedMesh out;
-  const uint32_t V = symbols.header.num_vertices;
-  const uint32_t F = symbols.header.num_frames;
-  out.num_vertices = V;
-  out.num_frames = frame_count;
-  out.triangles = symbols.triangles;
-  out.positions.resize(size_t{frame_count} * V * 3);
+void SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t first_frame,
+                      uint32_t frame_count, float* out) {
+  const Eigen::Index V = model.coefficients.rows();
   // A few frames at a time, so the working block stays small next to the output.
   constexpr uint32_t kFramesPerBlock = 16;
   Eigen::MatrixXd block;
   for (uint32_t start = 0; start < frame_count; start += kFramesPerBlock) {
     const uint32_t count = std::min(kFramesPerBlock, frame_count - start);
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Index first_column = Eigen::Index{k} * F + first_frame + start;
+      const Eigen::Index first_column = Eigen::Index{k} * num_frames + first_frame + start;
       block.noalias() = model.coefficients * model.basis.middleRows(first_column, count).transpose();
       for (uint32_t f = 0; f < count; ++f) {
         const double mean = model.mean[first_column + f];
-        float* dst = out.frame(start + f);
-        for (uint32_t v = 0; v < V; ++v) dst[3 * size_t{v} + k] = static_cast<float>(mean + block(v, f));
+        float* dst = out + (size_t{start} + f) * static_cast<size_t>(V) * 3;
+        for (Eigen::Index v = 0; v < V; ++v) dst[3 * v + k] = static_cast<float>(mean + block(v, f));
       }
     }
   }
-  if (!symbols.frame_names.empty()) {
-    out.frame_names.assign(symbols.frame_names.begin() + first_frame,
-                           symbols.frame_names.begin() + first_frame + frame_count);
-  }
-  return out;
-}
-
-Result<AnimatedMesh> DecodeImpl(const uint8_t* data, size_t size, uint32_t first_frame,
-                                uint32_t frame_count, const DecoderLimits& limits) {
-  DDC_ASSIGN_OR_RETURN(const DecodedSymbols symbols, DecodeSymbols(data, size, limits));
-  const uint32_t F = symbols.header.num_frames;
-  if (frame_count == ~0u) {
-    DDC_FAIL_IF(first_frame > F, kInvalidArgument, "first frame beyond the stream's frames");
-    frame_count = F - first_frame;
-  }
-  DDC_FAIL_IF(first_frame >= F || frame_count == 0 || frame_count > F - first_frame, kInvalidArgument,
-              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
-                  ") is outside the stream's " + std::to_string(F) + " frames");
-  DDC_ASSIGN_OR_RETURN(const DecodedModel model, Reconstruct(symbols));
-  return Materialize(symbols, model, first_frame, frame_count);
 }
 
 }  // namespace
@@ -339,17 +315,91 @@ Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
   return codec::InChunk(codec::ChunkId::kMetadata, bitstream::DecodeMetadata(chunk->data, chunk->size));
 }
 
+struct FrameDecoder::Model {
+  uint32_t num_frames = 0;
+  std::vector<uint32_t> triangles;
+  std::vector<std::string> frame_names;
+  codec::DecodedModel model;
+};
+
+Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size, const DecoderLimits& limits) {
+  try {
+    auto model = std::make_shared<Model>();
+    {
+      // The symbols (deltas, topology, weights) die here, before any frame is synthesized.
+      DDC_ASSIGN_OR_RETURN(codec::DecodedSymbols symbols, codec::DecodeSymbols(data, size, limits));
+      DDC_ASSIGN_OR_RETURN(model->model, codec::Reconstruct(symbols));
+      model->num_frames = symbols.header.num_frames;
+      model->triangles = std::move(symbols.triangles);
+      model->frame_names = std::move(symbols.frame_names);
+    }
+    return FrameDecoder(std::move(model));
+  } catch (const std::bad_alloc&) {
+    return Status(StatusCode::kResourceExhausted, "out of memory while decoding");
+  }
+}
+
+uint32_t FrameDecoder::num_vertices() const {
+  return static_cast<uint32_t>(model_->model.coefficients.rows());
+}
+uint32_t FrameDecoder::num_frames() const { return model_->num_frames; }
+const std::vector<uint32_t>& FrameDecoder::triangles() const { return model_->triangles; }
+const std::vector<std::string>& FrameDecoder::frame_names() const { return model_->frame_names; }
+
+Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count, float* positions) const {
+  const uint32_t F = model_->num_frames;
+  DDC_FAIL_IF(first_frame >= F || frame_count == 0 || frame_count > F - first_frame, kInvalidArgument,
+              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
+                  ") is outside the stream's " + std::to_string(F) + " frames");
+  DDC_FAIL_IF(positions == nullptr, kInvalidArgument, "null output positions");
+  try {
+    codec::SynthesizeFrames(model_->model, F, first_frame, frame_count, positions);
+  } catch (const std::bad_alloc&) {
+    return Status(StatusCode::kResourceExhausted, "out of memory while synthesizing frames");
+  }
+  return OkStatus();
+}
+
+Result<AnimatedMesh> FrameDecoder::Frames(uint32_t first_frame, uint32_t frame_count) const {
+  const uint32_t F = model_->num_frames;
+  DDC_FAIL_IF(first_frame >= F || frame_count == 0 || frame_count > F - first_frame, kInvalidArgument,
+              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
+                  ") is outside the stream's " + std::to_string(F) + " frames");
+  try {
+    AnimatedMesh out;
+    out.num_vertices = num_vertices();
+    out.num_frames = frame_count;
+    out.positions.resize(size_t{frame_count} * out.num_vertices * 3);
+    DDC_RETURN_IF_ERROR(DecodeFrames(first_frame, frame_count, out.positions.data()));
+    out.triangles = model_->triangles;
+    if (!model_->frame_names.empty()) {
+      out.frame_names.assign(model_->frame_names.begin() + first_frame,
+                             model_->frame_names.begin() + first_frame + frame_count);
+    }
+    return out;
+  } catch (const std::bad_alloc&) {
+    return Status(StatusCode::kResourceExhausted, "out of memory while decoding");
+  }
+}
+
 Result<AnimatedMesh> Decode(const uint8_t* data, size_t size, const DecoderLimits& limits) {
   return DecodeFrames(data, size, 0, ~0u, limits);
 }
 
 Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, uint32_t first_frame,
                                   uint32_t frame_count, const DecoderLimits& limits) {
-  try {
-    return codec::DecodeImpl(data, size, first_frame, frame_count, limits);
-  } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory while decoding");
+  // A bad range fails before the solve.
+  DDC_ASSIGN_OR_RETURN(const StreamInfo info, PeekStreamInfo(data, size));
+  const uint32_t F = info.num_frames;
+  if (frame_count == ~0u) {
+    DDC_FAIL_IF(first_frame > F, kInvalidArgument, "first frame beyond the stream's frames");
+    frame_count = F - first_frame;
   }
+  DDC_FAIL_IF(first_frame >= F || frame_count == 0 || frame_count > F - first_frame, kInvalidArgument,
+              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
+                  ") is outside the stream's " + std::to_string(F) + " frames");
+  DDC_ASSIGN_OR_RETURN(const FrameDecoder decoder, FrameDecoder::Open(data, size, limits));
+  return decoder.Frames(first_frame, frame_count);
 }
 
 }  // namespace ddc

@@ -3,6 +3,7 @@
 // rename it into place, so a failure leaves nothing behind and readers never see half a folder.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -185,8 +186,7 @@ Status WriteWholeFile(const std::string& path, const std::string& bytes) {
   return OkStatus();
 }
 
-Status CheckFrameNames(const AnimatedMesh& animation) {
-  const std::vector<std::string>& names = animation.frame_names;
+Status CheckFrameNames(const std::vector<std::string>& names) {
   for (size_t f = 0; f < names.size(); ++f) {
     const std::string& name = names[f];
     const std::string which = "frame " + std::to_string(f) + " name '" + name + "'";
@@ -267,11 +267,36 @@ void CleanUp(const fs::path& temp, const std::vector<fs::path>& created_parents)
   for (auto it = created_parents.rbegin(); it != created_parents.rend(); ++it) fs::remove(*it, ec);
 }
 
-Status WriteFolder(const AnimatedMesh& animation, const std::string& dir, MeshFormat format,
-                   const WriteOptions& options) {
-  Status status = ValidateAnimation(animation);
+// What a folder is written from: counts, connectivity, names, and the frames on demand.
+struct FolderFrames {
+  uint32_t num_vertices = 0;
+  uint32_t num_frames = 0;
+  const std::vector<uint32_t>* triangles = nullptr;
+  const std::vector<std::string>* frame_names = nullptr;
+  const FrameProducer* produce = nullptr;
+};
+
+// The counts, triangles and names must make a valid animation: checked on a one-frame probe.
+Status CheckFolderFrames(const FolderFrames& frames) {
+  if (frames.num_frames == 0) return Status(StatusCode::kInvalidArgument, "animation has no frames");
+  if (!frames.frame_names->empty() && frames.frame_names->size() != frames.num_frames) {
+    return Status(StatusCode::kInvalidArgument,
+                  std::to_string(frames.frame_names->size()) + " frame names for " +
+                      std::to_string(frames.num_frames) + " frames");
+  }
+  AnimatedMesh probe;
+  probe.num_vertices = frames.num_vertices;
+  probe.num_frames = 1;
+  probe.triangles = *frames.triangles;
+  probe.positions.assign(size_t{frames.num_vertices} * 3, 0.0f);
+  Status status = ValidateAnimation(probe);
   if (!status.ok()) return status;
-  status = CheckFrameNames(animation);
+  return CheckFrameNames(*frames.frame_names);
+}
+
+Status WriteFolder(const FolderFrames& frames, const std::string& dir, MeshFormat format,
+                   const WriteOptions& options) {
+  Status status = CheckFolderFrames(frames);
   if (!status.ok()) return status;
   switch (format) {
     case MeshFormat::kObj:
@@ -317,13 +342,30 @@ Status WriteFolder(const AnimatedMesh& animation, const std::string& dir, MeshFo
   }
 
   const std::string extension = std::string(".") + MeshFormatExtension(format);
-  const unsigned threads = EffectiveThreads(options.threads, animation.num_frames);
+  const unsigned threads = EffectiveThreads(options.threads, frames.num_frames);
+  // Per worker: one frame (as a one-frame animation, for the formatters) and its bytes.
+  std::vector<AnimatedMesh> scratch(threads);
   std::vector<std::string> buffers(threads);
-  status = ParallelFor(animation.num_frames, threads, [&](size_t item, unsigned worker) -> Status {
+  for (AnimatedMesh& one : scratch) {
+    one.num_vertices = frames.num_vertices;
+    one.num_frames = 1;
+    one.triangles = *frames.triangles;
+    one.positions.resize(size_t{frames.num_vertices} * 3);
+  }
+  status = ParallelFor(frames.num_frames, threads, [&](size_t item, unsigned worker) -> Status {
     const uint32_t f = static_cast<uint32_t>(item);
-    const std::string name = animation.frame_names.empty() ? NumberedName(f, animation.num_frames)
-                                                           : animation.frame_names[f];
-    FormatFrame(animation, f, format, &buffers[worker]);
+    const std::string name = frames.frame_names->empty() ? NumberedName(f, frames.num_frames)
+                                                         : (*frames.frame_names)[f];
+    AnimatedMesh& one = scratch[worker];
+    Status produced = (*frames.produce)(f, one.positions.data());
+    if (!produced.ok()) return produced;
+    for (size_t i = 0; i < one.positions.size(); ++i) {
+      if (!std::isfinite(one.positions[i])) {
+        return Status(StatusCode::kInvalidArgument, "frame " + std::to_string(f) + ", vertex " +
+                                                        std::to_string(i / 3) + ": coordinate is not finite");
+      }
+    }
+    FormatFrame(one, 0, format, &buffers[worker]);
     return WriteWholeFile((temp / (name + extension)).string(), buffers[worker]);
   });
   if (!status.ok()) {
@@ -438,8 +480,29 @@ Status WriteMeshFile(const AnimatedMesh& animation, uint32_t frame, const std::s
 
 Status WriteAnimationFolder(const AnimatedMesh& animation, const std::string& dir,
                             MeshFormat format, const WriteOptions& options) {
+  const Status valid = ValidateAnimation(animation);
+  if (!valid.ok()) return valid;
+  const size_t floats_per_frame = size_t{animation.num_vertices} * 3;
+  const FrameProducer copy = [&animation, floats_per_frame](uint32_t f, float* positions) {
+    std::copy_n(animation.frame(f), floats_per_frame, positions);
+    return OkStatus();
+  };
+  return WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
+                              animation.frame_names, copy, dir, format, options);
+}
+
+Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,
+                            const std::vector<uint32_t>& triangles,
+                            const std::vector<std::string>& frame_names, const FrameProducer& produce,
+                            const std::string& dir, MeshFormat format, const WriteOptions& options) {
   try {
-    return mesh::WriteFolder(animation, dir, format, options);
+    mesh::FolderFrames frames;
+    frames.num_vertices = num_vertices;
+    frames.num_frames = num_frames;
+    frames.triangles = &triangles;
+    frames.frame_names = &frame_names;
+    frames.produce = &produce;
+    return mesh::WriteFolder(frames, dir, format, options);
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::kResourceExhausted, "out of memory writing " + dir);
   }

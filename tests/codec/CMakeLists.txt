@@ -3,7 +3,8 @@ ddc_add_gtest(NAME codec_tests SOURCES
   codec_roundtrip_test.cc
   coding_blocks_test.cc
   dd_weight_coding_test.cc
-  decode_robustness_test.cc)
+  decode_robustness_test.cc
+  frame_decoder_test.cc)
 
 # Golden streams (tests/golden/v2): content shared by the test and the one-off generator.
 add_library(codec_golden_streams STATIC golden_streams.cc)

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -129,6 +130,21 @@ struct WriteOptions {
 //   (without overwrite) or is a file; a file or folder cannot be created, written or renamed.
 // Thread-safe for distinct dirs.
 DDC_EXPORT Status WriteAnimationFolder(const AnimatedMesh& animation, const std::string& dir,
+                                       MeshFormat format, const WriteOptions& options = {});
+
+// Fills `positions` (num_vertices x 3 floats) with frame `frame`. Called from several writer
+// threads at once, once per frame, in no particular order: it must be thread-safe. A non-OK
+// status aborts the write (nothing is left behind) and is returned.
+using FrameProducer = std::function<Status(uint32_t frame, float* positions)>;
+
+// WriteAnimationFolder for frames produced on demand (e.g. by ddc::FrameDecoder), so that the
+// whole animation is never held: one frame per writer thread at a time. The counts, triangles
+// and names must satisfy ValidateAnimation's rules; every produced coordinate must be finite.
+// Same files, names, guarantees and errors as the overload above.
+DDC_EXPORT Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,
+                                       const std::vector<uint32_t>& triangles,
+                                       const std::vector<std::string>& frame_names,
+                                       const FrameProducer& produce, const std::string& dir,
                                        MeshFormat format, const WriteOptions& options = {});
 
 // Writes frame `frame` of an animation as one mesh file at `path` (any extension; the

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,38 @@ DDC_EXPORT Result<AnimatedMesh> Decode(const uint8_t* data, size_t size,
 DDC_EXPORT Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size,
                                              uint32_t first_frame, uint32_t frame_count,
                                              const DecoderLimits& limits = {});
+
+// A stream decoded up to its model (triangles, mean, basis and the solved coefficients):
+// the expensive part, the sparse solve, is done once by Open; frames are then synthesized on
+// demand (frame f = mean + row block f of C·Bᵀ, O(V·r) each) without ever holding the whole
+// animation. For players, for decoding to files frame by frame (dddec), or for random access.
+// Memory: V·r + 3F·r doubles plus the triangles.
+// Copies are cheap and share the immutable model; every method is const and thread-safe.
+class DDC_EXPORT FrameDecoder {
+ public:
+  // Parses, validates and solves one complete stream. Errors and guarantees as Decode.
+  static Result<FrameDecoder> Open(const uint8_t* data, size_t size, const DecoderLimits& limits = {});
+
+  uint32_t num_vertices() const;
+  uint32_t num_frames() const;
+  const std::vector<uint32_t>& triangles() const;
+  // Names stored by the encoder (one per frame), or empty.
+  const std::vector<std::string>& frame_names() const;
+
+  // Writes frames [first_frame, first_frame + frame_count) to `positions`, frame-major,
+  // frame_count x V x 3 floats (the AnimatedMesh::positions layout).
+  // Errors: kInvalidArgument for an empty or out-of-range frame range or a null `positions`.
+  Status DecodeFrames(uint32_t first_frame, uint32_t frame_count, float* positions) const;
+
+  // The same frames as an AnimatedMesh, with the triangles and the frames' names.
+  // Errors: as above, and kResourceExhausted.
+  Result<AnimatedMesh> Frames(uint32_t first_frame, uint32_t frame_count) const;
+
+ private:
+  struct Model;
+  explicit FrameDecoder(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
+  std::shared_ptr<const Model> model_;
+};
 
 }  // namespace ddc
 
