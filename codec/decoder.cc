@@ -207,18 +207,30 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
 void SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t first_frame,
                       uint32_t frame_count, float* out) {
   const Eigen::Index V = model.coefficients.rows();
-  // A few frames at a time, so the working block stays small next to the output.
+  const Eigen::Index r = model.coefficients.cols();
+  // A few frames at a time, all three coordinates in one product, so that C (V x r, the
+  // big operand) is read once per block, and the working block stays small next to the
+  // output. Row-major, so that a vertex's x, y, z of one frame are adjacent.
   constexpr uint32_t kFramesPerBlock = 16;
-  Eigen::MatrixXd block;
+  Eigen::MatrixXd rows_of_basis;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block;
   for (uint32_t start = 0; start < frame_count; start += kFramesPerBlock) {
     const uint32_t count = std::min(kFramesPerBlock, frame_count - start);
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Index first_column = Eigen::Index{k} * num_frames + first_frame + start;
-      block.noalias() = model.coefficients * model.basis.middleRows(first_column, count).transpose();
-      for (uint32_t f = 0; f < count; ++f) {
-        const double mean = model.mean[first_column + f];
-        float* dst = out + (size_t{start} + f) * static_cast<size_t>(V) * 3;
-        for (Eigen::Index v = 0; v < V; ++v) dst[3 * v + k] = static_cast<float>(mean + block(v, f));
+    rows_of_basis.resize(r, 3 * Eigen::Index{count});
+    for (uint32_t f = 0; f < count; ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Index column = Eigen::Index{k} * num_frames + first_frame + start + f;
+        rows_of_basis.col(3 * Eigen::Index{f} + k) = model.basis.row(column).transpose();
+      }
+    }
+    block.noalias() = model.coefficients * rows_of_basis;
+    for (uint32_t f = 0; f < count; ++f) {
+      double mean[3];
+      for (int k = 0; k < 3; ++k) mean[k] = model.mean[Eigen::Index{k} * num_frames + first_frame + start + f];
+      float* dst = out + (size_t{start} + f) * static_cast<size_t>(V) * 3;
+      for (Eigen::Index v = 0; v < V; ++v) {
+        const double* row = block.row(v).data() + 3 * Eigen::Index{f};
+        for (int k = 0; k < 3; ++k) dst[3 * v + k] = static_cast<float>(mean[k] + row[k]);
       }
     }
   }

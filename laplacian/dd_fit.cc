@@ -159,18 +159,6 @@ Eigen::VectorXd ApplyGt(const MeshTopology& topology, const Constraints& c,
   return out;
 }
 
-SpMat GtG(const MeshTopology& topology, const Constraints& c) {
-  std::vector<Triplet> triplets;
-  triplets.reserve(size_t{2} * topology.num_edges());
-  for (uint32_t e = 0; e < topology.num_edges(); ++e) {
-    triplets.emplace_back(c.row_of_vertex[topology.edge(e)[0]], e, 1.0);
-    triplets.emplace_back(c.row_of_vertex[topology.edge(e)[1]], e, 1.0);
-  }
-  SpMat g(static_cast<Eigen::Index>(c.vertex_of_row.size()), topology.num_edges());
-  g.setFromTriplets(triplets.begin(), triplets.end());
-  return SpMat(g.transpose()) * g;
-}
-
 double MaxUnitSumError(const MeshTopology& topology, const Constraints& c,
                        const Eigen::VectorXd& w) {
   const Eigen::VectorXd sums = ApplyG(topology, c, w);
@@ -185,22 +173,45 @@ struct Attempt {
   int iterations = 0;
 };
 
+// Number of endpoints edges a and b share: (GᵀG)(a, b) for the unit-sum constraint matrix G
+// (one row per vertex, a 1 for each incident edge).
+double SharedEndpoints(const MeshTopology& topology, Eigen::Index a, Eigen::Index b) {
+  const auto& ea = topology.edge(static_cast<uint32_t>(a));
+  const auto& eb = topology.edge(static_cast<uint32_t>(b));
+  return static_cast<double>((ea[0] == eb[0]) + (ea[0] == eb[1]) + (ea[1] == eb[0]) + (ea[1] == eb[1]));
+}
+
 // One solve of the KKT system for a fixed ridge, by the augmented Schur-complement CG.
-// h: data Hessian plus the diagonal ridge (normalized units); g: its linear term.
-Result<Attempt> SolveSchurCg(const MeshTopology& topology, const Constraints& c, const SpMat& h,
-                             const SpMat& gtg, const Eigen::VectorXd& g,
+// data_hessian: the data term's Hessian; shift: the ridge added to its diagonal (normalized
+// units); g: the linear term. The augmented matrix H + γ·GᵀG is made in one copy of
+// data_hessian, in place: GᵀG's pattern (edges sharing a vertex) is the data Hessian's, and
+// the values are those of (H + shift·I) + γ·GᵀG evaluated as sparse sums would, so the fit is
+// the same as with separate matrices, at a third of their memory. The copy dies once factored.
+Result<Attempt> SolveSchurCg(const MeshTopology& topology, const Constraints& c,
+                             const SpMat& data_hessian, double shift, const Eigen::VectorXd& g,
                              const DdFitOptions& options) {
+  SpMat h_aug = data_hessian;
+  h_aug.makeCompressed();
   double norm_inf = 0.0;
-  for (Eigen::Index col = 0; col < h.outerSize(); ++col) {
+  for (Eigen::Index col = 0; col < h_aug.outerSize(); ++col) {
     double sum = 0.0;
-    for (SpMat::InnerIterator it(h, col); it; ++it) sum += std::abs(it.value());
+    for (SpMat::InnerIterator it(h_aug, col); it; ++it) {
+      if (it.row() == col) it.valueRef() += shift;
+      sum += std::abs(it.value());
+    }
     norm_inf = std::max(norm_inf, sum);  // h is symmetric: column sums = row sums
   }
   if (!(norm_inf > 0.0)) norm_inf = 1.0;
   const double gamma = 10.0 * norm_inf;
-  const SpMat h_aug = h + gamma * gtg;
-  DDC_ASSIGN_OR_RETURN(SparseSpdSolver solver,
-                       SparseSpdSolver::Factor(h_aug, options.backend, options.min_rcond));
+  for (Eigen::Index col = 0; col < h_aug.outerSize(); ++col) {
+    for (SpMat::InnerIterator it(h_aug, col); it; ++it) {
+      const double shared = SharedEndpoints(topology, it.row(), col);
+      if (shared > 0.0) it.valueRef() += gamma * shared;
+    }
+  }
+  Result<SparseSpdSolver> factored = SparseSpdSolver::Factor(h_aug, options.backend, options.min_rcond);
+  h_aug = SpMat();
+  DDC_ASSIGN_OR_RETURN(SparseSpdSolver solver, std::move(factored));
   Attempt out;
   out.rcond = solver.ReciprocalConditionEstimate();
   Eigen::MatrixXd rhs =
@@ -331,7 +342,7 @@ Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd
   try {
     const uint32_t E = topology.num_edges();
     DdFit fit;
-    const Prepared prep = Prepare(topology, data);
+    Prepared prep = Prepare(topology, data);
     fit.scale = prep.scale;
     const Constraints c = MakeConstraints(topology);
 
@@ -351,16 +362,19 @@ Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd
     Eigen::VectorXd w = Eigen::VectorXd::Zero(E);
     if (E > 0) {
       const SpMat data_hessian = DataHessian(topology, prep.x);
-      const SpMat gtg = GtG(topology, c);
-      SpMat identity(E, E);
-      identity.setIdentity();
+      prep.x.resize(0, 0);  // only the Hessian needs the data
       double rho = options.ridge;
       for (;;) {
-        const SpMat h = data_hessian + (rho + options.lambda) * identity;
+        const double shift = rho + options.lambda;
         const Eigen::VectorXd g = rho * w0 + options.lambda * ref;
-        Result<Attempt> attempt = options.method == DdKktMethod::kSchurCg
-                                      ? SolveSchurCg(topology, c, h, gtg, g, options)
-                                      : SolveSparseLu(topology, c, h, g, options);
+        Result<Attempt> attempt = Status(StatusCode::kInternal, "no KKT method");
+        if (options.method == DdKktMethod::kSchurCg) {
+          attempt = SolveSchurCg(topology, c, data_hessian, shift, g, options);
+        } else {
+          SpMat identity(E, E);
+          identity.setIdentity();
+          attempt = SolveSparseLu(topology, c, data_hessian + shift * identity, g, options);
+        }
         if (attempt.ok()) {
           w = attempt.value().w;
           fit.rcond = attempt.value().rcond;
