@@ -4,6 +4,7 @@
 #include "ddcodec/decoder.h"
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <new>
 
@@ -263,7 +264,14 @@ uint64_t SymbolLayerHash(const DecodedSymbols& symbols) {
   return hash;
 }
 
-Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols) {
+Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point lap = Clock::now();
+  const auto record = [&lap, timings](double ReconstructTimings::*field) {
+    const Clock::time_point now = Clock::now();
+    if (timings != nullptr) timings->*field = std::chrono::duration<double>(now - lap).count();
+    lap = now;
+  };
   const laplacian::MeshTopology& topology = *symbols.topology;
   const StreamParameters& parameters = symbols.parameters;
   Eigen::SparseMatrix<double> L;
@@ -289,14 +297,18 @@ Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols) {
       break;
     }
   }
+  record(&ReconstructTimings::operator_s);
   DDC_ASSIGN_OR_RETURN(const AnchoredSolver solver,
                        AnchoredSolver::Factor(L, symbols.anchors.indices, parameters.anchor_weight));
+  record(&ReconstructTimings::factor_s);
   const double step = parameters.delta_step;
   DecodedModel model;
   DDC_ASSIGN_OR_RETURN(model.coefficients,
                        solver.Solve(symbols.deltas, symbols.anchors.quantized_coefficients, step));
+  record(&ReconstructTimings::solve_s);
   model.mean = pca::DequantizeMean(symbols.basis);
   model.basis = pca::DequantizeBasis(symbols.basis);
+  record(&ReconstructTimings::basis_s);
   return model;
 }
 

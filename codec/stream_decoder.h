@@ -50,7 +50,14 @@ struct DecodedModel {
 };
 
 // Errors: kNumericalFailure when the normal equations cannot be factored.
-Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols);
+// Where Reconstruct's time goes (seconds; for benchmarks).
+struct ReconstructTimings {
+  double operator_s = 0.0;  // the Laplacian from the weights or the average frame
+  double factor_s = 0.0;    // N = L̃ᵀL̃ and its sparse Cholesky factorization
+  double solve_s = 0.0;     // the r right-hand sides
+  double basis_s = 0.0;     // dequantizing the mean and the basis
+};
+Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings = nullptr);
 
 }  // namespace ddc::codec
 

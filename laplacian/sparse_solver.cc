@@ -135,7 +135,14 @@ Result<SparseSpdSolver> SparseSpdSolver::Factor(const Eigen::SparseMatrix<double
     impl->common_started = true;
     c.print = 0;  // errors come back as Status, never printed
     c.error_handler = nullptr;
-    c.supernodal = CHOLMOD_SUPERNODAL;
+    // CHOLMOD chooses: supernodal when the factorization's flops per factor entry reach
+    // supernodal_switch, else simplicial. CHOLMOD's default switch (40) assumes an optimized
+    // BLAS; Debian links the reference BLAS, whose supernodal kernels pay only for large,
+    // dense-ish factors. Samba's N (flops/nnz(L) = 115) factors in ~0.10 s simplicial against
+    // 0.15-0.24 s supernodal and solves 55 columns 2-3x faster, while the 100k-vertex torus
+    // (ratio ~550) gains 2.4x from supernodal (bench/RESULTS.md, laplacian and codec).
+    c.supernodal = CHOLMOD_AUTO;
+    c.supernodal_switch = 300.0;
     c.final_ll = 1;
 
     cholmod_sparse a{};
