@@ -114,7 +114,8 @@ int Main(int argc, char** argv) {
                                         "absolute delta step in input units (overrides --delta-bits)");
   auto* anchors_opt = app.add_option("--anchors", options.anchor_count,
                                      "anchor vertices (at least one per component; 0: V/50)");
-  app.add_option("--weight-bits", options.weight_bits, "DD: bits per fixed-point weight, 4..20")
+  app.add_option("--weight-bits", options.weight_bits,
+                 "DD: bits per fixed-point weight, 4..20; 0: 8, or 12 where 8 would not decode")
       ->capture_default_str();
   app.add_option("--ridge", options.dd_ridge, "DD: ridge of the weight fit (0: unregularized)")
       ->capture_default_str();
@@ -343,7 +344,7 @@ int Main(int argc, char** argv) {
     j.String("laplacian", ddc::LaplacianKindName(used.laplacian));
     j.Integer("basis_size", stats.basis_size).Integer("basis_bits", used.basis_bits);
     j.Number("delta_step", stats.delta_step).Integer("anchors", stats.anchor_count);
-    j.Integer("weight_bits", used.weight_bits).Number("ridge", used.dd_ridge);
+    j.Integer("weight_bits", stats.weight_bits).Number("ridge", used.dd_ridge);
     j.Number("ridge_used", stats.dd_ridge_used);
     j.Integer("average_frame_bits", used.average_frame_bits);
     j.Bool("keep_vertex_order", used.keep_vertex_order);

@@ -139,6 +139,8 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
 Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions& options) {
   DDC_RETURN_IF_ERROR(ValidateAnimation(input));
   DDC_RETURN_IF_ERROR(ValidateEncoderOptions(options));
+  DDC_FAIL_IF(KindSendsWeights(options.laplacian) && options.weight_bits == 0, kInternal,
+              "automatic weight bits must be resolved before EncodeImpl");
   EncodedStream result;
   EncodeStats& stats = result.stats;
   StageTimer timer(&stats);
@@ -204,6 +206,7 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   const std::vector<uint32_t> anchors = SelectAnchors(
       average_frame, topology.components(), topology.num_components(), requested_anchors);
   stats.anchor_count = static_cast<uint32_t>(anchors.size());
+  stats.weight_bits = KindSendsWeights(options.laplacian) ? options.weight_bits : 0;
   stats.num_components = topology.num_components();
 
   // 5. δ-trajectories D = L·C with the decoder's L, one uniform step for every column: the
@@ -298,7 +301,17 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
 
 Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options) {
   try {
-    return codec::EncodeImpl(animation, options);
+    if (options.weight_bits != 0 || !codec::KindSendsWeights(options.laplacian)) {
+      return codec::EncodeImpl(animation, options);
+    }
+    // Automatic weight bits: the economical precision, and the fine one only when the
+    // quantized operator of the first turned out singular (the self-check's failure).
+    EncoderOptions resolved = options;
+    resolved.weight_bits = kAutoWeightBits;
+    Result<EncodedStream> stream = codec::EncodeImpl(animation, resolved);
+    if (stream.ok() || stream.status().code() != StatusCode::kNumericalFailure) return stream;
+    resolved.weight_bits = kFallbackWeightBits;
+    return codec::EncodeImpl(animation, resolved);
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::kResourceExhausted, "out of memory while encoding");
   }

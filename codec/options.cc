@@ -54,7 +54,9 @@ Status ValidateEncoderOptions(const EncoderOptions& o) {
   if (o.delta_step == 0 && (o.delta_bits < 1 || o.delta_bits > 30)) {
     return OutOfRange("delta_bits", "in 1..30");
   }
-  if (o.weight_bits < 4 || o.weight_bits > 20) return OutOfRange("weight_bits", "in 4..20");
+  if (o.weight_bits != 0 && (o.weight_bits < 4 || o.weight_bits > 20)) {
+    return OutOfRange("weight_bits", "0 (automatic) or in 4..20");
+  }
   if (!(o.dd_ridge >= 0) || !std::isfinite(o.dd_ridge)) {
     return OutOfRange("dd_ridge", "finite and >= 0");
   }

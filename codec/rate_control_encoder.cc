@@ -229,6 +229,7 @@ Result<Evaluated> Searcher::Trial(const Shape& shape, double delta_bits, bool me
   e.options.basis_size = stats.basis_size;  // explicit: Encode(options) reproduces the bytes
   e.options.anchor_count = stats.anchor_count;
   e.options.delta_step = stats.delta_step;
+  if (stats.weight_bits != 0) e.options.weight_bits = stats.weight_bits;
   e.trial.index = static_cast<uint32_t>(trials_.size());
   e.trial.basis_size = stats.basis_size;
   e.trial.basis_bits = shape.basis_bits;

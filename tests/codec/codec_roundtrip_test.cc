@@ -144,5 +144,42 @@ TEST(CodecTest, DecoderLimitsAreCheckedBeforeDecoding) {
             StatusCode::kLimitExceeded);
 }
 
+// Automatic weight bits: kAutoWeightBits where that decodes, kFallbackWeightBits where the
+// coarse operator is singular. The smallest two-component mesh (two anchors) is such a case
+// at 8 bits (the first assertion pins that, so that the test keeps testing the fallback).
+TEST(CodecTest, AutomaticWeightBitsFallBackWhenTheCoarseOperatorIsSingular) {
+  ProceduralOptions p;
+  p.frames = 6;
+  p.resolution = 4;
+  const AnimatedMesh tiny = MakeProceduralAnimation(ProceduralKind::kTwoComponent, p).value();
+  EncoderOptions options;
+  options.basis_size = 4;
+  options.weight_bits = kAutoWeightBits;
+  ASSERT_EQ(Encode(tiny, options).status().code(), StatusCode::kNumericalFailure);
+  options.weight_bits = 0;
+  const Result<EncodedStream> stream = Encode(tiny, options);
+  ASSERT_TRUE(stream.ok()) << stream.status().ToString();
+  EXPECT_EQ(stream.value().stats.weight_bits, kFallbackWeightBits);
+  EXPECT_TRUE(Decode(stream.value().bytes.data(), stream.value().bytes.size()).ok());
+  options.weight_bits = kFallbackWeightBits;  // what the stats say reproduces the bytes
+  EXPECT_EQ(Encode(tiny, options).value().bytes, stream.value().bytes);
+}
+
+TEST(CodecTest, AutomaticWeightBitsAreTheEconomicalOnesOnOrdinaryMeshes) {
+  const AnimatedMesh animation = Procedural(ProceduralKind::kCloth, 12);
+  EncoderOptions options;
+  const Result<EncodedStream> automatic = Encode(animation, options);
+  ASSERT_TRUE(automatic.ok()) << automatic.status().ToString();
+  EXPECT_EQ(automatic.value().stats.weight_bits, kAutoWeightBits);
+  options.weight_bits = kAutoWeightBits;
+  EXPECT_EQ(Encode(animation, options).value().bytes, automatic.value().bytes);
+  options.laplacian = LaplacianKind::kTutte;  // no weights: nothing to choose
+  EXPECT_EQ(Encode(animation, options).value().stats.weight_bits, 0u);
+  options.weight_bits = 3;
+  options.laplacian = LaplacianKind::kDd;
+  EXPECT_EQ(Encode(animation, options).status().code(), StatusCode::kInvalidArgument);
+}
+
+
 }  // namespace
 }  // namespace ddc

@@ -17,11 +17,18 @@ AnimatedMesh Make(ProceduralKind kind, uint32_t frames, uint32_t resolution) {
 AnimatedMesh SmallTube() { return Make(ProceduralKind::kTube, 8, 6); }
 AnimatedMesh SmallTwoComponent() { return Make(ProceduralKind::kTwoComponent, 6, 4); }
 
+// Every option a golden stream depends on is spelled out, with the value it was generated
+// with: a later change of a library default must not change what these streams are.
 EncoderOptions With(LaplacianKind kind, bool keep_order) {
   EncoderOptions o;
   o.laplacian = kind;
   o.basis_size = 6;
+  o.basis_bits = 16;
   o.delta_bits = 10;
+  o.anchor_count = 0;
+  o.weight_bits = 10;
+  o.dd_ridge = 1e-4;
+  o.average_frame_bits = 14;
   o.keep_vertex_order = keep_order;
   o.threads = 1;
   return o;

@@ -35,6 +35,9 @@ DDC_EXPORT const char* LaplacianKindName(LaplacianKind kind);
 // Inverse of LaplacianKindName; kInvalidArgument listing the valid names otherwise.
 DDC_EXPORT Result<LaplacianKind> ParseLaplacianKind(const std::string& name);
 
+inline constexpr uint32_t kAutoWeightBits = 8;
+inline constexpr uint32_t kFallbackWeightBits = 12;
+
 struct EncoderOptions {
   LaplacianKind laplacian = LaplacianKind::kDd;
 
@@ -56,9 +59,18 @@ struct EncoderOptions {
   uint32_t anchor_count = 0;
 
   // DD only: bits of fixed-point precision per weight (weight = integer / 2^weight_bits),
-  // 4..20, and the ridge that keeps the fit well conditioned (relative to the mean diagonal
-  // of the least-squares normal matrix; 0 is the thesis's unregularized DD).
-  uint32_t weight_bits = 10;
+  // 4..20, or 0 for automatic: kAutoWeightBits, and kFallbackWeightBits when the stream made
+  // with those does not decode (tiny or degenerate meshes, whose quantized operator can turn
+  // singular; that encode is then repeated once). EncodeStats::weight_bits tells which.
+  // Why 8: δ is taken with the quantized operator itself, so coarse weights add no error of
+  // their own; they only make L a little less data-dependent. On the five shared sequences
+  // 7-12 bits give the same KG and STED within run-to-run noise while every bit costs about
+  // 2 bits per vertex (10 -> 8: -3 % of the stream on samba and pdance, -5 % on
+  // horse-gallop); at 5-6 bits the operator's conditioning can break (chickenCrossing KG
+  // 0.7 % -> 7 % at 5 bits), so 8 keeps a margin (bench/RESULTS.md, codec: weight bits).
+  // The ridge keeps the fit well conditioned (relative to the mean diagonal of the
+  // least-squares normal matrix; 0 is the thesis's unregularized DD).
+  uint32_t weight_bits = 0;
   double dd_ridge = 1e-4;
 
   // Average-frame kinds only: bits per coordinate of the transmitted average frame.
@@ -96,6 +108,7 @@ struct EncodeStats {
   std::vector<StageTime> timings;
   uint32_t basis_size = 0;     // r actually used
   uint32_t anchor_count = 0;   // anchors actually used
+  uint32_t weight_bits = 0;    // DD kinds: weight bits actually used; 0 for the other kinds
   uint32_t num_components = 0;
   double delta_step = 0;       // step actually used, input units
   double pca_kg = 0;           // KG error (percent) of the PCA alone, before δ quantization
