@@ -20,7 +20,7 @@ ddc_add_app(ddenc ddenc.cc)            # folder of mesh files -> .ddm (fixed or 
 ddc_add_app(dddec dddec.cc)            # .ddm -> folder of mesh files
 ddc_add_app(ddinfo ddinfo.cc)          # .ddm -> header, options, bytes per chunk
 ddc_add_app(ddcmp ddcmp.cc)            # two animations -> KG, STED, RMSE, max error
-foreach(tool IN ITEMS ddenc dddec ddinfo ddcmp)
+foreach(tool IN ITEMS ddgen ddmeshinfo ddenc dddec ddinfo ddcmp)
   target_link_libraries(${tool} PRIVATE ddc_cli_common)
 endforeach()
 

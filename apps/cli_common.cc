@@ -6,9 +6,11 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <dirent.h>
 #include <exception>
+#include <filesystem>
 #include <new>
 #include <fcntl.h>
 #include <pthread.h>
@@ -132,6 +134,10 @@ Status IoError(const std::string& what, const std::string& path, int error) {
 // thread, under g_signal_mutex.
 std::mutex g_signal_mutex;
 std::string g_temp_file;  // being written by WriteFileAtomically; removed on a signal
+// Being written by WriteFolderAtomically: removed on a signal, with the (empty) parent
+// folders created for it, innermost first.
+std::string g_temp_folder;
+std::vector<std::string> g_temp_parents;
 int g_critical_depth = 0;
 int g_pending_signal = 0;
 std::function<void()> g_on_interrupt;
@@ -141,6 +147,18 @@ sigset_t g_watched_signals;
 // Called by the watcher thread with g_signal_mutex held.
 [[noreturn]] void DieBySignal(int sig) {
   if (!g_temp_file.empty()) ::unlink(g_temp_file.c_str());
+  if (!g_temp_folder.empty()) {
+    // Writer threads may still be creating files in it: rename it first, so that no new
+    // path lookup reaches it, then remove it (again, should a create have raced the listing).
+    const std::string doomed = g_temp_folder + ".removing";
+    const std::string& victim = ::rename(g_temp_folder.c_str(), doomed.c_str()) == 0 ? doomed : g_temp_folder;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      std::error_code ec;
+      std::filesystem::remove_all(victim, ec);
+      if (!ec) break;
+    }
+    for (const std::string& p : g_temp_parents) ::rmdir(p.c_str());
+  }
   std::signal(sig, SIG_DFL);
   sigset_t one;
   sigemptyset(&one);
@@ -166,6 +184,12 @@ void WatchSignals() {
 void SetTempFile(const std::string& path) {
   std::lock_guard<std::mutex> lock(g_signal_mutex);
   g_temp_file = path;
+}
+
+void SetTempFolder(const std::string& path, const std::vector<std::string>& parents) {
+  std::lock_guard<std::mutex> lock(g_signal_mutex);
+  g_temp_folder = path;
+  g_temp_parents.assign(parents.rbegin(), parents.rend());
 }
 
 std::string ParentFolder(const std::string& path) {
@@ -202,9 +226,23 @@ Result<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
+unsigned TestPauseMs() {
+  const char* text = std::getenv("DDC_TEST_PAUSE_WRITE_MS");
+  if (text == nullptr || *text == '\0') return 0;
+  char* end = nullptr;
+  const unsigned long ms = std::strtoul(text, &end, 10);
+  if (*end != '\0' || ms > 600000) return 0;
+  return static_cast<unsigned>(ms);
+}
+
 Status CheckOutputFile(const std::string& path, bool force) {
   if (path.empty()) return Status(StatusCode::kIoError, "empty output path");
   if (IsDirectory(path)) return Status(StatusCode::kIoError, "output " + path + " is a folder");
+  struct stat st;
+  if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
+    // A device, FIFO or socket would be replaced by a plain file (e.g. /dev/null by root).
+    return Status(StatusCode::kIoError, "output " + path + " exists and is not a regular file");
+  }
   if (!force && PathExists(path)) {
     return Status(StatusCode::kIoError, "output " + path + " exists (use --force to replace it)");
   }
@@ -237,16 +275,25 @@ Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& 
       SetTempFile("");
     }
   } guard{temp};
+  // The test hook (see TestPauseMs) pauses once the first bytes are in the temporary file.
+  const unsigned pause_ms = TestPauseMs();
+  const size_t first_chunk = pause_ms > 0 ? std::min<size_t>(bytes.size(), 4096) : bytes.size();
   size_t done = 0;
+  bool paused = false;
   while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    const size_t limit = paused ? bytes.size() : first_chunk;
+    const ssize_t n = done < limit ? ::write(fd, bytes.data() + done, limit - done) : 0;
     if (n < 0) {
       if (errno == EINTR) continue;
       const int error = errno;
       ::close(fd);
-      return IoError("cannot write", temp, error);
+      return IoError("cannot write", path, error);
     }
     done += static_cast<size_t>(n);
+    if (!paused && done >= first_chunk) {
+      paused = true;
+      if (pause_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms));
+    }
   }
   // mkstemp makes the file 0600; give it the permissions a new file would get.
   const mode_t mask = ::umask(0);
@@ -255,9 +302,9 @@ Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& 
   if (::fsync(fd) != 0) {
     const int error = errno;
     ::close(fd);
-    return IoError("cannot flush", temp, error);
+    return IoError("cannot flush", path, error);
   }
-  if (::close(fd) != 0) return IoError("cannot close", temp, errno);
+  if (::close(fd) != 0) return IoError("cannot write", path, errno);
   if (force) {
     if (::rename(temp.c_str(), path.c_str()) != 0) return IoError("cannot rename onto", path, errno);
   } else if (::link(temp.c_str(), path.c_str()) != 0) {
@@ -272,6 +319,132 @@ Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& 
   }
   guard.keep = true;
   return OkStatus();
+}
+
+Status CheckOutputFolder(const std::string& path, bool force) {
+  if (path.empty()) return Status(StatusCode::kIoError, "empty output path");
+  if (PathExists(path) && !IsDirectory(path)) {
+    return Status(StatusCode::kIoError, "output " + path + " exists and is not a folder");
+  }
+  if (!force && !IsMissingOrEmptyDirectory(path)) {
+    return Status(StatusCode::kIoError,
+                  "output folder " + path + " is not empty (use --force to replace it)");
+  }
+  std::string ancestor = ParentFolder(path);
+  while (!PathExists(ancestor) && ancestor != "/" && ancestor != ".") ancestor = ParentFolder(ancestor);
+  if (!IsDirectory(ancestor)) {
+    return Status(StatusCode::kIoError, "cannot create output folder " + path + ": " + ancestor +
+                                            " is not a folder");
+  }
+  if (::access(ancestor.c_str(), W_OK) != 0) return IoError("cannot write into", ancestor, errno);
+  return OkStatus();
+}
+
+namespace {
+
+// Moves the complete folder temp onto path (see WriteFolderAtomically). temp is then missing
+// or holds the old folder; on failure it is left for the caller to remove and path is as it
+// was.
+Status MoveFolderIntoPlace(const std::string& temp, const std::string& path, bool force) {
+  if (PathExists(path) && !IsDirectory(path)) {
+    return Status(StatusCode::kIoError, "output " + path + " exists and is not a folder");
+  }
+  if (!force && !IsMissingOrEmptyDirectory(path)) {  // filled meanwhile
+    return Status(StatusCode::kIoError,
+                  "output folder " + path + " is not empty (use --force to replace it)");
+  }
+  if (!PathExists(path)) {
+    if (::rename(temp.c_str(), path.c_str()) != 0) return IoError("cannot rename onto", path, errno);
+    return OkStatus();
+  }
+  // Atomic swap: path now names the new folder, temp the old one.
+  if (::renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
+    return OkStatus();  // the caller removes temp, now the old folder
+  }
+  if (errno != EINVAL && errno != ENOSYS) return IoError("cannot replace", path, errno);
+  // No RENAME_EXCHANGE on this file system: move the old folder aside first.
+  const std::string backup = temp + ".old";
+  if (::rename(path.c_str(), backup.c_str()) != 0) return IoError("cannot move aside", path, errno);
+  if (::rename(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::rename(backup.c_str(), path.c_str());
+    return IoError("cannot rename onto", path, error);
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(backup, ec);
+  return OkStatus();
+}
+
+}  // namespace
+
+Status WriteFolderAtomically(const std::string& path, bool force,
+                             const std::function<Status(const std::string& temp)>& write) {
+  if (Status s = CheckOutputFolder(path, force); !s.ok()) return s;
+  std::string leaf = path;
+  while (leaf.size() > 1 && leaf.back() == '/') leaf.pop_back();
+  const std::string parent = ParentFolder(leaf);
+  leaf = leaf.substr(leaf.find_last_of('/') == std::string::npos ? 0 : leaf.find_last_of('/') + 1);
+  // Missing parents: created now, removed again (if still empty) when nothing is written.
+  std::vector<std::string> created;
+  for (std::string p = parent; !PathExists(p); p = ParentFolder(p)) created.insert(created.begin(), p);
+  for (const std::string& p : created) {
+    if (::mkdir(p.c_str(), 0777) != 0 && errno != EEXIST) {
+      const int error = errno;
+      for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
+      return IoError("cannot create folder", p, error);
+    }
+  }
+  // A private hidden folder holds everything being written (the writer's own temporaries
+  // too), so that one removal undoes it all, also from the signal watcher.
+  const std::string pid = std::to_string(::getpid());
+  std::string holder = parent + "/." + leaf + ".tmp-" + pid;
+  int error = 0;
+  for (int n = 1; n < 1000; ++n) {
+    if (::mkdir(holder.c_str(), 0700) == 0) {
+      error = 0;
+      break;
+    }
+    error = errno;
+    if (error != EEXIST) break;
+    holder = parent + "/." + leaf + ".tmp-" + pid + "-" + std::to_string(n);
+  }
+  if (error != 0) {
+    for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
+    return IoError("cannot create a temporary folder in", parent, error);
+  }
+  SetTempFolder(holder, created);
+  const auto clean_up = [&] {
+    SetTempFolder("", {});
+    std::error_code ec;
+    std::filesystem::remove_all(holder, ec);
+    for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
+  };
+  const std::string temp = holder + "/" + leaf;
+  Status status = write(temp);  // a signal now ends the process and removes holder
+  if (status.ok() && !IsDirectory(temp)) {
+    status = Status(StatusCode::kInternal, "the folder writer created no " + temp);
+  }
+  if (!status.ok()) {
+    clean_up();
+    return status;
+  }
+  if (const unsigned ms = TestPauseMs(); ms > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+  }
+  {
+    // A signal now waits for the (quick) move, then removes holder (by then the old folder
+    // or nothing): the output is complete either way.
+    CriticalSection section(nullptr);
+    status = MoveFolderIntoPlace(temp, path, force);
+    if (status.ok()) {
+      SetTempFolder("", {});
+      std::error_code ec;
+      std::filesystem::remove_all(holder, ec);  // empty, or the old folder after a swap
+    } else {
+      clean_up();
+    }
+  }
+  return status;
 }
 
 Progress::Progress(bool quiet) : enabled_(!quiet && ::isatty(STDERR_FILENO) == 1) {}

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// What the ddcodec command-line tools (ddenc, dddec, ddinfo, ddcmp) share: the exit-code
+// What the ddcodec command-line tools (ddgen, ddmeshinfo, ddenc, dddec, ddinfo, ddcmp) share: the exit-code
 // table and the one mapping from ddc::StatusCode to it, command-line parsing with CLI11,
 // whole-file reading, atomic file writing, a progress line on a terminal, and a small JSON
 // writer. Uses only the public API. Not installed; linked into each tool.
@@ -69,8 +69,10 @@ bool IsRegularFile(const std::string& path);
 // A folder that does not exist or holds no entries.
 bool IsMissingOrEmptyDirectory(const std::string& path);
 
-// Fails early (kIoError) when `path` exists and force is false, or is a folder; so that a
-// tool refuses before doing the work, not after. WriteFileAtomically checks again.
+// Fails early (kIoError) when `path` exists and force is false, or is a folder or another
+// non-regular file (device, FIFO, socket; a symbolic link is replaced, not followed), or its
+// folder is missing or not writable; so that a tool refuses before doing the work, not after.
+// WriteFileAtomically checks again.
 Status CheckOutputFile(const std::string& path, bool force);
 
 // Writes bytes to path atomically: into a temporary file in the same folder (mkstemp), fsync,
@@ -81,6 +83,31 @@ Status CheckOutputFile(const std::string& path, bool force);
 // Errors: kIoError naming the path and the system error.
 Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes,
                            bool force);
+
+// Fails early (kIoError) when the output folder `path` cannot be written: it is empty, exists
+// and is not a folder, is a non-empty folder and force is false, or its nearest existing
+// ancestor is not writable (missing folders in between are created by the write).
+Status CheckOutputFolder(const std::string& path, bool force);
+
+// Writes a folder atomically. write(temp) must create the folder `temp` (inside a fresh
+// private hidden sibling of path, ".NAME.tmp-PID[-N]/NAME", holding the writer's own
+// temporaries too) and fill it. Then temp is moved onto path: a missing path is renamed into
+// place; an existing one (empty, or any with force) is swapped with it atomically (renameat2
+// RENAME_EXCHANGE, with a move-aside fallback) and the old content removed, so path always
+// holds either the old or the new folder, even under SIGKILL. A signal during write() ends
+// the process at once after removing the hidden folder (path untouched); during the move it
+// waits until the move is done. On error everything created, missing parents included, is
+// removed and path is untouched.
+// Errors: CheckOutputFolder's, write()'s, and kIoError when the move fails (naming path).
+Status WriteFolderAtomically(const std::string& path, bool force,
+                             const std::function<Status(const std::string& temp)>& write);
+
+// Test hook: the value of the environment variable DDC_TEST_PAUSE_WRITE_MS (0 when unset or
+// not a number of ms up to 600000). When positive, WriteFileAtomically sleeps that long after
+// the first 4 KiB of its temporary file are written, and WriteFolderAtomically after write()
+// returned, before the complete folder is moved into place: tests signal or kill a tool mid-write
+// deterministically (tests/apps/no_data_loss_test.sh). No effect when unset.
+unsigned TestPauseMs();
 
 // A one-line progress bar on stderr, drawn only when stderr is a terminal and not quiet.
 // Update() redraws at most every 50 ms; Done() ends the line with a final message.
@@ -125,7 +152,8 @@ void RunWithProgress(Progress* progress, const std::string& label, const SharedT
 // Signals. InstallSignalHandling (done by RunMain, before any other thread starts) blocks
 // SIGINT, SIGTERM and SIGHUP in every thread and hands them to a watcher thread: outside a
 // critical section the process then ends at once, as the signal's default action would, after
-// removing the temporary file WriteFileAtomically may be writing; inside one the signal waits
+// removing the temporary file or folder WriteFileAtomically or WriteFolderAtomically may be
+// writing; inside one the signal waits
 // until the section ends, runs the section's on_interrupt (e.g. removing a folder just
 // written) and then ends the process. Signals ignored at start stay ignored.
 void InstallSignalHandling();

@@ -2,7 +2,6 @@
 // dddec: decodes a .ddm stream into a folder of mesh files, one per frame, named as the
 // encoder's input frames were (or 0000, 0001, ... when the stream holds no names).
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -85,12 +84,9 @@ int Main(int argc, char** argv) {
 
   const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
   if (!format.ok()) return ddc::cli::Fail(kTool, format.status(), Phase::kUsage);
-  if (ddc::cli::PathExists(output) && !ddc::cli::IsDirectory(output)) {
-    return ddc::cli::Fail(kTool, ExitCode::kOutput, "output " + output + " exists and is not a folder");
-  }
-  if (!force && !ddc::cli::IsMissingOrEmptyDirectory(output)) {
-    return ddc::cli::Fail(kTool, ExitCode::kOutput,
-                          "output folder " + output + " is not empty (use --force to replace it)");
+  // Refuse before decoding (WriteFolderAtomically checks again).
+  if (const ddc::Status s = ddc::cli::CheckOutputFolder(output, force); !s.ok()) {
+    return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
   }
 
   ddc::cli::Progress progress(quiet);
@@ -130,22 +126,15 @@ int Main(int argc, char** argv) {
 
   start = std::chrono::steady_clock::now();
   ddc::WriteOptions write_options;
-  write_options.overwrite = force;
   write_options.threads = threads;
   ddc::Status written;
-  {
-    // An interrupt during the write waits until the folder is complete; the folder is then
-    // removed and the process ends: nothing half-written remains.
-    ddc::cli::CriticalSection critical([&] {
-      if (written.ok()) {
-        std::error_code ec;
-        std::filesystem::remove_all(output, ec);
-      }
+  // The frames go into a temporary sibling folder that replaces the output only once complete;
+  // an interrupt meanwhile removes it and leaves any old output as it was.
+  ddc::cli::RunWithProgress(&progress, "writing", nullptr, [&] {
+    written = ddc::cli::WriteFolderAtomically(output, force, [&](const std::string& temp) {
+      return ddc::WriteAnimationFolder(animation, temp, format.value(), write_options);
     });
-    ddc::cli::RunWithProgress(&progress, "writing", nullptr, [&] {
-      written = ddc::WriteAnimationFolder(animation, output, format.value(), write_options);
-    });
-  }
+  });
   if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
   progress.Done("writing", output);
   if (!quiet) {

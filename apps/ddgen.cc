@@ -2,26 +2,23 @@
 // ddgen: writes a procedural animation (ddcodec/procedural.h) as a folder of mesh files.
 //   ddgen OUT_DIR --kind tube|cloth|two-component|sphere [--frames 60] [--resolution N]
 //         [--seed S] [--format obj|ply|ply-ascii|ply-be|off] [--force]
-// Exit status: 0 on success, 1 on any error (message on stderr), CLI11's codes for bad usage.
+// Exit status: the ddcodec tools' table (apps/README.md, docs/ERRORS.md).
 #include <cstdint>
 #include <cstdio>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "cli_common.h"
 #include "ddcodec/animation_io.h"
 #include "ddcodec/procedural.h"
 
 namespace {
 
-int Fail(const ddc::Status& status) {
-  std::fprintf(stderr, "ddgen: error: %s\n", status.ToString().c_str());
-  return 1;
-}
+constexpr const char* kTool = "ddgen";
+using ddc::cli::Phase;
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"Writes a procedural animated mesh (deterministic, seeded) as a folder of files."};
   std::string out_dir;
   std::string kind_name = "tube";
@@ -41,23 +38,27 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--format", format_name, "obj, ply (binary LE), ply-ascii, ply-be or off")
       ->capture_default_str();
-  app.add_flag("--force", force, "replace an existing non-empty OUT_DIR");
+  app.add_flag("-f,--force", force, "replace an existing non-empty OUT_DIR");
   app.add_option("--threads", threads, "writer threads; 0 = all cores")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
 
   const ddc::Result<ddc::ProceduralKind> kind = ddc::ParseProceduralKind(kind_name);
-  if (!kind.ok()) return Fail(kind.status());
+  if (!kind.ok()) return ddc::cli::Fail(kTool, kind.status(), Phase::kUsage);
   const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
-  if (!format.ok()) return Fail(format.status());
+  if (!format.ok()) return ddc::cli::Fail(kTool, format.status(), Phase::kUsage);
+  if (const ddc::Status s = ddc::cli::CheckOutputFolder(out_dir, force); !s.ok()) {
+    return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
+  }
   const ddc::Result<ddc::AnimatedMesh> animation =
       ddc::MakeProceduralAnimation(kind.value(), options);
-  if (!animation.ok()) return Fail(animation.status());
+  if (!animation.ok()) return ddc::cli::Fail(kTool, animation.status(), Phase::kUsage);
   ddc::WriteOptions write_options;
-  write_options.overwrite = force;
   write_options.threads = threads;
   const ddc::Status written =
-      ddc::WriteAnimationFolder(animation.value(), out_dir, format.value(), write_options);
-  if (!written.ok()) return Fail(written);
+      ddc::cli::WriteFolderAtomically(out_dir, force, [&](const std::string& temp) {
+        return ddc::WriteAnimationFolder(animation.value(), temp, format.value(), write_options);
+      });
+  if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
   const ddc::AnimatedMesh& a = animation.value();
   std::printf("ddgen: wrote %s: %u frames of '%s' (seed %llu), %u vertices, %zu triangles, as %s\n",
               out_dir.c_str(), a.num_frames, ddc::ProceduralKindName(kind.value()),
@@ -65,3 +66,7 @@ int main(int argc, char** argv) {
               ddc::MeshFormatName(format.value()));
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return ddc::cli::RunMain(kTool, Main, argc, argv); }

@@ -5,25 +5,24 @@
 // The "positions hash" (FNV-1a 64 over the float32 bits, frame-major, then the triangle
 // indices) is equal for two reads exactly when they hold the same data: it shows a
 // write-and-read-back round trip is bit-exact.
-// Exit status: 0 on success, 1 on any error (message on stderr), CLI11's codes for bad usage.
+// Exit status: the ddcodec tools' table (apps/README.md, docs/ERRORS.md).
 #include <chrono>
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
-#include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
 
+#include "cli_common.h"
 #include "ddcodec/animation_io.h"
 
 namespace {
 
-int Fail(const ddc::Status& status) {
-  std::fprintf(stderr, "ddmeshinfo: error: %s\n", status.ToString().c_str());
-  return 1;
-}
+constexpr const char* kTool = "ddmeshinfo";
+using ddc::cli::Phase;
 
 uint64_t Fnv1a(uint64_t hash, const void* data, size_t size) {
   const unsigned char* bytes = static_cast<const unsigned char*>(data);
@@ -34,14 +33,7 @@ uint64_t Fnv1a(uint64_t hash, const void* data, size_t size) {
   return hash;
 }
 
-bool IsRegularFile(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"Reads an animated mesh (folder of frames or one file) and reports what it holds."};
   std::string input;
   std::string write_dir;
@@ -54,15 +46,24 @@ int main(int argc, char** argv) {
   app.add_option("--write", write_dir, "also write the animation into this folder");
   app.add_option("--format", format_name, "format for --write: obj, ply, ply-ascii, ply-be, off")
       ->capture_default_str();
-  app.add_flag("--force", force, "let --write replace an existing non-empty folder");
-  CLI11_PARSE(app, argc, argv);
+  app.add_flag("-f,--force", force, "let --write replace an existing non-empty folder");
+  if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
+  std::optional<ddc::MeshFormat> write_format;
+  if (!write_dir.empty()) {  // refuse a bad --write before reading
+    const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
+    if (!format.ok()) return ddc::cli::Fail(kTool, format.status(), Phase::kUsage);
+    write_format = format.value();
+    if (const ddc::Status s = ddc::cli::CheckOutputFolder(write_dir, force); !s.ok()) {
+      return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
+    }
+  }
 
   const auto start = std::chrono::steady_clock::now();
   const ddc::Result<ddc::AnimationReadResult> read =
-      IsRegularFile(input) ? ddc::ReadMeshFile(input) : ddc::ReadAnimationFolder(input, read_options);
+      ddc::cli::IsRegularFile(input) ? ddc::ReadMeshFile(input) : ddc::ReadAnimationFolder(input, read_options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!read.ok()) return Fail(read.status());
+  if (!read.ok()) return ddc::cli::Fail(kTool, read.status(), Phase::kReadInput);
   const ddc::AnimatedMesh& a = read.value().animation;
   const ddc::MeshReport& r = read.value().report;
 
@@ -99,16 +100,20 @@ int main(int argc, char** argv) {
               hi[1], hi[2]);
   std::printf("  positions hash       %016" PRIx64 "\n", hash);
 
-  if (!write_dir.empty()) {
-    const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
-    if (!format.ok()) return Fail(format.status());
+  if (write_format) {
     ddc::WriteOptions write_options;
-    write_options.overwrite = force;
     write_options.threads = read_options.threads;
-    const ddc::Status written = ddc::WriteAnimationFolder(a, write_dir, format.value(), write_options);
-    if (!written.ok()) return Fail(written);
+    const ddc::Status written =
+        ddc::cli::WriteFolderAtomically(write_dir, force, [&](const std::string& temp) {
+          return ddc::WriteAnimationFolder(a, temp, *write_format, write_options);
+        });
+    if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
     std::printf("wrote %s: %u frames as %s\n", write_dir.c_str(), a.num_frames,
-                ddc::MeshFormatName(format.value()));
+                ddc::MeshFormatName(*write_format));
   }
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return ddc::cli::RunMain(kTool, Main, argc, argv); }
