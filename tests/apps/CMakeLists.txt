@@ -21,3 +21,10 @@ if(TARGET ddenc AND TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
   ddc_add_gtest(NAME cli_common_tests SOURCES cli_common_test.cc LABELS cli unit)
   target_link_libraries(cli_common_tests PRIVATE ddc_cli_common)
 endif()
+if(TARGET ddgen AND TARGET ddenc AND TARGET dddec AND TARGET ddmeshinfo AND TARGET ddmesh)
+  # No data loss: --force, read-only folder, injected write failure, signals mid-write.
+  add_test(NAME no_data_loss_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_data_loss_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/no_data_loss_work)
+  set_tests_properties(no_data_loss_cli PROPERTIES LABELS cli TIMEOUT 300)
+endif()

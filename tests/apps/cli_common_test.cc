@@ -9,9 +9,13 @@
 #include <cstdlib>
 #include <dirent.h>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "tests/support/test_paths.h"
 
 namespace ddc::cli {
 namespace {
@@ -43,6 +47,65 @@ TEST(CliExitCodeTest, MapsEveryStatusCodeInEveryPhase) {
   for (int code = 0; code <= 7; ++code) {
     EXPECT_NE(help.find("  " + std::to_string(code) + "  "), std::string::npos) << code;
   }
+}
+
+// Splits a Markdown table row "| a | b |" into its trimmed cells.
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line.substr(1));
+  std::string cell;
+  while (std::getline(in, cell, '|')) {
+    const size_t b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  return cells;
+}
+
+std::string Unquote(const std::string& s) {  // "`kOk`" -> "kOk"
+  return s.size() >= 2 && s.front() == '`' && s.back() == '`' ? s.substr(1, s.size() - 2) : s;
+}
+
+// docs/ERRORS.md's status-code table is the code's: value, name and the exit code per phase.
+TEST(CliErrorCatalogueTest, DocumentedTableMatchesTheCode) {
+  const std::string path = ddc::testing::TestDataDir() + "/../docs/ERRORS.md";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << "cannot read " << path;
+  const Phase phases[] = {Phase::kUsage, Phase::kReadInput, Phase::kReadStream, Phase::kProcess,
+                          Phase::kWriteOutput};
+  std::vector<bool> seen;
+  std::vector<int> documented_exit_codes;
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) section = line;
+    if (line.rfind("| `k", 0) == 0) {
+      const std::vector<std::string> c = Cells(line);
+      ASSERT_EQ(c.size(), 9u) << line;
+      const int value = std::stoi(c[1]);
+      ASSERT_GE(value, 0);
+      const auto code = static_cast<StatusCode>(value);
+      EXPECT_STREQ(StatusCodeName(code), Unquote(c[2]).c_str()) << line;
+      EXPECT_NE(Unquote(c[2]), "UNKNOWN") << line;
+      if (seen.size() <= static_cast<size_t>(value)) seen.resize(value + 1, false);
+      EXPECT_FALSE(seen[value]) << "listed twice: " << line;
+      seen[value] = true;
+      for (int p = 0; p < 5; ++p) {
+        EXPECT_EQ(static_cast<int>(ExitCodeFor(Status(code, "x"), phases[p])), std::stoi(c[4 + p]))
+            << Unquote(c[0]) << " in phase column " << p;
+      }
+    } else if (section == "## Exit codes (all tools)" && line.size() > 4 && line[0] == '|' &&
+               line[2] >= '0' && line[2] <= '9' && line[3] == ' ') {
+      documented_exit_codes.push_back(line[2] - '0');  // "| 4 | output error | ..."
+    }
+  }
+  // Every StatusCode is listed: the values are 0..N-1 and value N has no name.
+  ASSERT_FALSE(seen.empty());
+  for (size_t v = 0; v < seen.size(); ++v) EXPECT_TRUE(seen[v]) << "StatusCode " << v << " not listed";
+  EXPECT_STREQ(StatusCodeName(static_cast<StatusCode>(seen.size())), "UNKNOWN")
+      << "StatusCode " << seen.size() << " exists but docs/ERRORS.md does not list it";
+  // The exit-code table lists 0..7 once each, as ExitCodeHelp does.
+  std::vector<int> expected_codes;
+  for (int code = 0; code <= static_cast<int>(ExitCode::kInternal); ++code) expected_codes.push_back(code);
+  EXPECT_EQ(documented_exit_codes, expected_codes);
 }
 
 class AtomicWriteTest : public ::testing::Test {
@@ -109,6 +172,68 @@ TEST_F(AtomicWriteTest, ReadsWholeFilesAndNamesTheMissingOnes) {
   EXPECT_EQ(missing.status().code(), StatusCode::kIoError);
   EXPECT_NE(missing.status().message().find("missing"), std::string::npos);
   EXPECT_EQ(ReadFileBytes(dir_).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST_F(AtomicWriteTest, FolderWriteCreatesRefusesAndReplacesWhole) {
+  const std::string out = dir_ + "/frames";
+  int calls = 0;
+  auto writer = [&](const std::string& temp) -> Status {
+    ++calls;
+    EXPECT_NE(temp, out);
+    EXPECT_FALSE(PathExists(temp));
+    if (::mkdir(temp.c_str(), 0777) != 0) return Status(StatusCode::kIoError, "mkdir");
+    std::ofstream(temp + "/f" + std::to_string(calls)) << calls;
+    return OkStatus();
+  };
+  ASSERT_TRUE(WriteFolderAtomically(out, false, writer).ok());
+  EXPECT_TRUE(IsRegularFile(out + "/f1"));
+  const Status refused = WriteFolderAtomically(out, false, writer);
+  EXPECT_EQ(refused.code(), StatusCode::kIoError);
+  EXPECT_NE(refused.message().find("not empty (use --force"), std::string::npos) << refused.message();
+  EXPECT_EQ(calls, 1);  // refused before writing
+  ASSERT_TRUE(WriteFolderAtomically(out, true, writer).ok());
+  EXPECT_FALSE(PathExists(out + "/f1"));  // the old folder is gone whole
+  EXPECT_TRUE(IsRegularFile(out + "/f2"));
+  EXPECT_EQ(Entries(), std::vector<std::string>{"frames"});  // no temporary, no old copy
+  // An empty folder is not refused.
+  ASSERT_EQ(::mkdir((dir_ + "/empty").c_str(), 0777), 0);
+  EXPECT_TRUE(WriteFolderAtomically(dir_ + "/empty", false, writer).ok());
+  EXPECT_TRUE(IsRegularFile(dir_ + "/empty/f3"));
+}
+
+TEST_F(AtomicWriteTest, FailedFolderWriteLeavesTheOldOutputAndNothingElse) {
+  const std::string out = dir_ + "/frames";
+  ASSERT_EQ(::mkdir(out.c_str(), 0777), 0);
+  std::ofstream(out + "/old") << "old";
+  auto failing = [](const std::string& temp) -> Status {
+    ::mkdir(temp.c_str(), 0777);
+    std::ofstream(temp + "/half") << "half";
+    return Status(StatusCode::kIoError, "cannot write " + temp + "/half: File too large");
+  };
+  EXPECT_EQ(WriteFolderAtomically(out, true, failing).message(),
+            "cannot write " + dir_ + "/.frames.tmp-" + std::to_string(::getpid()) + "/frames/half: File too large");
+  EXPECT_EQ(Read(out + "/old"), "old");
+  EXPECT_EQ(Entries(), std::vector<std::string>{"frames"});
+  // Missing parents are created for the write and removed again when it fails.
+  EXPECT_FALSE(WriteFolderAtomically(dir_ + "/a/b/frames", false, failing).ok());
+  EXPECT_EQ(Entries(), std::vector<std::string>{"frames"});
+  // A file in the way, an empty path.
+  std::ofstream(dir_ + "/file") << "x";
+  EXPECT_NE(WriteFolderAtomically(dir_ + "/file", true, failing).message().find("is not a folder"),
+            std::string::npos);
+  EXPECT_EQ(CheckOutputFolder("", true).code(), StatusCode::kIoError);
+  EXPECT_TRUE(CheckOutputFolder(dir_ + "/x/y/z", false).ok());
+  EXPECT_FALSE(CheckOutputFolder(dir_ + "/file/z", false).ok());
+}
+
+TEST_F(AtomicWriteTest, RefusesToReplaceANonRegularFile) {
+  const std::string fifo = dir_ + "/fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0666), 0);
+  const Status s = WriteFileAtomically(fifo, {1}, true);
+  EXPECT_NE(s.message().find("is not a regular file"), std::string::npos) << s.message();
+  struct stat st;
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
 }
 
 TEST(CliJsonTest, EscapesStringsAndWritesNonFiniteNumbersAsNull) {

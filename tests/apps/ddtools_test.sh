@@ -134,8 +134,21 @@ expect 5 "missed --target-bpfv 0.01" "$ddenc" "$work/orig" -o "$work/low.ddm" --
 [ ! -e "$work/low.ddm" ] || fail "a missed target left $work/low.ddm"
 "$ddenc" "$work/orig" -o "$work/low.ddm" --target-bpfv 0.01 --effort 0 --best-effort -q
 [ -s "$work/low.ddm" ] || fail "--best-effort wrote nothing"
-# Exit codes 6 (codec failure) and 7 (internal) cannot be provoked from a command line on
-# purpose; cli_common_test checks their mapping.
+
+# --- Exit 6: an allocation fails (RESOURCE_EXHAUSTED). An address-space limit of 80 MB lets
+# the small animation encode but not a 14641-vertex one. The sanitizers reserve terabytes of
+# shadow memory, so there the small run fails too and the check is skipped. (OMP_NUM_THREADS:
+# libgomp aborts when it cannot create its threads.)
+"$ddgen" "$work/oom" --kind cloth --frames 20 --resolution 120 --format ply > /dev/null
+memory_limited() { ( ulimit -v 80000; OMP_NUM_THREADS=1 exec "$@" ); }
+if memory_limited "$ddenc" "$work/orig" -o "$work/oom-small.ddm" -q --threads 1 2>/dev/null; then
+  expect 6 "RESOURCE_EXHAUSTED: .*out of memory" memory_limited "$ddenc" "$work/oom" -o "$work/oom.ddm" -q --threads 1
+  [ ! -e "$work/oom.ddm" ] || fail "an out-of-memory ddenc left $work/oom.ddm"
+else
+  echo "SKIP: exit 6 under ulimit -v (the tools do not start with an 80 MB address space here)"
+fi
+rm -rf "$work/oom" "$work/oom-small.ddm"
+# Exit 7 (internal) has no trigger by design (it is a bug); cli_common_tests checks its mapping.
 
 # --- Nothing partial remains after failures, and inputs are untouched.
 for x in x x.ddm missing.ddm; do [ ! -e "$work/$x" ] || fail "a failed run left $work/$x"; done
