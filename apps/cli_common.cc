@@ -1,6 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cli_common.h"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
+#include <sys/ioctl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -8,17 +16,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <dirent.h>
 #include <exception>
 #include <filesystem>
 #include <new>
-#include <fcntl.h>
-#include <pthread.h>
-#include <signal.h>
-#include <sys/ioctl.h>
-#include <sys/stat.h>
 #include <thread>
-#include <unistd.h>
 
 #include "ddcodec/version.h"
 
@@ -151,7 +152,8 @@ sigset_t g_watched_signals;
     // Writer threads may still be creating files in it: rename it first, so that no new
     // path lookup reaches it, then remove it (again, should a create have raced the listing).
     const std::string doomed = g_temp_folder + ".removing";
-    const std::string& victim = ::rename(g_temp_folder.c_str(), doomed.c_str()) == 0 ? doomed : g_temp_folder;
+    const std::string& victim =
+        ::rename(g_temp_folder.c_str(), doomed.c_str()) == 0 ? doomed : g_temp_folder;
     for (int attempt = 0; attempt < 3; ++attempt) {
       std::error_code ec;
       std::filesystem::remove_all(victim, ec);
@@ -331,10 +333,11 @@ Status CheckOutputFolder(const std::string& path, bool force) {
                   "output folder " + path + " is not empty (use --force to replace it)");
   }
   std::string ancestor = ParentFolder(path);
-  while (!PathExists(ancestor) && ancestor != "/" && ancestor != ".") ancestor = ParentFolder(ancestor);
+  while (!PathExists(ancestor) && ancestor != "/" && ancestor != ".")
+    ancestor = ParentFolder(ancestor);
   if (!IsDirectory(ancestor)) {
-    return Status(StatusCode::kIoError, "cannot create output folder " + path + ": " + ancestor +
-                                            " is not a folder");
+    return Status(StatusCode::kIoError,
+                  "cannot create output folder " + path + ": " + ancestor + " is not a folder");
   }
   if (::access(ancestor.c_str(), W_OK) != 0) return IoError("cannot write into", ancestor, errno);
   return OkStatus();
@@ -354,7 +357,8 @@ Status MoveFolderIntoPlace(const std::string& temp, const std::string& path, boo
                   "output folder " + path + " is not empty (use --force to replace it)");
   }
   if (!PathExists(path)) {
-    if (::rename(temp.c_str(), path.c_str()) != 0) return IoError("cannot rename onto", path, errno);
+    if (::rename(temp.c_str(), path.c_str()) != 0)
+      return IoError("cannot rename onto", path, errno);
     return OkStatus();
   }
   // Atomic swap: path now names the new folder, temp the old one.
@@ -386,7 +390,8 @@ Status WriteFolderAtomically(const std::string& path, bool force,
   leaf = leaf.substr(leaf.find_last_of('/') == std::string::npos ? 0 : leaf.find_last_of('/') + 1);
   // Missing parents: created now, removed again (if still empty) when nothing is written.
   std::vector<std::string> created;
-  for (std::string p = parent; !PathExists(p); p = ParentFolder(p)) created.insert(created.begin(), p);
+  for (std::string p = parent; !PathExists(p); p = ParentFolder(p))
+    created.insert(created.begin(), p);
   for (const std::string& p : created) {
     if (::mkdir(p.c_str(), 0777) != 0 && errno != EEXIST) {
       const int error = errno;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// What the ddcodec command-line tools (ddgen, ddmeshinfo, ddenc, dddec, ddinfo, ddcmp) share: the exit-code
-// table and the one mapping from ddc::StatusCode to it, command-line parsing with CLI11,
+// What the ddcodec command-line tools (ddgen, ddmeshinfo, ddenc, dddec, ddinfo, ddcmp) share: the
+// exit-code table and the one mapping from ddc::StatusCode to it, command-line parsing with CLI11,
 // whole-file reading, atomic file writing, a progress line on a terminal, and a small JSON
 // writer. Uses only the public API. Not installed; linked into each tool.
 #ifndef DDC_APPS_CLI_COMMON_H_

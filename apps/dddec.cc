@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // dddec: decodes a .ddm stream into a folder of mesh files, one per frame, named as the
 // encoder's input frames were (or 0000, 0001, ... when the stream holds no names).
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli_common.h"
 #include "ddcodec/animation_io.h"

@@ -6,6 +6,7 @@
 // indices) is equal for two reads exactly when they hold the same data: it shows a
 // write-and-read-back round trip is bit-exact.
 // Exit status: the ddcodec tools' table (apps/README.md, docs/ERRORS.md).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cinttypes>
 #include <cstdint>
@@ -13,8 +14,6 @@
 #include <cstring>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli_common.h"
 #include "ddcodec/animation_io.h"
@@ -60,7 +59,8 @@ int Main(int argc, char** argv) {
 
   const auto start = std::chrono::steady_clock::now();
   const ddc::Result<ddc::AnimationReadResult> read =
-      ddc::cli::IsRegularFile(input) ? ddc::ReadMeshFile(input) : ddc::ReadAnimationFolder(input, read_options);
+      ddc::cli::IsRegularFile(input) ? ddc::ReadMeshFile(input)
+                                     : ddc::ReadAnimationFolder(input, read_options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!read.ok()) return ddc::cli::Fail(kTool, read.status(), Phase::kReadInput);

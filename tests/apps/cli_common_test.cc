@@ -3,17 +3,17 @@
 // can provoke on purpose), atomic file writes, and the JSON writer.
 #include "apps/cli_common.h"
 
+#include <dirent.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
-#include <dirent.h>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "tests/support/test_paths.h"
 
@@ -99,12 +99,14 @@ TEST(CliErrorCatalogueTest, DocumentedTableMatchesTheCode) {
   }
   // Every StatusCode is listed: the values are 0..N-1 and value N has no name.
   ASSERT_FALSE(seen.empty());
-  for (size_t v = 0; v < seen.size(); ++v) EXPECT_TRUE(seen[v]) << "StatusCode " << v << " not listed";
+  for (size_t v = 0; v < seen.size(); ++v)
+    EXPECT_TRUE(seen[v]) << "StatusCode " << v << " not listed";
   EXPECT_STREQ(StatusCodeName(static_cast<StatusCode>(seen.size())), "UNKNOWN")
       << "StatusCode " << seen.size() << " exists but docs/ERRORS.md does not list it";
   // The exit-code table lists 0..7 once each, as ExitCodeHelp does.
   std::vector<int> expected_codes;
-  for (int code = 0; code <= static_cast<int>(ExitCode::kInternal); ++code) expected_codes.push_back(code);
+  for (int code = 0; code <= static_cast<int>(ExitCode::kInternal); ++code)
+    expected_codes.push_back(code);
   EXPECT_EQ(documented_exit_codes, expected_codes);
 }
 
@@ -189,7 +191,8 @@ TEST_F(AtomicWriteTest, FolderWriteCreatesRefusesAndReplacesWhole) {
   EXPECT_TRUE(IsRegularFile(out + "/f1"));
   const Status refused = WriteFolderAtomically(out, false, writer);
   EXPECT_EQ(refused.code(), StatusCode::kIoError);
-  EXPECT_NE(refused.message().find("not empty (use --force"), std::string::npos) << refused.message();
+  EXPECT_NE(refused.message().find("not empty (use --force"), std::string::npos)
+      << refused.message();
   EXPECT_EQ(calls, 1);  // refused before writing
   ASSERT_TRUE(WriteFolderAtomically(out, true, writer).ok());
   EXPECT_FALSE(PathExists(out + "/f1"));  // the old folder is gone whole
@@ -211,7 +214,8 @@ TEST_F(AtomicWriteTest, FailedFolderWriteLeavesTheOldOutputAndNothingElse) {
     return Status(StatusCode::kIoError, "cannot write " + temp + "/half: File too large");
   };
   EXPECT_EQ(WriteFolderAtomically(out, true, failing).message(),
-            "cannot write " + dir_ + "/.frames.tmp-" + std::to_string(::getpid()) + "/frames/half: File too large");
+            "cannot write " + dir_ + "/.frames.tmp-" + std::to_string(::getpid()) +
+                "/frames/half: File too large");
   EXPECT_EQ(Read(out + "/old"), "old");
   EXPECT_EQ(Entries(), std::vector<std::string>{"frames"});
   // Missing parents are created for the write and removed again when it fails.
