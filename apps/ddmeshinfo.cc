@@ -6,7 +6,6 @@
 // indices) is equal for two reads exactly when they hold the same data: it shows a
 // write-and-read-back round trip is bit-exact.
 // Exit status: the ddcodec tools' table (apps/README.md, docs/ERRORS.md).
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cinttypes>
 #include <cstdint>
@@ -14,6 +13,8 @@
 #include <cstring>
 #include <optional>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "cli_common.h"
 #include "ddcodec/animation_io.h"
