@@ -325,6 +325,12 @@ Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& 
 
 Status CheckOutputFolder(const std::string& path, bool force) {
   if (path.empty()) return Status(StatusCode::kIoError, "empty output path");
+  std::string leaf = path;
+  while (leaf.size() > 1 && leaf.back() == '/') leaf.pop_back();
+  leaf = leaf.substr(leaf.find_last_of('/') == std::string::npos ? 0 : leaf.find_last_of('/') + 1);
+  if (leaf.empty() || leaf == "." || leaf == "..") {
+    return Status(StatusCode::kIoError, "bad output folder '" + path + "': name a folder");
+  }
   if (PathExists(path) && !IsDirectory(path)) {
     return Status(StatusCode::kIoError, "output " + path + " exists and is not a folder");
   }

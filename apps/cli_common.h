@@ -84,8 +84,8 @@ Status CheckOutputFile(const std::string& path, bool force);
 Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes,
                            bool force);
 
-// Fails early (kIoError) when the output folder `path` cannot be written: it is empty, exists
-// and is not a folder, is a non-empty folder and force is false, or its nearest existing
+// Fails early (kIoError) when the output folder `path` cannot be written: it is empty or ends
+// in ".", ".." or "/" alone, exists and is not a folder, is a non-empty folder and force is false, or its nearest existing
 // ancestor is not writable (missing folders in between are created by the write).
 Status CheckOutputFolder(const std::string& path, bool force);
 

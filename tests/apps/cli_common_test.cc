@@ -226,6 +226,9 @@ TEST_F(AtomicWriteTest, FailedFolderWriteLeavesTheOldOutputAndNothingElse) {
   EXPECT_NE(WriteFolderAtomically(dir_ + "/file", true, failing).message().find("is not a folder"),
             std::string::npos);
   EXPECT_EQ(CheckOutputFolder("", true).code(), StatusCode::kIoError);
+  for (const char* bad : {".", "..", "/", "a/.."}) {
+    EXPECT_EQ(CheckOutputFolder(bad, true).code(), StatusCode::kIoError) << bad;
+  }
   EXPECT_TRUE(CheckOutputFolder(dir_ + "/x/y/z", false).ok());
   EXPECT_FALSE(CheckOutputFolder(dir_ + "/file/z", false).ok());
 }
