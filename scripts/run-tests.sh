@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Everything the test suite needs on a fresh Debian 12 machine: installs the dependencies,
-# builds, runs every test, then rebuilds with AddressSanitizer + UndefinedBehaviorSanitizer
-# and runs the suite again (the install consumers are left out of that second run).
+# builds, runs every test, builds the golden tests at -O0 (Debug) and runs them (the encoder
+# must give the same symbols in both build types, docs/DETERMINISM.md), then rebuilds with
+# AddressSanitizer + UndefinedBehaviorSanitizer and runs the suite again (the install
+# consumers and benchmarks are left out of that last run). DDC_SKIP_DEBUG=1 and
+# DDC_SKIP_SANITIZERS=1 skip those stages.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 jobs="${DDC_JOBS:-$(nproc)}"
@@ -10,6 +13,12 @@ bash "$root/scripts/install-deps.sh"
 
 bash "$root/scripts/build.sh" "$root/build"
 ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
+
+if [ "${DDC_SKIP_DEBUG:-0}" != 1 ]; then
+  cmake -S "$root" -B "$root/build-debug" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DDDC_BUILD_BENCH=OFF
+  cmake --build "$root/build-debug" -j "$jobs" --target codec_golden_tests bitstream_golden_tests
+  ctest --test-dir "$root/build-debug" -j "$jobs" --output-on-failure -L golden
+fi
 
 if [ "${DDC_SKIP_SANITIZERS:-0}" != 1 ]; then
   bash "$root/scripts/build.sh" "$root/build-asan" -DDDC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
