@@ -279,7 +279,8 @@ Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& 
   } guard{temp};
   // The test hook (see TestPauseMs) pauses once the first bytes are in the temporary file.
   const unsigned pause_ms = TestPauseMs();
-  const size_t first_chunk = pause_ms > 0 ? std::min<size_t>(bytes.size(), 4096) : bytes.size();
+  const size_t first_chunk =
+      pause_ms > 0 ? std::min<size_t>((bytes.size() + 1) / 2, 4096) : bytes.size();
   size_t done = 0;
   bool paused = false;
   while (done < bytes.size()) {

@@ -104,9 +104,9 @@ Status WriteFolderAtomically(const std::string& path, bool force,
 
 // Test hook: the value of the environment variable DDC_TEST_PAUSE_WRITE_MS (0 when unset or
 // not a number of ms up to 600000). When positive, WriteFileAtomically sleeps that long after
-// the first 4 KiB of its temporary file are written, and WriteFolderAtomically after write()
-// returned, before the complete folder is moved into place: tests signal or kill a tool mid-write
-// deterministically (tests/apps/no_data_loss_test.sh). No effect when unset.
+// the first 4 KiB (at most half) of its temporary file are written, and WriteFolderAtomically
+// after write() returned, before the complete folder is moved into place: tests signal or kill
+// a tool mid-write deterministically (tests/apps/no_data_loss_test.sh). No effect when unset.
 unsigned TestPauseMs();
 
 // A one-line progress bar on stderr, drawn only when stderr is a terminal and not quiet.

@@ -152,7 +152,10 @@ finish() {
 for sig in TERM INT HUP; do
   # ddenc, a new output: none after the signal.
   run_paused "$ddenc" "$work/orig" -o "$work/s.ddm" -q
-  wait_for "$work/.s.ddm.tmp-*"; finish "$sig"
+  wait_for "$work/.s.ddm.tmp-*"
+  partial="$(stat -c %s "$work"/.s.ddm.tmp-*)"
+  [ "$partial" -lt "$(stat -c %s "$work/a.ddm")" ] || fail "ddenc was not paused mid-write ($partial bytes)"
+  finish "$sig"
   [ ! -e "$work/s.ddm" ] || fail "ddenc killed by $sig left $work/s.ddm"
   # ddenc --force over an old output: the old one stays.
   cp "$work/a.ddm" "$work/s-old.ddm"
