@@ -309,7 +309,9 @@ Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& 
   }
   if (::close(fd) != 0) return IoError("cannot write", path, errno);
   if (force) {
-    if (::rename(temp.c_str(), path.c_str()) != 0) return IoError("cannot rename onto", path, errno);
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+      return IoError("cannot rename onto", path, errno);
+    }
   } else if (::link(temp.c_str(), path.c_str()) != 0) {
     const int error = errno;
     if (error == EEXIST) {

@@ -85,8 +85,9 @@ Status WriteFileAtomically(const std::string& path, const std::vector<uint8_t>& 
                            bool force);
 
 // Fails early (kIoError) when the output folder `path` cannot be written: it is empty or ends
-// in ".", ".." or "/" alone, exists and is not a folder, is a non-empty folder and force is false, or its nearest existing
-// ancestor is not writable (missing folders in between are created by the write).
+// in ".", ".." or "/" alone, exists and is not a folder, is a non-empty folder and force is
+// false, or its nearest existing ancestor is not writable (missing folders in between are
+// created by the write).
 Status CheckOutputFolder(const std::string& path, bool force);
 
 // Writes a folder atomically. write(temp) must create the folder `temp` (inside a fresh
