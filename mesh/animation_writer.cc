@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // WriteAnimationFolder: format every frame (in parallel) into a temporary sibling folder, then
 // rename it into place, so a failure leaves nothing behind and readers never see half a folder.
+#include <fcntl.h>  // AT_FDCWD
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc, _GNU_SOURCE)
 #include <unistd.h>
 
 #include <algorithm>
@@ -387,6 +389,19 @@ Status WriteFolder(const FolderFrames& frames, const std::string& dir, MeshForma
       return IoError("cannot replace empty folder " + target.string() + ": " + ec.message());
     }
   } else if (kind == Target::kFullFolder) {
+    // An atomic swap where the file system has one: target then names the new folder and
+    // temp the old one, so at no instant is target missing (a SIGKILL leaves one complete
+    // folder there, never none).
+    if (::renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+      fs::remove_all(temp, ec);  // the old folder; best effort, the new one is in place
+      return OkStatus();
+    }
+    if (errno != EINVAL && errno != ENOSYS) {
+      status = IoError("cannot replace " + target.string() + ": " + ErrnoText(errno));
+      CleanUp(temp, created_parents);
+      return status;
+    }
+    // No RENAME_EXCHANGE here: move the old folder aside first.
     status = MakeSibling(target, "old", /*create=*/false, &backup);
     if (status.ok()) {
       fs::rename(target, backup, ec);
