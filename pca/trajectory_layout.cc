@@ -14,32 +14,9 @@
 namespace ddc::pca {
 
 Result<Eigen::MatrixXd> BuildTrajectoryMatrix(const AnimatedMesh& animation) {
-  const uint32_t num_vertices = animation.num_vertices;
-  const uint32_t num_frames = animation.num_frames;
-  if (num_vertices == 0 || num_frames == 0) {
-    return Status(StatusCode::kInvalidArgument, "animation has no vertices or no frames");
-  }
-  const size_t expected = size_t{num_frames} * num_vertices * 3;
-  if (animation.positions.size() != expected) {
-    return Status(StatusCode::kInvalidArgument,
-                  "positions hold " + std::to_string(animation.positions.size()) +
-                      " floats, expected frames x vertices x 3 = " + std::to_string(expected));
-  }
-  try {
-    Eigen::MatrixXd trajectories(num_vertices, 3 * Eigen::Index{num_frames});
-    for (uint32_t f = 0; f < num_frames; ++f) {
-      const float* frame = animation.frame(f);
-      for (int k = 0; k < 3; ++k) {
-        double* column = trajectories.col(TrajectoryColumn(num_frames, k, f)).data();
-        for (uint32_t v = 0; v < num_vertices; ++v) column[v] = frame[size_t{v} * 3 + k];
-      }
-    }
-    return trajectories;
-  } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted,
-                  "cannot allocate the " + std::to_string(num_vertices) + " x " +
-                      std::to_string(3 * size_t{num_frames}) + " trajectory matrix");
-  }
+  Result<TrajectoryRows> rows = TrajectoryRows::OfAnimation(animation);
+  if (!rows.ok()) return rows.status();
+  return rows.value().Materialize();
 }
 
 Result<std::vector<float>> TrajectoriesToPositions(const Eigen::MatrixXd& trajectories,

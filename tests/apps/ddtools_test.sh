@@ -8,21 +8,8 @@ set -euo pipefail
 bin="$1"; work="$2"
 rm -rf "$work"; mkdir -p "$work"
 ddgen="$bin/ddgen"; ddenc="$bin/ddenc"; dddec="$bin/dddec"; ddinfo="$bin/ddinfo"; ddcmp="$bin/ddcmp"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect CODE PATTERN COMMAND...: the command exits with CODE and its stderr matches PATTERN.
-expect() {
-  local code="$1" pattern="$2"; shift 2
-  local err status=0
-  err="$("$@" 2>&1 >/dev/null)" || status=$?
-  [ "$status" -eq "$code" ] || fail "'$*' exited $status, expected $code: $err"
-  grep -q -- "$pattern" <<<"$err" || fail "'$*' said '$err', expected /$pattern/"
-}
-# No temporary files or folders of ours (".NAME.tmp-...") in a folder.
-no_temporaries() {
-  local left; left="$(find "$1" -maxdepth 1 -name '.*.tmp-*' | head -1)"
-  [ -z "$left" ] || fail "temporary $left left behind"
-}
+# shellcheck source=tests/apps/cli_test_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/cli_test_lib.sh"
 json_number() { grep -o "\"$1\":[-0-9.eE+]*" | head -1 | cut -d: -f2; }  # first "KEY":NUMBER
 within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a / b - 1; exit !(d <= t && d >= -t) }'; }
 below() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }

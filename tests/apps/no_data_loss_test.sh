@@ -15,21 +15,8 @@ bin="$1"; work="$2"
 rm -rf "$work"; mkdir -p "$work"
 ddgen="$bin/ddgen"; ddenc="$bin/ddenc"; dddec="$bin/dddec"; ddmeshinfo="$bin/ddmeshinfo"
 ddmesh="$bin/ddmesh"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect CODE PATTERN COMMAND...: the command exits with CODE and its stderr matches PATTERN.
-expect() {
-  local code="$1" pattern="$2"; shift 2
-  local err status=0
-  err="$("$@" 2>&1 >/dev/null)" || status=$?
-  [ "$status" -eq "$code" ] || fail "'$*' exited $status, expected $code: $err"
-  grep -q -- "$pattern" <<<"$err" || fail "'$*' said '$err', expected /$pattern/"
-}
-# No temporaries of ours (".NAME.tmp-...", files or folders) in a folder.
-no_temporaries() {
-  local left; left="$(find "$1" -maxdepth 1 -name '.*.tmp-*' | head -1)"
-  [ -z "$left" ] || fail "temporary $left left behind"
-}
+# shellcheck source=tests/apps/cli_test_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/cli_test_lib.sh"
 # A fingerprint of a file or a folder (names and contents).
 fingerprint() {
   if [ -d "$1" ]; then (cd "$1" && find . -type f | LC_ALL=C sort | xargs -r md5sum | md5sum)
