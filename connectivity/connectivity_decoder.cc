@@ -40,6 +40,16 @@ uint32_t DecodeUniform(RangeDecoder& dec, uint32_t count) {
   return (high << 16) | DecodeUniform(dec, low_count);
 }
 
+// The fewest bits any value of DecodeUniform(count) consumes: floor(log2 count) when one
+// frequency table holds it, else that of its high part (the last high value may leave a
+// low part of a single value).
+uint64_t MinUniformBits(uint32_t count) {
+  if (count > bitstream::kMaxFrequencyTotal) return MinUniformBits(((count - 1) >> 16) + 1);
+  uint64_t bits = 0;
+  while ((uint64_t{2} << bits) <= count) ++bits;
+  return bits;
+}
+
 // Inverse of EncodeBucketed for a bucket already decoded: false if the bucket cannot hold a
 // value below `bound`.
 bool DecodeBucketOffset(RangeDecoder& dec, uint32_t bucket, uint32_t bound, uint32_t* value) {
@@ -238,7 +248,16 @@ Status DecodeCopyMap(const Header& h, std::vector<uint32_t>* new_of_point) {
 }
 
 Status DecodeSideFaces(const Header& h, std::vector<uint32_t>* corners) {
-  corners->resize(size_t{h.num_side_faces()} * 3);
+  // Each corner is DecodeUniform over the V vertices, at least MinUniformBits(V) bits, and a
+  // range-coded stream of n bytes carries at most 8n + 32 bits: a face count the stream cannot
+  // hold is refused before the corners are allocated.
+  const uint64_t num_corners = uint64_t{h.num_side_faces()} * 3;
+  const uint64_t bits_per_corner = MinUniformBits(h.num_vertices);
+  if (num_corners * bits_per_corner > 8 * uint64_t{h.side.size} + 64) {
+    return Status(StatusCode::kTruncated, "side stream too short for its " +
+                                              std::to_string(h.num_side_faces()) + " faces");
+  }
+  corners->resize(num_corners);
   if (corners->empty()) return OkStatus();
   RangeDecoder dec(h.side.data, h.side.size);
   for (size_t i = 0; i < corners->size() && dec.ok(); ++i) {

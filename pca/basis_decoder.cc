@@ -33,7 +33,8 @@ Result<QuantizedBasis> DecodeBasisImpl(bitstream::ByteReader* in, const BasisLay
   QuantizedBasis q;
   q.layout = layout;
   q.mean.resize(width);
-  q.basis.resize(width * layout.rank);
+  // The basis grows one vector at a time as it decodes, so a header declaring a huge F x r
+  // with a tiny payload fails at its first overrun instead of allocating 3F x r values first.
   std::vector<int32_t> residuals(width);
   {
     internal::BasisContexts contexts;
@@ -50,6 +51,7 @@ Result<QuantizedBasis> DecodeBasisImpl(bitstream::ByteReader* in, const BasisLay
     const int32_t scale = BasisScale(layout.basis_bits);
     Status s;
     for (uint32_t j = 0; j < layout.rank && s.ok(); ++j) {
+      q.basis.resize(size_t{j + 1} * width);
       s = DecodeVector(num_frames, scale, &contexts, &dec, &residuals,
                        q.basis.data() + size_t{j} * width);
     }

@@ -21,3 +21,9 @@ ddc_add_gtest(NAME codec_dataset_tests SOURCES codec_dataset_test.cc LABELS "uni
 ddc_add_gtest(NAME codec_tools_tests SOURCES
   rate_control_test.cc
   stream_inspect_test.cc)
+
+# Hostile headers (issue 11): its own binary, because it replaces operator new and wraps malloc
+# and friends to count what the decoder allocates (Eigen's storage included).
+ddc_add_gtest(NAME codec_hostile_header_tests SOURCES hostile_header_test.cc)
+target_link_options(codec_hostile_header_tests PRIVATE
+  -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
