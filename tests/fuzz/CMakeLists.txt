@@ -38,3 +38,11 @@ function(ddc_add_fuzzer)
 endfunction()
 
 ddc_add_fuzzer(NAME container_reader_fuzzer SOURCES container_reader_fuzzer.cc)
+ddc_add_fuzzer(NAME stream_decoder_fuzzer SOURCES stream_decoder_fuzzer.cc)
+ddc_add_fuzzer(NAME mesh_reader_fuzzer SOURCES mesh_reader_fuzzer.cc)
+ddc_add_fuzzer(NAME roundtrip_fuzzer SOURCES roundtrip_fuzzer.cc)
+
+# Not a test: writes seed inputs from procedural animations (tests/fuzz/README.md).
+add_executable(make_fuzz_seeds make_fuzz_seeds.cc)
+target_link_libraries(make_fuzz_seeds PRIVATE ddc_internal)
+ddc_target_warnings(make_fuzz_seeds)
