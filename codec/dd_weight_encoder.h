@@ -8,6 +8,7 @@
 
 #include "bitstream/byte_io.h"
 #include "codec/dd_weight_coding_shared.h"
+#include "ddcodec/status.h"
 
 namespace ddc::codec {
 
@@ -16,8 +17,10 @@ std::vector<int32_t> QuantizeWeights(const std::vector<double>& weights, int32_t
 
 // Appends one range-coded block with the weights in the order of the layout's traversal:
 // per edge (graph.edges order) for kSymmetricPerEdge, per CSR slot (graph.edge_ids order)
-// for kAsymmetricPerSlot.
-void EncodeWeights(const IncidentEdges& graph, WeightLayout layout, int32_t weight_bits,
+// for kAsymmetricPerSlot. Nothing is appended on error: kNumericalFailure when a weight's
+// residual against its unit-sum prediction does not fit 32 bits (weights near the clamp of an
+// ill-conditioned fit; the decoder could not rebuild them).
+Status EncodeWeights(const IncidentEdges& graph, WeightLayout layout, int32_t weight_bits,
                    const std::vector<int32_t>& weights, bitstream::ByteWriter* out);
 
 }  // namespace ddc::codec

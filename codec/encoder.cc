@@ -114,7 +114,8 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
       stats->dd_ridge_used = fit.ridge_used;
       const std::vector<int32_t> q = QuantizeWeights(fit.edge_weights, weight_bits);
       bitstream::ByteWriter out;
-      EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kSymmetricPerEdge, weight_bits, q, &out);
+      DDC_RETURN_IF_ERROR(
+          EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kSymmetricPerEdge, weight_bits, q, &out));
       choice.payload = out.Take();
       choice.section = "weights";
       DDC_ASSIGN_OR_RETURN(choice.L, SymmetricLaplacianFromWeights(topology, q, weight_bits));
@@ -125,7 +126,8 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
                            laplacian::FitAsymmetricDd(topology, coefficients, fit_options));
       const std::vector<int32_t> q = QuantizeWeights(fit.slot_weights, weight_bits);
       bitstream::ByteWriter out;
-      EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kAsymmetricPerSlot, weight_bits, q, &out);
+      DDC_RETURN_IF_ERROR(
+          EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kAsymmetricPerSlot, weight_bits, q, &out));
       choice.payload = out.Take();
       choice.section = "weights";
       DDC_ASSIGN_OR_RETURN(choice.L, AsymmetricLaplacianFromWeights(topology, q, weight_bits));

@@ -40,7 +40,7 @@ TEST(DdWeightCodingTest, SymmetricWeightsRoundTripBetweenSentinels) {
     const std::vector<int32_t> weights = NoisyWeights(graph.edges.size(), bits, &rng);
     bitstream::ByteWriter out;
     out.WriteU32(kHeadMagic);
-    EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, bits, weights, &out);
+    ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, bits, weights, &out).ok());
     out.WriteU32(kTailMagic);
     bitstream::ByteReader in(out.data(), out.size());
     ASSERT_EQ(in.ReadU32().value(), kHeadMagic);
@@ -57,7 +57,7 @@ TEST(DdWeightCodingTest, AsymmetricWeightsRoundTrip) {
   std::mt19937 rng(12);
   const std::vector<int32_t> weights = NoisyWeights(graph.edge_ids.size(), 12, &rng);
   bitstream::ByteWriter out;
-  EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, 12, weights, &out);
+  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, 12, weights, &out).ok());
   bitstream::ByteReader in(out.data(), out.size());
   const auto decoded = DecodeWeights(graph, WeightLayout::kAsymmetricPerSlot, 12, &in);
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
@@ -85,8 +85,8 @@ TEST(DdWeightCodingTest, UnitSumPredictionMakesRowConsistentWeightsCheap) {
   std::mt19937 rng(13);
   std::shuffle(shuffled.begin(), shuffled.end(), rng);
   bitstream::ByteWriter consistent_out, shuffled_out;
-  EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, exact, &consistent_out);
-  EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, shuffled, &shuffled_out);
+  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, exact, &consistent_out).ok());
+  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, shuffled, &shuffled_out).ok());
   EXPECT_LT(consistent_out.size() * 10, shuffled_out.size() * 9);
 }
 
@@ -96,12 +96,30 @@ TEST(DdWeightCodingTest, TruncatedBlockIsAnError) {
   std::mt19937 rng(14);
   const std::vector<int32_t> weights = NoisyWeights(graph.edges.size(), 10, &rng);
   bitstream::ByteWriter out;
-  EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, weights, &out);
+  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, weights, &out).ok());
   for (size_t n = 0; n + 1 < out.size(); n += 7) {
     std::vector<uint8_t> prefix(out.data(), out.data() + n);
     bitstream::ByteReader in(prefix.data(), prefix.size());
     EXPECT_FALSE(DecodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, &in).ok()) << n;
   }
+}
+
+TEST(DdWeightCodingTest, WeightsWhoseResidualOverflowsAreRefusedNotMiscoded) {
+  // Path 0 - 1 - 2, both weights at the clamp -(2^30 - 1): vertex 0 codes e0 against the unit
+  // sum, then vertex 1 predicts e1 = 2^10 + 2^30 - 1, a residual of -2^31 - 1021. Found by
+  // roundtrip_fuzzer (a signed overflow in the encoder, and a stream the decoder rejects).
+  const IncidentEdges graph = BuildIncidentEdges(3, {{0, 1}, {1, 2}});
+  const int32_t clamp = -((1 << 30) - 1);
+  bitstream::ByteWriter out;
+  const Status status = EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, {clamp, clamp}, &out);
+  EXPECT_EQ(status.code(), StatusCode::kNumericalFailure) << status.ToString();
+  EXPECT_EQ(out.size(), 0u);
+  // Large weights whose residuals do fit still round-trip.
+  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, {clamp, 1 << 29}, &out).ok());
+  bitstream::ByteReader in(out.data(), out.size());
+  const auto decoded = DecodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, &in);
+  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+  EXPECT_EQ(decoded.value(), (std::vector<int32_t>{clamp, 1 << 29}));
 }
 
 }  // namespace
