@@ -4,8 +4,12 @@
 #  - <name>_replay: always, with fuzz_replay_main.cc, registered as a ctest (label fuzz-replay)
 #    that runs every file of corpus/<short>/ and crashes/<short>/, <short> being <name> without
 #    its "_fuzzer" suffix. A crash found by a fuzzer goes to crashes/<short>/ with its fix.
-# Run a fuzzer: build/tests/fuzz/<name> -max_total_time=60 tests/fuzz/corpus/<short>
+# Run a fuzzer on a scratch copy of its corpus (README.md has the exact commands):
+#   build-fuzz/tests/fuzz/<name> -max_total_time=60 -rss_limit_mb=2048 -malloc_limit_mb=2048 /tmp/fz-<short>
 # (new corpus entries go to the first directory; add only small, interesting ones to git).
+# Targets: container_reader (container + payload decoders), stream_decoder (the public decoder
+# API with small DecoderLimits), mesh_reader (OBJ/PLY/OFF parsers and folder reader),
+# roundtrip (Encode twice -> identical bytes -> Decode within the options' error bound).
 if(DDC_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "DDC_BUILD_FUZZERS needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
