@@ -28,13 +28,20 @@
 //   - the bound the options imply: with full rank (r = 3F <= V), basis_bits >= 20 and an
 //     automatic δ step with delta_bits >= 20, PCA is exact up to basis quantization
 //     (entries within 2^-20 of an orthonormal basis: PCA KG <= 0.01 %) and δ quantization
-//     contributes an error of order step x ||L~^+|| (step = 2^-20 bounding-box diagonal;
-//     ||L~^+|| is at most a few hundred for these <= 100-vertex meshes), so the decoded KG
-//     must stay below 0.1 %. codec_roundtrip_test asserts 0.01 % on unedited meshes with
-//     24-bit settings; the margin covers the edits' ill-conditioned geometry.
+//     contributes an error of order step x ||L~^+|| (step = 2^-20 bounding-box diagonal).
+//     ||L~^+|| is bounded by the mesh alone for the connectivity Laplacians (Tutte,
+//     Kirchhoff: at most a few hundred for these <= 100-vertex meshes), and for every kind
+//     on the unedited procedural geometry; the decoded KG must then stay below 0.1 %
+//     (codec_roundtrip_test asserts 0.01 % on unedited meshes with 24-bit settings). With
+//     edits, the geometric and data-dependent operators (dd, dd-asym, mv-average,
+//     cotan-average) have no such bound: coincident vertices make ||L~^+|| arbitrarily large
+//     (the fuzzer found cotan-average at KG 0.19 % with 24-bit steps;
+//     crashes/roundtrip/cotan_degenerate_amplifies_delta_error), so only the consistency check
+//     above applies to them.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -160,8 +167,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const ddc::EncodeStats& stats = first.value().stats;
   const double kg = Kg(animation, out);
   if (!(std::fabs(kg - stats.kg) <= 1e-3 * stats.kg + 1e-3)) std::abort();
+  const bool edited = size >= 14;  // at least one edit
+  const bool connectivity_operator =
+      options.laplacian == ddc::LaplacianKind::kTutte || options.laplacian == ddc::LaplacianKind::kKirchhoff;
   const bool fine = options.basis_size == 3 * F && 3 * F <= V && options.basis_bits >= 20 &&
-                    options.delta_bits >= 20;
-  if (fine && !(stats.pca_kg <= 0.01 && kg <= 0.1)) std::abort();
+                    options.delta_bits >= 20 && (!edited || connectivity_operator);
+  if (fine && !(stats.pca_kg <= 0.01 && kg <= 0.1)) {
+    std::fprintf(stderr, "bound: V %u F %u r %u laplacian %d basis_bits %u delta_bits %u: pca_kg %g kg %g\n", V, F,
+                 options.basis_size, static_cast<int>(options.laplacian), options.basis_bits, options.delta_bits,
+                 stats.pca_kg, kg);
+    std::abort();
+  }
   return 0;
 }
