@@ -48,6 +48,9 @@ Eigen::MatrixXd CentredTimesBasis(const Eigen::MatrixXd& trajectories, const Eig
                                   const Eigen::MatrixXd& basis, int num_threads) {
   const Eigen::Index num_vertices = trajectories.rows();
   Eigen::MatrixXd product(num_vertices, basis.cols());
+  // Rank 0 (a motionless animation): nothing to compute, and the blocks below would offset a
+  // null data pointer (UB; found by roundtrip_fuzzer).
+  if (basis.cols() == 0) return product;
   const Eigen::Index half = num_vertices / 2;
   // Rows are processed in blocks, so that no V × 3F centred copy is ever made.
   auto rows = [&](Eigen::Index begin, Eigen::Index end) {

@@ -2,6 +2,7 @@
 // Encode -> decode on procedural animations, for every Laplacian kind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -128,6 +129,28 @@ TEST(CodecTest, RejectsInvalidAnimationAndOptions) {
   EXPECT_EQ(Encode(animation, options).status().code(), StatusCode::kInvalidArgument);
   animation.positions[5] = std::numeric_limits<float>::quiet_NaN();
   EXPECT_EQ(Encode(animation, EncoderOptions()).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(CodecTest, MotionlessAnimationsEncodeOrFailCleanly) {
+  // Every frame identical: the trajectories have no variance. Every vertex at the origin:
+  // PCA rank 0 too, and no extent. roundtrip_fuzzer found that rank 0 offset a null pointer
+  // in the PCA (UB, reported by the sanitizer build of this test).
+  AnimatedMesh still = Procedural(ProceduralKind::kTube, 4);
+  const size_t frame_floats = size_t{still.num_vertices} * 3;
+  for (uint32_t f = 1; f < still.num_frames; ++f) {
+    std::copy(still.frame(0), still.frame(0) + frame_floats, still.frame(f));
+  }
+  const Result<EncodedStream> encoded = Encode(still, EncoderOptions());
+  if (encoded.ok()) {
+    const Result<AnimatedMesh> decoded = Decode(encoded.value().bytes.data(), encoded.value().bytes.size());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+    EXPECT_EQ(decoded.value().num_frames, still.num_frames);
+  } else {
+    EXPECT_EQ(encoded.status().code(), StatusCode::kInvalidArgument) << encoded.status().ToString();
+  }
+  AnimatedMesh collapsed = still;
+  std::fill(collapsed.positions.begin(), collapsed.positions.end(), 0.0f);
+  EXPECT_EQ(Encode(collapsed, EncoderOptions()).status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(CodecTest, DecoderLimitsAreCheckedBeforeDecoding) {
