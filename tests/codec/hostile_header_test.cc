@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "bitstream/byte_io.h"
 #include "bitstream/container_reader.h"
 #include "bitstream/container_writer.h"
