@@ -64,8 +64,7 @@ double FirstFrameDiagonal(const AnimatedMesh& animation) {
 Eigen::MatrixXd AverageFrame(const pca::TrajectoryRows& trajectories) {
   const uint32_t num_frames = trajectories.num_frames();
   Eigen::MatrixXd average(trajectories.rows(), 3);
-  constexpr Eigen::Index kBlockRows = 1024;
-  pca::ForEachRowBlock(trajectories, 0, trajectories.rows(), kBlockRows,
+  pca::ForEachRowBlock(trajectories, 0, trajectories.rows(),
                        [&](Eigen::Index first, const Eigen::MatrixXd& block) {
                          for (int k = 0; k < 3; ++k) {
                            average.block(first, k, block.rows(), 1) =

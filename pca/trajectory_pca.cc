@@ -55,9 +55,8 @@ Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eige
   const Eigen::Index half = num_vertices / 2;
   // Rows are processed in blocks, so that no V × 3F centred copy is ever made.
   auto rows = [&](Eigen::Index begin, Eigen::Index end) {
-    constexpr Eigen::Index kBlockRows = 1024;
     Eigen::MatrixXd centred;
-    ForEachRowBlock(trajectories, begin, end, kBlockRows, [&](Eigen::Index b, const Eigen::MatrixXd& block) {
+    ForEachRowBlock(trajectories, begin, end, [&](Eigen::Index b, const Eigen::MatrixXd& block) {
       centred = block.rowwise() - mean.transpose();
       product.middleRows(b, block.rows()).noalias() = centred * basis;
     });
@@ -98,10 +97,8 @@ Status CheckRankChoice(const RankChoice& choice, Eigen::Index max_rank) {
   return Invalid("unknown rank rule");
 }
 
-constexpr Eigen::Index kBlockRows = 1024;
-
 // Lower triangle of A = XᵀX (3F × 3F) and ‖X‖_F², X = T − 1·μᵀ, without a centred copy of T: each
-// half of the rows is centred block by block (kBlockRows rows) and accumulated by a symmetric
+// half of the rows is centred block by block (kTrajectoryBlockRows rows) and accumulated by a symmetric
 // rank update; the halves' sums are added in a fixed order, so the result does not depend on
 // the thread count.
 Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
@@ -114,7 +111,7 @@ Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen:
   double first_energy = 0.0, second_energy = 0.0;
   auto rows = [&](Eigen::Index begin, Eigen::Index end, Eigen::MatrixXd* a, double* energy) {
     Eigen::MatrixXd centred;
-    ForEachRowBlock(trajectories, begin, end, kBlockRows, [&](Eigen::Index, const Eigen::MatrixXd& block) {
+    ForEachRowBlock(trajectories, begin, end, [&](Eigen::Index, const Eigen::MatrixXd& block) {
       centred = block.rowwise() - mean.transpose();
       *energy += centred.squaredNorm();
       a->selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());

@@ -109,14 +109,10 @@ Result<Eigen::MatrixXd> TrajectoryRows::Materialize() const {
   }
 }
 
-namespace {
-constexpr Eigen::Index kBlockRows = 1024;
-}  // namespace
-
 Eigen::VectorXd MeanTrajectory(const TrajectoryRows& trajectories, bool* all_finite) {
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(trajectories.cols());
   bool finite = true;
-  ForEachRowBlock(trajectories, 0, trajectories.rows(), kBlockRows,
+  ForEachRowBlock(trajectories, 0, trajectories.rows(),
                   [&](Eigen::Index, const Eigen::MatrixXd& block) {
                     if (!block.allFinite()) finite = false;
                     sum += block.colwise().sum().transpose();
@@ -133,7 +129,7 @@ double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mea
   double spread = 0.0;
   double error = 0.0;
   Eigen::MatrixXd model;
-  ForEachRowBlock(original, 0, original.rows(), kBlockRows, [&](Eigen::Index b, const Eigen::MatrixXd& block) {
+  ForEachRowBlock(original, 0, original.rows(), [&](Eigen::Index b, const Eigen::MatrixXd& block) {
     spread += (block.rowwise() - centroid).squaredNorm();
     model.noalias() = coefficients.middleRows(b, block.rows()) * basis.transpose();
     model.rowwise() += mean.transpose();

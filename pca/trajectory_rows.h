@@ -61,14 +61,18 @@ class TrajectoryRows {
   Eigen::Index cols_ = 0;
 };
 
-// Calls visit(first_row, block) for consecutive row blocks of at most block_rows rows covering
-// [begin, end), in increasing order, reusing one buffer.
+// Rows per block for every pass over T: 1024 × 3F doubles (samba: 4.3 MB) per buffer. One
+// value for all passes, so that every sum over row blocks (mean, autocorrelation, projection,
+// KG) is taken in the same grouping whichever function computes it.
+inline constexpr Eigen::Index kTrajectoryBlockRows = 1024;
+
+// Calls visit(first_row, block) for consecutive row blocks of at most kTrajectoryBlockRows
+// rows covering [begin, end), in increasing order, reusing one buffer.
 template <typename Visit>
-void ForEachRowBlock(const TrajectoryRows& rows, Eigen::Index begin, Eigen::Index end,
-                     Eigen::Index block_rows, Visit&& visit) {
+void ForEachRowBlock(const TrajectoryRows& rows, Eigen::Index begin, Eigen::Index end, Visit&& visit) {
   Eigen::MatrixXd block;
-  for (Eigen::Index b = begin; b < end; b += block_rows) {
-    const Eigen::Index count = std::min(block_rows, end - b);
+  for (Eigen::Index b = begin; b < end; b += kTrajectoryBlockRows) {
+    const Eigen::Index count = std::min(kTrajectoryBlockRows, end - b);
     rows.Gather(b, count, &block);
     visit(b, static_cast<const Eigen::MatrixXd&>(block));
   }
