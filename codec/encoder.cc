@@ -174,14 +174,14 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
                          ? pca::RankChoice::Explicit(static_cast<int>(options.basis_size))
                          : pca::RankChoice::TargetKg(options.target_pca_kg);
   pca_options.num_threads = static_cast<int>(options.threads);
-  DDC_ASSIGN_OR_RETURN(pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
+  pca_options.compute_coefficients = false;  // projected below, on the dequantized basis
+  DDC_ASSIGN_OR_RETURN(const pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
   const auto basis_size = static_cast<uint32_t>(pca_result.rank());
   DDC_FAIL_IF(basis_size == 0, kInvalidArgument, "the animation has no motion to encode (PCA rank 0)");
   const double mean_step = pca::DefaultMeanStep(trajectories);
   DDC_ASSIGN_OR_RETURN(const pca::QuantizedBasis quantized_basis,
                        pca::QuantizeBasis(pca_result.mean, pca_result.basis,
                                           static_cast<int>(options.basis_bits), mean_step));
-  pca_result.coefficients.resize(0, 0);  // projected again below, on the dequantized basis
   bitstream::ByteWriter basis_out;
   DDC_ASSIGN_OR_RETURN(const pca::BasisCodingStats basis_stats,
                        pca::EncodeBasis(quantized_basis, {}, &basis_out));

@@ -220,8 +220,10 @@ Result<PcaResult> ComputePcaImpl(const TrajectoryRows& trajectories, const PcaOp
   }
   internal::NormalizeSigns(&result.basis);
   centred.resize(0, 0);  // free before the product (C is computed from T in row blocks)
-  result.coefficients = internal::CentredTimesBasis(trajectories, result.mean, result.basis,
-                                                    options.num_threads);
+  if (options.compute_coefficients) {
+    result.coefficients = internal::CentredTimesBasis(trajectories, result.mean, result.basis,
+                                                      options.num_threads);
+  }
   return result;
 }
 

@@ -73,12 +73,15 @@ struct PcaOptions {
   // work is always split into the same two halves (summed in a fixed order), so the result is
   // bit-identical for every thread count.
   int num_threads = 0;
+  // One more pass for C = X·B (as StreamingPcaOptions). Off for callers that project on
+  // another basis anyway, e.g. the encoder's dequantized one.
+  bool compute_coefficients = true;
 };
 
 struct PcaResult {
   Eigen::VectorXd mean;          // μ, 3F
   Eigen::MatrixXd basis;         // B, 3F × r, orthonormal columns
-  Eigen::MatrixXd coefficients;  // C = X·B, V × r
+  Eigen::MatrixXd coefficients;  // C = X·B, V × r (empty without compute_coefficients)
   // λ_i, descending, clamped at 0. Exact routes: all min(V, 3F) eigenvalues (the others are 0).
   // Streaming route (pca/streaming_pca.h): the sketch's r + p leading estimates, lower bounds.
   Eigen::VectorXd spectrum;

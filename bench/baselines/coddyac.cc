@@ -196,6 +196,7 @@ int main(int argc, char** argv) {
   ddc::pca::PcaOptions pca_options;
   pca_options.rank = ddc::pca::RankChoice::Explicit(
       static_cast<int>(std::min<Eigen::Index>(basis_size, std::min(T.rows(), T.cols()))));
+  pca_options.compute_coefficients = false;  // projected below, on the dequantized basis
   auto pca = ddc::pca::ComputePca(T, pca_options);
   if (!pca.ok()) return ddc::bench::Fail("pca", pca.status());
   const double mean_step = ddc::pca::DefaultMeanStep(T, F);

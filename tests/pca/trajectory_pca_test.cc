@@ -180,6 +180,21 @@ TEST(ComputePcaTest, IsBitIdenticalWithOneAndTwoThreads) {
   }
 }
 
+TEST(ComputePcaTest, WithoutCoefficientsTheBasisAndSpectrumAreUnchanged) {
+  const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(20, 15, 25, 5)).value();
+  PcaOptions options;
+  options.rank = RankChoice::Explicit(7);
+  const PcaResult full = ComputePca(t, options).value();
+  options.compute_coefficients = false;
+  const PcaResult lean = ComputePca(t, options).value();
+  EXPECT_EQ(full.coefficients.cols(), 7);
+  EXPECT_EQ(lean.coefficients.size(), 0);
+  EXPECT_EQ(lean.mean, full.mean);
+  EXPECT_EQ(lean.basis, full.basis);
+  EXPECT_EQ(lean.spectrum, full.spectrum);
+  EXPECT_EQ(lean.total_energy, full.total_energy);
+}
+
 TEST(ComputePcaTest, SignConventionMakesLargestEntryPositive) {
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(8, 8, 10, 9)).value();
   const PcaResult pca = PcaOrDie(t, PcaRoute::kAuto, RankChoice::Explicit(6));
