@@ -202,6 +202,16 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
   return model;
 }
 
+// kInvalidArgument unless [first_frame, first_frame + frame_count) is a non-empty range of
+// the stream's num_frames frames.
+Status CheckFrameRange(uint32_t first_frame, uint32_t frame_count, uint32_t num_frames) {
+  DDC_FAIL_IF(first_frame >= num_frames || frame_count == 0 || frame_count > num_frames - first_frame,
+              kInvalidArgument,
+              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
+                  ") is outside the stream's " + std::to_string(num_frames) + " frames");
+  return OkStatus();
+}
+
 // Frames [first_frame, first_frame + frame_count) of the model into `out` (frame-major
 // floats): the mean plus the row block of C·Bᵀ for each frame (trajectory layout of
 // pca/trajectory_layout.h: coordinate k of frame f is column k·F + f).
@@ -372,9 +382,7 @@ const std::vector<std::string>& FrameDecoder::frame_names() const { return model
 
 Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count, float* positions) const {
   const uint32_t F = model_->num_frames;
-  DDC_FAIL_IF(first_frame >= F || frame_count == 0 || frame_count > F - first_frame, kInvalidArgument,
-              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
-                  ") is outside the stream's " + std::to_string(F) + " frames");
+  DDC_RETURN_IF_ERROR(codec::CheckFrameRange(first_frame, frame_count, F));
   DDC_FAIL_IF(positions == nullptr, kInvalidArgument, "null output positions");
   try {
     codec::SynthesizeFrames(model_->model, F, first_frame, frame_count, positions);
@@ -386,9 +394,7 @@ Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count, fl
 
 Result<AnimatedMesh> FrameDecoder::Frames(uint32_t first_frame, uint32_t frame_count) const {
   const uint32_t F = model_->num_frames;
-  DDC_FAIL_IF(first_frame >= F || frame_count == 0 || frame_count > F - first_frame, kInvalidArgument,
-              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
-                  ") is outside the stream's " + std::to_string(F) + " frames");
+  DDC_RETURN_IF_ERROR(codec::CheckFrameRange(first_frame, frame_count, F));
   try {
     AnimatedMesh out;
     out.num_vertices = num_vertices();
@@ -419,9 +425,7 @@ Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, uint32_t fir
     DDC_FAIL_IF(first_frame > F, kInvalidArgument, "first frame beyond the stream's frames");
     frame_count = F - first_frame;
   }
-  DDC_FAIL_IF(first_frame >= F || frame_count == 0 || frame_count > F - first_frame, kInvalidArgument,
-              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
-                  ") is outside the stream's " + std::to_string(F) + " frames");
+  DDC_RETURN_IF_ERROR(codec::CheckFrameRange(first_frame, frame_count, F));
   DDC_ASSIGN_OR_RETURN(const FrameDecoder decoder, FrameDecoder::Open(data, size, limits));
   return decoder.Frames(first_frame, frame_count);
 }
