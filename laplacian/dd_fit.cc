@@ -12,6 +12,8 @@
 #include <utility>
 
 #include "base/status_macros.h"
+#include "laplacian/dd_constraints.h"
+#include "laplacian/dd_projected_cg.h"
 #include "laplacian/operators.h"
 
 namespace ddc::laplacian {
@@ -22,15 +24,6 @@ using Triplet = Eigen::Triplet<double>;
 
 Status Invalid(std::string message) {
   return Status(StatusCode::kInvalidArgument, std::move(message));
-}
-
-// Triplets of the data Hessian: sum_i deg_i^2.
-size_t HessianEntries(const MeshTopology& topology) {
-  size_t count = 0;
-  for (uint32_t v = 0; v < topology.num_vertices(); ++v) {
-    count += size_t{topology.degree(v)} * topology.degree(v);
-  }
-  return count;
 }
 
 Status ValidateInputs(const MeshTopology& topology, const Eigen::MatrixXd& data,
@@ -53,30 +46,29 @@ Status ValidateInputs(const MeshTopology& topology, const Eigen::MatrixXd& data,
   }
   if (!(options.tolerance > 0.0)) return Invalid("tolerance must be > 0");
   // Eigen's int storage index bounds the Hessian's non-zeros.
-  if (HessianEntries(topology) > static_cast<size_t>(std::numeric_limits<int>::max() / 2)) {
+  if (internal::DataHessianLowerEntries(topology) > static_cast<size_t>(std::numeric_limits<int>::max() / 2)) {
     return Status(StatusCode::kResourceExhausted, "mesh too large for the DD fit's index type");
   }
   return OkStatus();
 }
 
-// Column-centred data divided by sqrt(s), plus s and |C - mean|_F^2.
-struct Prepared {
-  Eigen::MatrixXd x;
+// s and |C - mean|_F^2 of the column-centred data, without a centred copy: the fit's
+// Hessian takes differences c_j - c_i, which the centring does not change.
+struct DataScale {
   double scale = 1.0;
   double centered_norm2 = 0.0;
 };
 
-Prepared Prepare(const MeshTopology& topology, const Eigen::MatrixXd& data) {
-  Prepared p;
+DataScale ScaleOf(const MeshTopology& topology, const Eigen::MatrixXd& data) {
+  DataScale p;
   const Eigen::RowVectorXd mean = data.colwise().mean();
-  p.x = data.rowwise() - mean;
-  p.centered_norm2 = p.x.squaredNorm();
-  const Eigen::VectorXd row_norm2 = p.x.rowwise().squaredNorm();
+  Eigen::VectorXd row_norm2(data.rows());
+  for (Eigen::Index i = 0; i < data.rows(); ++i) row_norm2[i] = (data.row(i) - mean).squaredNorm();
+  p.centered_norm2 = row_norm2.sum();
   double s = 0.0;
   for (const auto& [i, j] : topology.edges()) s += row_norm2[i] + row_norm2[j];
   s = topology.num_edges() > 0 ? s / topology.num_edges() : 0.0;
   p.scale = (s > 0.0 && std::isfinite(s)) ? s : 1.0;
-  p.x /= std::sqrt(p.scale);
   return p;
 }
 
@@ -90,81 +82,6 @@ Result<std::vector<double>> ReferenceSlots(const MeshTopology& topology,
     for (uint32_t s = off[v]; s < off[v + 1]; ++s) w[s] = 1.0 / topology.degree(v);
   }
   return w;
-}
-
-// A^T A for the difference form of the data term, sum_i |sum_j w_ij (x_j - x_i)|^2, which
-// equals the data term on the feasible set: entry (e_a, e_b) += (x_a - x_i).(x_b - x_i) for
-// every vertex i and pair of its ring slots a, b. E x E, full (both triangles stored).
-SpMat DataHessian(const MeshTopology& topology, const Eigen::MatrixXd& x) {
-  const uint32_t E = topology.num_edges();
-  const auto& off = topology.ring_offsets();
-  const auto& nbr = topology.ring_neighbors();
-  const auto& ring_edges = topology.ring_edges();
-  const size_t count = HessianEntries(topology);
-  std::vector<Triplet> triplets;
-  triplets.reserve(count);
-  Eigen::MatrixXd d, gram;
-  for (uint32_t v = 0; v < topology.num_vertices(); ++v) {
-    const uint32_t deg = topology.degree(v);
-    if (deg == 0) continue;
-    d.resize(x.cols(), deg);
-    for (uint32_t a = 0; a < deg; ++a) d.col(a) = (x.row(nbr[off[v] + a]) - x.row(v)).transpose();
-    gram.noalias() = d.transpose() * d;
-    for (uint32_t a = 0; a < deg; ++a) {
-      for (uint32_t b = 0; b < deg; ++b) {
-        triplets.emplace_back(ring_edges[off[v] + a], ring_edges[off[v] + b], gram(a, b));
-      }
-    }
-  }
-  SpMat h(E, E);
-  h.setFromTriplets(triplets.begin(), triplets.end());
-  return h;
-}
-
-// Constraint rows: one per non-isolated vertex, numbered in vertex order.
-struct Constraints {
-  std::vector<uint32_t> row_of_vertex;  // kNone for isolated vertices
-  std::vector<uint32_t> vertex_of_row;
-};
-
-Constraints MakeConstraints(const MeshTopology& topology) {
-  Constraints c;
-  c.row_of_vertex.assign(topology.num_vertices(), MeshTopology::kNone);
-  for (uint32_t v = 0; v < topology.num_vertices(); ++v) {
-    if (topology.degree(v) == 0) continue;
-    c.row_of_vertex[v] = static_cast<uint32_t>(c.vertex_of_row.size());
-    c.vertex_of_row.push_back(v);
-  }
-  return c;
-}
-
-// G w: per constraint row, the sum of the vertex's edge weights.
-Eigen::VectorXd ApplyG(const MeshTopology& topology, const Constraints& c,
-                       const Eigen::VectorXd& w) {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(c.vertex_of_row.size()));
-  for (uint32_t e = 0; e < topology.num_edges(); ++e) {
-    out[c.row_of_vertex[topology.edge(e)[0]]] += w[e];
-    out[c.row_of_vertex[topology.edge(e)[1]]] += w[e];
-  }
-  return out;
-}
-
-// G^T mu: per edge, the sum of its two endpoints' multipliers.
-Eigen::VectorXd ApplyGt(const MeshTopology& topology, const Constraints& c,
-                        const Eigen::VectorXd& mu) {
-  Eigen::VectorXd out(topology.num_edges());
-  for (uint32_t e = 0; e < topology.num_edges(); ++e) {
-    out[e] = mu[c.row_of_vertex[topology.edge(e)[0]]] + mu[c.row_of_vertex[topology.edge(e)[1]]];
-  }
-  return out;
-}
-
-double MaxUnitSumError(const MeshTopology& topology, const Constraints& c,
-                       const Eigen::VectorXd& w) {
-  const Eigen::VectorXd sums = ApplyG(topology, c, w);
-  double worst = 0.0;
-  for (Eigen::Index r = 0; r < sums.size(); ++r) worst = std::max(worst, std::abs(sums[r] - 1.0));
-  return worst;
 }
 
 struct Attempt {
@@ -182,25 +99,28 @@ double SharedEndpoints(const MeshTopology& topology, Eigen::Index a, Eigen::Inde
 }
 
 // One solve of the KKT system for a fixed ridge, by the augmented Schur-complement CG.
-// data_hessian: the data term's Hessian; shift: the ridge added to its diagonal (normalized
+// hessian_lower: the data term's Hessian, lower triangle; shift: the ridge added to its diagonal (normalized
 // units); g: the linear term. The augmented matrix H + γ·GᵀG is made in one copy of
-// data_hessian, in place: GᵀG's pattern (edges sharing a vertex) is the data Hessian's, and
+// hessian_lower, in place: GᵀG's pattern (edges sharing a vertex) is the data Hessian's, and
 // the values are those of (H + shift·I) + γ·GᵀG evaluated as sparse sums would, so the fit is
 // the same as with separate matrices, at a third of their memory. The copy dies once factored.
-Result<Attempt> SolveSchurCg(const MeshTopology& topology, const Constraints& c,
-                             const SpMat& data_hessian, double shift, const Eigen::VectorXd& g,
+Result<Attempt> SolveSchurCg(const MeshTopology& topology, const internal::UnitSumConstraints& c,
+                             const SpMat& hessian_lower, double shift, const Eigen::VectorXd& g,
                              const DdFitOptions& options) {
-  SpMat h_aug = data_hessian;
+  SpMat h_aug = hessian_lower;
   h_aug.makeCompressed();
-  double norm_inf = 0.0;
+  // Row sums of |H| from its lower triangle: an off-diagonal entry counts in its row and in
+  // its column's row.
+  Eigen::VectorXd abs_row_sums = Eigen::VectorXd::Zero(h_aug.rows());
   for (Eigen::Index col = 0; col < h_aug.outerSize(); ++col) {
-    double sum = 0.0;
     for (SpMat::InnerIterator it(h_aug, col); it; ++it) {
       if (it.row() == col) it.valueRef() += shift;
-      sum += std::abs(it.value());
+      abs_row_sums[it.row()] += std::abs(it.value());
+      if (it.row() != col) abs_row_sums[col] += std::abs(it.value());
     }
-    norm_inf = std::max(norm_inf, sum);  // h is symmetric: column sums = row sums
   }
+  double norm_inf = h_aug.rows() > 0 ? abs_row_sums.maxCoeff() : 0.0;
+  abs_row_sums = Eigen::VectorXd();
   if (!(norm_inf > 0.0)) norm_inf = 1.0;
   const double gamma = 10.0 * norm_inf;
   for (Eigen::Index col = 0; col < h_aug.outerSize(); ++col) {
@@ -215,8 +135,8 @@ Result<Attempt> SolveSchurCg(const MeshTopology& topology, const Constraints& c,
   Attempt out;
   out.rcond = solver.ReciprocalConditionEstimate();
   Eigen::MatrixXd rhs =
-      g + gamma * ApplyGt(topology, c,
-                          Eigen::VectorXd::Ones(static_cast<Eigen::Index>(c.vertex_of_row.size())));
+      g + gamma * internal::ApplyGt(topology, c,
+                          Eigen::VectorXd::Ones(c.rows()));
   Eigen::MatrixXd sol;
   DDC_RETURN_IF_ERROR(solver.Solve(rhs, &sol));
   Eigen::VectorXd w = sol.col(0);
@@ -224,15 +144,15 @@ Result<Attempt> SolveSchurCg(const MeshTopology& topology, const Constraints& c,
   // Refinement passes: CG on S delta = G w - 1, S = G H_g^-1 G^T; w -= H_g^-1 G^T delta.
   const double stop = 0.1 * options.tolerance;
   for (int pass = 0; pass < 3; ++pass) {
-    Eigen::VectorXd r = ApplyG(topology, c, w) -
-                        Eigen::VectorXd::Ones(static_cast<Eigen::Index>(c.vertex_of_row.size()));
+    Eigen::VectorXd r = internal::ApplyG(topology, c, w) -
+                        Eigen::VectorXd::Ones(c.rows());
     if (r.lpNorm<Eigen::Infinity>() <= stop) break;
     Eigen::VectorXd p = r;
     Eigen::VectorXd dw = Eigen::VectorXd::Zero(w.size());
     double rr = r.squaredNorm();
     for (int it = 0; it < options.max_cg_iterations; ++it) {
-      DDC_RETURN_IF_ERROR(solver.Solve(ApplyGt(topology, c, p), &sol));
-      const Eigen::VectorXd q = ApplyG(topology, c, sol.col(0));
+      DDC_RETURN_IF_ERROR(solver.Solve(internal::ApplyGt(topology, c, p), &sol));
+      const Eigen::VectorXd q = internal::ApplyG(topology, c, sol.col(0));
       const double pq = p.dot(q);
       ++out.iterations;
       if (!(pq > 0.0)) break;
@@ -248,7 +168,7 @@ Result<Attempt> SolveSchurCg(const MeshTopology& topology, const Constraints& c,
   }
   if (!w.allFinite())
     return Status(StatusCode::kNumericalFailure, "DD fit produced non-finite weights");
-  const double err = MaxUnitSumError(topology, c, w);
+  const double err = internal::MaxUnitSumError(topology, c, w);
   if (!(err <= options.tolerance)) {
     return Status(StatusCode::kNumericalFailure,
                   "DD fit: unit sums reached only " + std::to_string(err));
@@ -258,15 +178,22 @@ Result<Attempt> SolveSchurCg(const MeshTopology& topology, const Constraints& c,
 }
 
 // One solve of the full KKT matrix by sparse LU, with two steps of iterative refinement.
-Result<Attempt> SolveSparseLu(const MeshTopology& topology, const Constraints& c, const SpMat& h,
-                              const Eigen::VectorXd& g, const DdFitOptions& options) {
+Result<Attempt> SolveSparseLu(const MeshTopology& topology, const internal::UnitSumConstraints& c,
+                              const SpMat& hessian_lower, double shift, const Eigen::VectorXd& g,
+                              const DdFitOptions& options) {
   const Eigen::Index E = topology.num_edges();
-  const Eigen::Index R = static_cast<Eigen::Index>(c.vertex_of_row.size());
+  const Eigen::Index R = c.rows();
   std::vector<Triplet> triplets;
-  triplets.reserve(static_cast<size_t>(h.nonZeros()) + 4 * static_cast<size_t>(E));
-  for (Eigen::Index col = 0; col < h.outerSize(); ++col) {
-    for (SpMat::InnerIterator it(h, col); it; ++it)
-      triplets.emplace_back(it.row(), col, it.value());
+  triplets.reserve(2 * static_cast<size_t>(hessian_lower.nonZeros()) + 4 * static_cast<size_t>(E));
+  for (Eigen::Index col = 0; col < hessian_lower.outerSize(); ++col) {
+    for (SpMat::InnerIterator it(hessian_lower, col); it; ++it) {
+      if (it.row() == col) {
+        triplets.emplace_back(col, col, it.value() + shift);
+      } else {
+        triplets.emplace_back(it.row(), col, it.value());
+        triplets.emplace_back(col, it.row(), it.value());
+      }
+    }
   }
   for (uint32_t e = 0; e < E; ++e) {
     for (int k = 0; k < 2; ++k) {
@@ -297,11 +224,27 @@ Result<Attempt> SolveSparseLu(const MeshTopology& topology, const Constraints& c
   out.w = x.head(E);
   if (!out.w.allFinite())
     return Status(StatusCode::kNumericalFailure, "SparseLU: non-finite weights");
-  const double err = MaxUnitSumError(topology, c, out.w);
+  const double err = internal::MaxUnitSumError(topology, c, out.w);
   if (!(err <= options.tolerance)) {
     return Status(StatusCode::kNumericalFailure,
                   "DD fit (SparseLU): unit sums reached only " + std::to_string(err));
   }
+  return out;
+}
+
+// The memory-lean method (dd_projected_cg.h), started from the Tutte-like w0.
+Result<Attempt> SolveProjected(const MeshTopology& topology, const internal::UnitSumConstraints& c,
+                               const SpMat& hessian_lower, double shift, const Eigen::VectorXd& g,
+                               const Eigen::VectorXd& start, const DdFitOptions& options) {
+  internal::ProjectedCgOptions cg;
+  cg.max_iterations = options.max_projected_cg_iterations;
+  cg.unit_sum_tolerance = options.tolerance;
+  cg.backend = options.backend;
+  DDC_ASSIGN_OR_RETURN(internal::ProjectedCgSolution solution,
+                       internal::SolveProjectedCg(topology, c, hessian_lower, shift, g, start, cg));
+  Attempt out;
+  out.w = std::move(solution.w);
+  out.iterations = solution.iterations;
   return out;
 }
 
@@ -342,9 +285,9 @@ Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd
   try {
     const uint32_t E = topology.num_edges();
     DdFit fit;
-    Prepared prep = Prepare(topology, data);
+    const DataScale prep = ScaleOf(topology, data);
     fit.scale = prep.scale;
-    const Constraints c = MakeConstraints(topology);
+    const internal::UnitSumConstraints c = internal::UnitSumConstraints::Of(topology);
 
     // Linear term direction: rho w0 + lambda r (normalized units, s = 1).
     Eigen::VectorXd w0(E), ref = Eigen::VectorXd::Zero(E);
@@ -361,19 +304,23 @@ Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd
 
     Eigen::VectorXd w = Eigen::VectorXd::Zero(E);
     if (E > 0) {
-      const SpMat data_hessian = DataHessian(topology, prep.x);
-      prep.x.resize(0, 0);  // only the Hessian needs the data
+      const SpMat hessian_lower = internal::DataHessianLower(topology, data, prep.scale);
       double rho = options.ridge;
       for (;;) {
         const double shift = rho + options.lambda;
         const Eigen::VectorXd g = rho * w0 + options.lambda * ref;
         Result<Attempt> attempt = Status(StatusCode::kInternal, "no KKT method");
-        if (options.method == DdKktMethod::kSchurCg) {
-          attempt = SolveSchurCg(topology, c, data_hessian, shift, g, options);
-        } else {
-          SpMat identity(E, E);
-          identity.setIdentity();
-          attempt = SolveSparseLu(topology, c, data_hessian + shift * identity, g, options);
+        const bool projected = options.method == DdKktMethod::kProjectedCg ||
+                               (options.method == DdKktMethod::kAuto && shift > 0.0);
+        if (projected) {
+          attempt = SolveProjected(topology, c, hessian_lower, shift, g, w0, options);
+        }
+        const bool fall_back = options.method == DdKktMethod::kAuto &&
+                               (!projected || attempt.status().code() == StatusCode::kNumericalFailure);
+        if (options.method == DdKktMethod::kSchurCg || fall_back) {
+          attempt = SolveSchurCg(topology, c, hessian_lower, shift, g, options);
+        } else if (options.method == DdKktMethod::kSparseLu) {
+          attempt = SolveSparseLu(topology, c, hessian_lower, shift, g, options);
         }
         if (attempt.ok()) {
           w = attempt.value().w;
@@ -399,7 +346,7 @@ Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd
 
     fit.edge_weights.assign(w.data(), w.data() + w.size());
     DDC_ASSIGN_OR_RETURN(fit.laplacian, AssembleSymmetric(topology, fit.edge_weights));
-    fit.max_unit_sum_error = E > 0 ? MaxUnitSumError(topology, c, w) : 0.0;
+    fit.max_unit_sum_error = E > 0 ? internal::MaxUnitSumError(topology, c, w) : 0.0;
     fit.residual = DdDataResidual(fit.laplacian, data);
     fit.relative_residual =
         prep.centered_norm2 > 0.0 ? std::sqrt(fit.residual / prep.centered_norm2) : 0.0;
@@ -414,8 +361,9 @@ Result<DdAsymmetricFit> FitAsymmetricDd(const MeshTopology& topology, const Eige
   DDC_RETURN_IF_ERROR(ValidateInputs(topology, data, options));
   try {
     DdAsymmetricFit fit;
-    const Prepared prep = Prepare(topology, data);
+    const DataScale prep = ScaleOf(topology, data);
     fit.scale = prep.scale;
+    const double inv_sqrt_scale = 1.0 / std::sqrt(prep.scale);
     std::vector<double> ref;
     if (options.lambda > 0.0) {
       DDC_ASSIGN_OR_RETURN(ref, ReferenceSlots(topology, options));
@@ -435,9 +383,9 @@ Result<DdAsymmetricFit> FitAsymmetricDd(const MeshTopology& topology, const Eige
         fit.slot_weights[off[v]] = 1.0;
         continue;
       }
-      d.resize(prep.x.cols(), deg);
+      d.resize(data.cols(), deg);
       for (uint32_t k = 0; k < deg; ++k)
-        d.col(k) = (prep.x.row(nbr[off[v] + k]) - prep.x.row(v)).transpose();
+        d.col(k) = (data.row(nbr[off[v] + k]) - data.row(v)).transpose() * inv_sqrt_scale;
       // Orthonormal basis of the plane sum(w) = 0: the last deg - 1 columns of the
       // Householder Q of the all-ones vector.
       const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(deg, 1);

@@ -27,21 +27,29 @@
 // fit is fragile (weights far outside [0, 1], a badly conditioned decoder), and a ridge
 // of 1e-5..1e-4 repairs it; kRecommendedDdRidge is the default.
 //
-// Exact solution (method kSchurCg, default). With H = A^T A + (rho + lambda) s I, G the
-// V' x E vertex-edge incidence matrix of the non-isolated vertices, g = s (rho w0 +
-// lambda r), the KKT system
+// Exact solution. With H = A^T A + (rho + lambda) s I, G the V' x E vertex-edge incidence
+// matrix of the non-isolated vertices and g = s (rho w0 + lambda r), w solves the KKT system
 //     [H  G^T] [w ]   [g]
-//     [G   0 ] [mu] = [1]
-// is equivalent to the augmented one with H_g = H + gamma G^T G, g_g = g + gamma G^T 1 (add
-// gamma G^T (G w - 1) = 0 to the first row). H_g has the sparsity of A^T A (edges sharing
-// a vertex) and is SPD whenever the KKT matrix is nonsingular; it is factored once by
-// SparseSpdSolver (CHOLMOD). The multipliers solve the V' x V' Schur system
-// G H_g^-1 G^T mu = G H_g^-1 g_g - 1 by conjugate gradients, matrix-free (one sparse solve
-// per iteration). gamma = 10 ||H||_inf clusters that spectrum near 1/gamma (Golub & Greif
-// 2003), so CG converges in a few tens of iterations; its residual *is* the unit-sum error
-// G w - 1, driven below options.tolerance (default 1e-13) and re-checked on the final w.
-// No V x V or E x E dense matrix is formed. Method kSparseLu factors the whole (E + V')
-// KKT matrix with Eigen's SparseLU instead (direct; slower; for cross-checks).
+//     [G   0 ] [mu] = [1].
+// Three methods (DdKktMethod); kAuto (default) takes the first that applies:
+//  - kProjectedCg, when rho + lambda > 0 (H is then SPD and the minimizer unique):
+//    projected preconditioned CG (dd_projected_cg.h). H's lower triangle is assembled in
+//    place and only multiplied; the constraint projection factors the V' x V' matrix
+//    G D^-1 G^T (D = diag H), which is mesh-sized. Converges to a relative gradient of
+//    1e-10 in 127 iterations on samba and 113 on a 100k-vertex torus at the default ridge
+//    (laplacian_bench). This is what keeps the encoder's peak memory near its input's.
+//  - kSchurCg, when the ridge is 0 (the thesis's DD) or projected CG did not converge: the
+//    augmented system H_g = H + gamma G^T G, g_g = g + gamma G^T 1 (add
+//    gamma G^T (G w - 1) = 0 to the first row) has the sparsity of A^T A and is SPD whenever
+//    the KKT matrix is nonsingular; it is factored once by SparseSpdSolver (CHOLMOD), and
+//    the multipliers solve the V' x V' Schur system G H_g^-1 G^T mu = G H_g^-1 g_g - 1 by
+//    matrix-free CG. gamma = 10 ||H||_inf clusters that spectrum near 1/gamma (Golub &
+//    Greif 2003), so CG needs a few iterations. Its factor of H_g is the memory cost:
+//    about six times H (samba: 15 MB against 2.2 MB). Its rcond detects rank deficiency.
+//  - kSparseLu factors the whole (E + V') KKT matrix with Eigen's SparseLU (direct; slower;
+//    for cross-checks); never chosen by kAuto.
+// All drive the unit-sum error G w - 1 below options.tolerance (default 1e-13), re-checked
+// on the final w. No V x V or E x E dense matrix is formed.
 //
 // Rank deficiency. Without a ridge H may be singular on null(G) (planar regions with
 // positions as data, k small, a constant column...), so the constrained minimizer is not
@@ -67,8 +75,10 @@ inline constexpr double kAutoRidgeStart = 1e-12;
 inline constexpr double kAutoRidgeMax = 1.0;
 
 enum class DdKktMethod {
-  kSchurCg,   // augmented Lagrangian + Schur-complement CG on one sparse Cholesky
-  kSparseLu,  // direct sparse LU of the full KKT matrix (Eigen::SparseLU)
+  kAuto,         // kProjectedCg when the ridge is positive, else (or on a stall) kSchurCg
+  kProjectedCg,  // projected preconditioned CG on H's lower triangle; needs rho + lambda > 0
+  kSchurCg,      // augmented Lagrangian + Schur-complement CG on one sparse Cholesky of H_g
+  kSparseLu,     // direct sparse LU of the full KKT matrix (Eigen::SparseLU)
 };
 
 struct DdFitOptions {
@@ -81,15 +91,17 @@ struct DdFitOptions {
   // V x V operator in operators.h's convention whose off-diagonal entries give r
   // (symmetrized for the symmetric fit); nullptr = Tutte. Only read when lambda > 0.
   const Eigen::SparseMatrix<double>* reference = nullptr;
-  DdKktMethod method = DdKktMethod::kSchurCg;
+  DdKktMethod method = DdKktMethod::kAuto;
   SolverBackend backend = SolverBackend::kDefault;
   // Target for max_i |sum_j w_ij - 1|.
   double tolerance = 1e-13;
   // Smallest acceptable SparseSpdSolver::ReciprocalConditionEstimate() of H_g; negative
   // means E * machine epsilon (SparseSpdSolver's default singularity test).
   double min_rcond = -1.0;
-  // Cap on CG iterations per refinement pass (3 passes at most).
+  // kSchurCg: cap on CG iterations per refinement pass (3 passes at most).
   int max_cg_iterations = 500;
+  // kProjectedCg: cap on its iterations (kAuto then falls back to kSchurCg).
+  int max_projected_cg_iterations = 2000;
 };
 
 struct DdFit {
@@ -101,16 +113,17 @@ struct DdFit {
   double residual = 0.0;                  // sum_i |sum_j w_ij c_j - c_i|^2, on the caller's data
   double relative_residual = 0.0;         // sqrt(residual) / |C - mean|_F (0 when C is constant)
   double max_unit_sum_error = 0.0;        // max_i |sum_j w_ij - 1| over non-isolated vertices
-  double rcond = 0.0;                     // of the factored matrix (kSchurCg), 0 for kSparseLu
-  int iterations = 0;  // CG iterations (kSchurCg) or refinement steps (kSparseLu)
+  double rcond = 0.0;                     // of the factored H_g (kSchurCg), else 0
+  int iterations = 0;  // CG iterations (kProjectedCg, kSchurCg) or refinement steps (kSparseLu)
 };
 
 // Fits the symmetric DD Laplacian. data: V x k, k >= 1, finite, V = num_vertices().
 // Errors: kInvalidArgument (shape, non-finite data, negative or non-finite ridge/lambda,
-// reference not V x V), kNumericalFailure (singular even at kAutoRidgeMax, or without
-// auto_ridge; CG did not reach the tolerance), kResourceExhausted (out of memory, or
-// sum_i deg_i^2 beyond Eigen's int index range). Thread-safe (no shared
-// state); O(sum_i deg_i^2 k) to assemble plus one sparse Cholesky per ridge tried.
+// reference not V x V, kProjectedCg with rho + lambda = 0), kNumericalFailure (singular
+// even at kAutoRidgeMax, or without auto_ridge; CG did not reach the tolerance),
+// kResourceExhausted (out of memory, or sum_i deg_i^2 beyond Eigen's int index range).
+// Thread-safe (no shared state); O(sum_i deg_i^2 k) to assemble, then per ridge tried
+// either CG iterations of O(sum_i deg_i^2) each or one sparse Cholesky.
 Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd& data,
                              const DdFitOptions& options = {});
 

@@ -194,6 +194,12 @@ void Register(const char* prefix, Data** data, bool full) {
           ->MinTime(full ? 2.0 : 0.1);
     }
   }
+  // The default method at the default ridge (kAuto resolves to it), beside the Schur rows.
+  benchmark::RegisterBenchmark(name("DdFitSymmetric").append("/ridge:1e-4/projected-cg").c_str(),
+                               BM_DdFitSymmetric, data, 1e-4, SolverBackend::kDefault,
+                               DdKktMethod::kProjectedCg)
+      ->Unit(benchmark::kMillisecond)
+      ->MinTime(full ? 2.0 : 0.1);
   if (full) {
     benchmark::RegisterBenchmark(name("DdFitSymmetric").append("/ridge:1e-4/sparse-lu").c_str(),
                                  BM_DdFitSymmetric, data, 1e-4, SolverBackend::kDefault,

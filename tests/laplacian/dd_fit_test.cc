@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -179,6 +180,67 @@ TEST(DdFitTest, SchurCgMatchesDirectSparseLuAndADenseKktSolve) {
     EXPECT_NEAR(lu.edge_weights[e], dense[e], 1e-8);
   }
   EXPECT_GT(cg.iterations, 0);
+}
+
+// The default method (kAuto at a positive ridge: projected CG, which never factors the E x E
+// Hessian) and the augmented-Lagrangian factorization solve the same strictly convex problem.
+TEST(DdFitTest, ProjectedCgMatchesTheFactoredSchurMethodAtAPositiveRidge) {
+  for (const Case& c : Cases()) {
+    const MeshTopology topo = Topology(c.mesh);
+    for (double ridge : {1e-6, kRecommendedDdRidge, 1e-2}) {
+      DdFitOptions options;
+      options.ridge = ridge;
+      options.auto_ridge = false;
+      options.method = DdKktMethod::kProjectedCg;
+      const DdFit cg = FitOrDie(topo, c.data, options);
+      options.method = DdKktMethod::kSchurCg;
+      const DdFit schur = FitOrDie(topo, c.data, options);
+      options.method = DdKktMethod::kAuto;
+      const DdFit automatic = FitOrDie(topo, c.data, options);
+      EXPECT_GT(cg.iterations, 0) << c.name;
+      EXPECT_EQ(cg.rcond, 0.0);  // nothing factored but the mesh-sized projector
+      EXPECT_GT(schur.rcond, 0.0);
+      EXPECT_LE(cg.max_unit_sum_error, 1e-13) << c.name;
+      EXPECT_EQ(automatic.edge_weights, cg.edge_weights) << c.name;
+      double worst = 0.0;
+      for (uint32_t e = 0; e < topo.num_edges(); ++e) {
+        worst = std::max(worst, std::abs(cg.edge_weights[e] - schur.edge_weights[e]));
+      }
+      EXPECT_LE(worst, 1e-8) << c.name << " ridge " << ridge;
+      EXPECT_LE(ProjectedGradientRatio(topo, c.data, cg.edge_weights, ridge * cg.scale), 1e-7)
+          << c.name << " ridge " << ridge;
+    }
+  }
+}
+
+TEST(DdFitTest, AutoFallsBackToTheFactoredMethodWhenProjectedCgStalls) {
+  const Case c = Cases().front();
+  const MeshTopology topo = Topology(c.mesh);
+  DdFitOptions options;
+  options.auto_ridge = false;
+  options.max_projected_cg_iterations = 1;
+  options.method = DdKktMethod::kProjectedCg;
+  const Result<DdFit> stalled = FitSymmetricDd(topo, c.data, options);
+  EXPECT_EQ(stalled.status().code(), StatusCode::kNumericalFailure);
+  EXPECT_NE(stalled.status().message().find("did not converge"), std::string::npos);
+  options.method = DdKktMethod::kAuto;
+  const DdFit fallback = FitOrDie(topo, c.data, options);
+  options.method = DdKktMethod::kSchurCg;
+  const DdFit schur = FitOrDie(topo, c.data, options);
+  EXPECT_EQ(fallback.edge_weights, schur.edge_weights);
+  EXPECT_GT(fallback.rcond, 0.0);
+}
+
+TEST(DdFitTest, ProjectedCgNeedsAPositiveRidge) {
+  const Case c = Cases().front();
+  const MeshTopology topo = Topology(c.mesh);
+  DdFitOptions options = Exact();
+  options.auto_ridge = false;
+  options.method = DdKktMethod::kProjectedCg;
+  EXPECT_EQ(FitSymmetricDd(topo, c.data, options).status().code(), StatusCode::kInvalidArgument);
+  // kAuto takes the factored method for the thesis's unregularized fit.
+  options.method = DdKktMethod::kAuto;
+  EXPECT_GT(FitOrDie(topo, c.data, options).rcond, 0.0);
 }
 
 TEST(DdFitTest, RaisesTheRidgeOnRankDeficientDataAndReportsIt) {
