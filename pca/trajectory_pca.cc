@@ -55,10 +55,8 @@ Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eige
   const Eigen::Index half = num_vertices / 2;
   // Rows are processed in blocks, so that no V × 3F centred copy is ever made.
   auto rows = [&](Eigen::Index begin, Eigen::Index end) {
-    Eigen::MatrixXd centred;
-    ForEachRowBlock(trajectories, begin, end, [&](Eigen::Index b, const Eigen::MatrixXd& block) {
-      centred = block.rowwise() - mean.transpose();
-      product.middleRows(b, block.rows()).noalias() = centred * basis;
+    ForEachCentredRowBlock(trajectories, begin, end, mean, [&](Eigen::Index b, const Eigen::MatrixXd& centred) {
+      product.middleRows(b, centred.rows()).noalias() = centred * basis;
     });
   };
   RunTwo(
@@ -110,9 +108,7 @@ Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen:
   Eigen::MatrixXd second = Eigen::MatrixXd::Zero(n, n);
   double first_energy = 0.0, second_energy = 0.0;
   auto rows = [&](Eigen::Index begin, Eigen::Index end, Eigen::MatrixXd* a, double* energy) {
-    Eigen::MatrixXd centred;
-    ForEachRowBlock(trajectories, begin, end, [&](Eigen::Index, const Eigen::MatrixXd& block) {
-      centred = block.rowwise() - mean.transpose();
+    ForEachCentredRowBlock(trajectories, begin, end, mean, [&](Eigen::Index, const Eigen::MatrixXd& centred) {
       *energy += centred.squaredNorm();
       a->selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
     });
@@ -322,9 +318,11 @@ Result<Eigen::MatrixXd> SolveAgainstGram(const Eigen::MatrixXd& basis, Eigen::Ma
     return Status(StatusCode::kNumericalFailure,
                   "basis columns are linearly dependent (basis^T basis not positive definite)");
   }
-  // C = P·G⁻¹ = (G⁻¹·Pᵀ)ᵀ, G symmetric.
-  Eigen::MatrixXd coefficients = llt.solve(product.transpose()).transpose();
-  return coefficients;
+  // C = P·G⁻¹ = (G⁻¹·Pᵀ)ᵀ, G symmetric: solved in place on a transposed view of P, so the
+  // V × r result takes no second and third V × r buffer.
+  Eigen::Transpose<Eigen::MatrixXd> coefficients_transposed = product.transpose();
+  llt.solveInPlace(coefficients_transposed);
+  return product;
 }
 
 }  // namespace internal

@@ -121,23 +121,31 @@ Eigen::VectorXd MeanTrajectory(const TrajectoryRows& trajectories, bool* all_fin
   return sum / static_cast<double>(std::max<Eigen::Index>(1, trajectories.rows()));
 }
 
-double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
-                      const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients) {
+KgSums KgSumsOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
+                     const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients) {
   assert(mean.size() == original.cols() && basis.rows() == original.cols() &&
          coefficients.rows() == original.rows() && coefficients.cols() == basis.cols());
   const Eigen::RowVectorXd centroid = MeanTrajectory(original, nullptr).transpose();
-  double spread = 0.0;
-  double error = 0.0;
+  KgSums sums;
   Eigen::MatrixXd model;
   ForEachRowBlock(original, 0, original.rows(), [&](Eigen::Index b, const Eigen::MatrixXd& block) {
-    spread += (block.rowwise() - centroid).squaredNorm();
+    sums.spread += (block.rowwise() - centroid).squaredNorm();
     model.noalias() = coefficients.middleRows(b, block.rows()) * basis.transpose();
     model.rowwise() += mean.transpose();
-    error += (block - model).squaredNorm();
+    sums.error += (block - model).squaredNorm();
   });
-  if (error == 0.0) return 0.0;
-  if (spread == 0.0) return std::numeric_limits<double>::infinity();
-  return 100.0 * std::sqrt(error / spread);
+  return sums;
+}
+
+double KgFromSums(const KgSums& sums) {
+  if (sums.error == 0.0) return 0.0;
+  if (sums.spread == 0.0) return std::numeric_limits<double>::infinity();
+  return 100.0 * std::sqrt(sums.error / sums.spread);
+}
+
+double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
+                      const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients) {
+  return KgFromSums(KgSumsOfModel(original, mean, basis, coefficients));
 }
 
 }  // namespace ddc::pca

@@ -61,10 +61,12 @@ class TrajectoryRows {
   Eigen::Index cols_ = 0;
 };
 
-// Rows per block for every pass over T: 1024 × 3F doubles (samba: 4.3 MB) per buffer. One
+// Rows per block for every pass over T: 256 × 3F doubles (samba: 1.1 MB) per buffer, one per
+// thread; 1024 cost the encoder 10 MB more at its PCA peak and was no faster (samba PCA
+// stage 0.37 s at 256 against 0.36-0.46 s at 1024). One
 // value for all passes, so that every sum over row blocks (mean, autocorrelation, projection,
 // KG) is taken in the same grouping whichever function computes it.
-inline constexpr Eigen::Index kTrajectoryBlockRows = 1024;
+inline constexpr Eigen::Index kTrajectoryBlockRows = 256;
 
 // Calls visit(first_row, block) for consecutive row blocks of at most kTrajectoryBlockRows
 // rows covering [begin, end), in increasing order, reusing one buffer.
@@ -78,12 +80,37 @@ void ForEachRowBlock(const TrajectoryRows& rows, Eigen::Index begin, Eigen::Inde
   }
 }
 
+// ForEachRowBlock for T - 1·meanᵀ: each block is centred in its own buffer, in place, so a
+// pass holds one block per thread and no centred copy.
+template <typename Visit>
+void ForEachCentredRowBlock(const TrajectoryRows& rows, Eigen::Index begin, Eigen::Index end,
+                            const Eigen::VectorXd& mean, Visit&& visit) {
+  Eigen::MatrixXd block;
+  for (Eigen::Index b = begin; b < end; b += kTrajectoryBlockRows) {
+    const Eigen::Index count = std::min(kTrajectoryBlockRows, end - b);
+    rows.Gather(b, count, &block);
+    block.rowwise() -= mean.transpose();
+    visit(b, static_cast<const Eigen::MatrixXd&>(block));
+  }
+}
+
 // Column means of T (the mean trajectory μ, 3F), summed over row blocks in a fixed order;
 // *all_finite tells whether every entry of T is finite.
 Eigen::VectorXd MeanTrajectory(const TrajectoryRows& trajectories, bool* all_finite);
 
-// The KG error (pca/trajectory_layout.h) of the model 1·meanᵀ + C·Bᵀ against T, in two passes
-// over row blocks: O(block · 3F) extra memory. Precondition: dimensions agree (asserted).
+// The two sums behind the KG error (pca/trajectory_layout.h) of the model 1·meanᵀ + C·Bᵀ:
+// error = |T - 1·meanᵀ - C·Bᵀ|_F², spread = |T - 1·centroidᵀ|_F² (centroid: T's column means).
+struct KgSums {
+  double error = 0.0;
+  double spread = 0.0;
+};
+// In two passes over row blocks: O(block · 3F) extra memory. Precondition: dimensions agree
+// (asserted).
+KgSums KgSumsOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
+                     const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients);
+// 100·sqrt(error / spread); 0 for a zero error, infinity for a zero spread.
+double KgFromSums(const KgSums& sums);
+// KgFromSums(KgSumsOfModel(...)).
 double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
                       const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients);
 
