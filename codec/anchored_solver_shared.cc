@@ -12,7 +12,13 @@ Result<AnchoredSolver> AnchoredSolver::Factor(const Eigen::SparseMatrix<double>&
                                               double anchor_weight,
                                               laplacian::SolverBackend backend) {
   const Eigen::Index n = L.rows();
-  Eigen::SparseMatrix<double> normal = L.transpose() * L;
+  // Only N's lower triangle is kept: the solver reads it in place, and the full product is
+  // gone before the factorization allocates.
+  Eigen::SparseMatrix<double> normal;
+  {
+    const Eigen::SparseMatrix<double> full = L.transpose() * L;
+    normal = full.triangularView<Eigen::Lower>();
+  }
   const double w2 = anchor_weight * anchor_weight;
   for (uint32_t a : anchors) {
     DDC_FAIL_IF(a >= n, kInvalidArgument, "anchor index out of range");
@@ -24,27 +30,37 @@ Result<AnchoredSolver> AnchoredSolver::Factor(const Eigen::SparseMatrix<double>&
   return AnchoredSolver(L, anchors, anchor_weight, std::move(solver));
 }
 
-Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXi& deltas,
-                                              const Eigen::MatrixXi& anchor_values, double step) const {
+Status AnchoredSolver::SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
+                                  double step,
+                                  const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const {
   DDC_FAIL_IF(deltas.rows() != L_.rows() || anchor_values.rows() != static_cast<Eigen::Index>(anchors_.size()) ||
                   anchor_values.cols() != deltas.cols(),
               kInvalidArgument, "anchored solve: deltas or anchor values of the wrong shape");
   const double w2 = anchor_weight_ * anchor_weight_;
-  Eigen::MatrixXd coefficients(deltas.rows(), deltas.cols());
-  // A few columns at a time: the right-hand sides and CHOLMOD's solution then cost
-  // O(V · kColumnsPerSolve) doubles instead of three more V x r matrices next to the factor.
-  constexpr Eigen::Index kColumnsPerSolve = 16;
-  Eigen::MatrixXd rhs, solution;
+  // A few columns at a time: the right-hand sides and CHOLMOD's solution and workspace then
+  // cost O(V · kColumnsPerSolve) doubles instead of several more V x r matrices next to the
+  // factor. Each column's solve is independent of the others.
+  Eigen::MatrixXd scaled, rhs, solution;
   for (Eigen::Index c0 = 0; c0 < deltas.cols(); c0 += kColumnsPerSolve) {
     const Eigen::Index n = std::min(kColumnsPerSolve, deltas.cols() - c0);
-    rhs.noalias() = L_.transpose() * (deltas.middleCols(c0, n).cast<double>() * step);
+    scaled = deltas.middleCols(c0, n).cast<double>() * step;
+    rhs.noalias() = L_.transpose() * scaled;
     for (size_t a = 0; a < anchors_.size(); ++a) {
       rhs.row(anchors_[a]) +=
           w2 * (anchor_values.block(static_cast<Eigen::Index>(a), c0, 1, n).cast<double>() * step);
     }
     DDC_RETURN_IF_ERROR(solver_.Solve(rhs, &solution));
-    coefficients.middleCols(c0, n) = solution;
+    visit(c0, solution);
   }
+  return OkStatus();
+}
+
+Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
+                                              double step) const {
+  Eigen::MatrixXd coefficients(deltas.rows(), deltas.cols());
+  DDC_RETURN_IF_ERROR(SolveBlocks(deltas, anchor_values, step, [&](Eigen::Index c0, const Eigen::MatrixXd& block) {
+    coefficients.middleCols(c0, block.cols()) = block;
+  }));
   return coefficients;
 }
 

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <functional>
 
 #include "ddcodec/status.h"
 #include "laplacian/sparse_solver.h"
@@ -34,6 +35,13 @@ class AnchoredSolver {
   // wrong shapes; whatever the factor's solve returns.
   Result<Eigen::MatrixXd> Solve(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
                                 double step) const;
+
+  // The same columns of C, kColumnsPerSolve at a time: visit(first_column, block) with block
+  // V x n, for callers that consume C block by block (the encoder's self-check). Errors as
+  // Solve's; a failed block stops before its visit.
+  static constexpr Eigen::Index kColumnsPerSolve = 8;
+  Status SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values, double step,
+                     const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const;
 
  private:
   AnchoredSolver(Eigen::SparseMatrix<double> L, std::vector<uint32_t> anchors, double anchor_weight,

@@ -274,7 +274,7 @@ uint64_t SymbolLayerHash(const DecodedSymbols& symbols) {
   return hash;
 }
 
-Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings) {
+Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, ReconstructTimings* timings) {
   using Clock = std::chrono::steady_clock;
   Clock::time_point lap = Clock::now();
   const auto record = [&lap, timings](double ReconstructTimings::*field) {
@@ -308,9 +308,22 @@ Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimin
     }
   }
   record(&ReconstructTimings::operator_s);
-  DDC_ASSIGN_OR_RETURN(const AnchoredSolver solver,
+  DDC_ASSIGN_OR_RETURN(AnchoredSolver solver,
                        AnchoredSolver::Factor(L, symbols.anchors.indices, parameters.anchor_weight));
   record(&ReconstructTimings::factor_s);
+  return solver;
+}
+
+Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings) {
+  using Clock = std::chrono::steady_clock;
+  DDC_ASSIGN_OR_RETURN(const AnchoredSolver solver, FactorNormalEquations(symbols, timings));
+  Clock::time_point lap = Clock::now();
+  const auto record = [&lap, timings](double ReconstructTimings::*field) {
+    const Clock::time_point now = Clock::now();
+    if (timings != nullptr) timings->*field = std::chrono::duration<double>(now - lap).count();
+    lap = now;
+  };
+  const StreamParameters& parameters = symbols.parameters;
   const double step = parameters.delta_step;
   DecodedModel model;
   DDC_ASSIGN_OR_RETURN(model.coefficients,

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "bitstream/container_shared.h"
+#include "codec/anchored_solver_shared.h"
 #include "codec/anchors_decoder.h"
 #include "codec/average_frame_shared.h"
 #include "codec/stream_parameters_shared.h"
@@ -58,6 +59,9 @@ struct ReconstructTimings {
   double basis_s = 0.0;     // dequantizing the mean and the basis
 };
 Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings = nullptr);
+// Reconstruct's first half: the Laplacian from the symbols and the factored normal equations
+// (timings: operator_s, factor_s). Errors as Reconstruct's.
+Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, ReconstructTimings* timings = nullptr);
 
 }  // namespace ddc::codec
 

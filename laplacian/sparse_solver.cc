@@ -18,6 +18,17 @@
 namespace ddc::laplacian {
 namespace {
 
+// Compressed, and no entry above the diagonal (rows sorted within each column).
+bool IsCompressedLowerTriangle(const Eigen::SparseMatrix<double>& m) {
+  if (!m.isCompressed()) return false;
+  for (Eigen::Index col = 0; col < m.outerSize(); ++col) {
+    const int begin = m.outerIndexPtr()[col];
+    if (begin < m.outerIndexPtr()[col + 1] && m.innerIndexPtr()[begin] < col) return false;
+  }
+  return true;
+}
+
+
 Status NotPositiveDefinite(const std::string& detail) {
   return Status(StatusCode::kNumericalFailure, "matrix is not positive definite: " + detail);
 }
@@ -99,9 +110,14 @@ Result<SparseSpdSolver> SparseSpdSolver::Factor(const Eigen::SparseMatrix<double
     return Status(StatusCode::kInvalidArgument, "this build has no CHOLMOD backend");
   }
   try {
-    // The lower triangle, compressed: what both backends read.
-    Eigen::SparseMatrix<double> lower = spd.triangularView<Eigen::Lower>();
-    lower.makeCompressed();
+    // The lower triangle, compressed: what both backends read. A matrix that is that already
+    // is read in place (no copy next to the factor).
+    Eigen::SparseMatrix<double> lower_copy;
+    if (!IsCompressedLowerTriangle(spd)) {
+      lower_copy = spd.triangularView<Eigen::Lower>();
+      lower_copy.makeCompressed();
+    }
+    const Eigen::SparseMatrix<double>& lower = IsCompressedLowerTriangle(spd) ? spd : lower_copy;
     for (Eigen::Index k = 0; k < lower.nonZeros(); ++k) {
       if (!std::isfinite(lower.valuePtr()[k])) {
         return Status(StatusCode::kInvalidArgument, "matrix has a non-finite entry");
@@ -148,10 +164,11 @@ Result<SparseSpdSolver> SparseSpdSolver::Factor(const Eigen::SparseMatrix<double
     cholmod_sparse a{};
     a.nrow = a.ncol = static_cast<size_t>(lower.rows());
     a.nzmax = static_cast<size_t>(lower.nonZeros());
-    a.p = lower.outerIndexPtr();
-    a.i = lower.innerIndexPtr();
+    // CHOLMOD reads A and never writes it (cholmod_analyze, cholmod_factorize).
+    a.p = const_cast<int*>(lower.outerIndexPtr());
+    a.i = const_cast<int*>(lower.innerIndexPtr());
     a.nz = nullptr;
-    a.x = lower.valuePtr();
+    a.x = const_cast<double*>(lower.valuePtr());
     a.z = nullptr;
     a.stype = -1;  // symmetric, lower triangle stored
     a.itype = CHOLMOD_INT;

@@ -36,7 +36,8 @@ const char* SolverBackendName(SolverBackend backend);
 class SparseSpdSolver {
  public:
   // spd: square, n >= 1, symmetric; only its lower triangle (including the diagonal) is
-  // read. min_rcond: factorizations with ReciprocalConditionEstimate() below it are
+  // read, in place when spd is compressed and holds nothing above the diagonal (else from a
+  // copy). min_rcond: factorizations with ReciprocalConditionEstimate() below it are
   // rejected as numerically singular; negative (default) means n * machine epsilon, which
   // catches singular positive semidefinite matrices (e.g. a Laplacian without anchors,
   // whose last pivot comes out as rounding noise of either sign); 0 disables the check.
