@@ -237,7 +237,10 @@ int Main(int argc, char** argv) {
   ddc::cli::RunWithProgress(&progress, "reading", nullptr,
                             [&] { read.emplace(ddc::ReadAnimationFolder(input, read_options)); });
   if (!read->ok()) return ddc::cli::Fail(kTool, read->status(), Phase::kReadInput);
-  const ddc::AnimatedMesh& animation = read->value().animation;
+  ddc::AnimatedMesh& animation = read->value().animation;
+  // Kept for the report: without --measure the encoder takes the animation over.
+  const uint32_t num_frames = animation.num_frames, num_vertices = animation.num_vertices;
+  const auto num_triangles = animation.num_triangles();
   const double read_seconds = ddc::cli::SecondsSince(start);
   char text[160];
   std::snprintf(text, sizeof text, "%u frames, %u vertices, %.1f MB in %.2f s", animation.num_frames,
@@ -284,7 +287,12 @@ int Main(int argc, char** argv) {
     if (!controlled->ok()) return ddc::cli::Fail(kTool, controlled->status(), Phase::kProcess);
   } else {
     ddc::cli::RunWithProgress(&progress, "encoding", nullptr,
-                              [&] { encoded.emplace(ddc::Encode(animation, options)); });
+                              [&] {
+                                // --measure compares against the animation afterwards; otherwise
+                                // the encoder may release it halfway (a lower peak).
+                                encoded.emplace(measure ? ddc::Encode(animation, options)
+                                                        : ddc::Encode(std::move(animation), options));
+                              });
     if (!encoded->ok()) return ddc::cli::Fail(kTool, encoded->status(), Phase::kProcess);
   }
   const double encode_seconds = ddc::cli::SecondsSince(start);
@@ -337,8 +345,8 @@ int Main(int argc, char** argv) {
     ddc::cli::Json j;
     j.BeginObject();
     j.String("input", input).String("output", output);
-    j.Integer("frames", animation.num_frames).Integer("vertices", animation.num_vertices);
-    j.Integer("triangles", animation.num_triangles());
+    j.Integer("frames", num_frames).Integer("vertices", num_vertices);
+    j.Integer("triangles", num_triangles);
     j.Integer("bytes", stats.total_bytes).Number("bpfv", stats.total_bpfv);
     j.BeginObject("options");
     j.String("laplacian", ddc::LaplacianKindName(used.laplacian));
@@ -387,7 +395,7 @@ int Main(int argc, char** argv) {
     std::printf("%s\n", j.str().c_str());
   } else if (!quiet) {
     std::printf("%s: %s -> %s: %u frames x %u vertices, %zu triangles\n", kTool, input.c_str(),
-                output.c_str(), animation.num_frames, animation.num_vertices, animation.num_triangles());
+                output.c_str(), num_frames, num_vertices, num_triangles);
     std::printf("  %s, r=%u, basis bits %u, step %.6g, %u anchors, PCA KG %.4f %%\n",
                 ddc::LaplacianKindName(used.laplacian), stats.basis_size, used.basis_bits,
                 stats.delta_step, stats.anchor_count, stats.pca_kg);

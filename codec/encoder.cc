@@ -5,8 +5,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <new>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "base/status_macros.h"
 #include "bitstream/container_writer.h"
@@ -137,16 +141,37 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
   return Status(StatusCode::kInvalidArgument, "unknown Laplacian kind");
 }
 
-Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions& options) {
+// What the stages from the Laplacian on need of the input: the coded connectivity and basis,
+// the coefficients, the topology, the average frame and a few numbers. Once it is built, the
+// input's positions are no longer read (Encode(AnimatedMesh&&) releases them).
+struct Model {
+  EncodeStats stats;  // sections and timings so far
+  std::vector<std::string> frame_names;
+  uint32_t num_vertices = 0;
+  uint32_t num_frames = 0;
+  uint32_t num_triangles = 0;
+  double first_frame_diagonal = 0.0;
+  std::vector<uint8_t> connectivity_payload;
+  std::vector<uint8_t> basis_payload;
+  uint64_t mean_bytes = 0;
+  double mean_step = 0.0;
+  Eigen::VectorXd mean_hat;    // 3F, dequantized: what the decoder adds
+  Eigen::MatrixXd basis_hat;   // 3F x r, dequantized: what the decoder multiplies with
+  Eigen::MatrixXd coefficients;  // V x r, least-squares projection on basis_hat
+  pca::KgSums pca_kg_sums;     // of the model mean_hat + C basis_hatᵀ against the input
+  std::optional<laplacian::MeshTopology> topology;  // set by BuildModel
+  Eigen::MatrixXd average_frame;  // V x 3
+};
+
+Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& options) {
   DDC_RETURN_IF_ERROR(ValidateAnimation(input));
   DDC_RETURN_IF_ERROR(ValidateEncoderOptions(options));
-  DDC_FAIL_IF(KindSendsWeights(options.laplacian) && options.weight_bits == 0, kInternal,
-              "automatic weight bits must be resolved before EncodeImpl");
-  EncodedStream result;
-  EncodeStats& stats = result.stats;
-  StageTimer timer(&stats);
-  const uint32_t num_frames = input.num_frames;
-  const double vertex_frames = static_cast<double>(input.num_vertices) * num_frames;
+  Model model;
+  StageTimer timer(&model.stats);
+  model.num_vertices = input.num_vertices;
+  model.num_frames = input.num_frames;
+  model.frame_names = input.frame_names;
+  model.first_frame_diagonal = FirstFrameDiagonal(input);
 
   // 1. Connectivity, and the mesh exactly as the decoder will rebuild it.
   connectivity::ConnectivityOptions connectivity_options;
@@ -160,11 +185,12 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   // The mesh in the order the decoder will see it: the input itself when the order is kept,
   // otherwise the connectivity coder's order. Trajectories are gathered from the float input
   // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
-  const uint32_t num_vertices = input.num_vertices;
   const std::vector<uint32_t>& triangles = options.keep_vertex_order ? input.triangles : view.triangles;
+  model.num_triangles = static_cast<uint32_t>(triangles.size() / 3);
   DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories,
                        pca::TrajectoryRows::OfAnimation(
                            input, options.keep_vertex_order ? std::vector<uint32_t>() : connectivity.vertex_order));
+  model.connectivity_payload = std::move(connectivity.payload);
   timer.Lap("connectivity");
 
   // 2. PCA; the coefficients are taken against the *dequantized* basis, which is what the
@@ -178,34 +204,90 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   DDC_ASSIGN_OR_RETURN(const pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
   const auto basis_size = static_cast<uint32_t>(pca_result.rank());
   DDC_FAIL_IF(basis_size == 0, kInvalidArgument, "the animation has no motion to encode (PCA rank 0)");
-  const double mean_step = pca::DefaultMeanStep(trajectories);
+  model.mean_step = pca::DefaultMeanStep(trajectories);
   DDC_ASSIGN_OR_RETURN(const pca::QuantizedBasis quantized_basis,
                        pca::QuantizeBasis(pca_result.mean, pca_result.basis,
-                                          static_cast<int>(options.basis_bits), mean_step));
+                                          static_cast<int>(options.basis_bits), model.mean_step));
   bitstream::ByteWriter basis_out;
   DDC_ASSIGN_OR_RETURN(const pca::BasisCodingStats basis_stats,
                        pca::EncodeBasis(quantized_basis, {}, &basis_out));
-  const std::vector<uint8_t> basis_payload = basis_out.Take();
-  const Eigen::VectorXd mean_hat = pca::DequantizeMean(quantized_basis);
-  const Eigen::MatrixXd basis_hat = pca::DequantizeBasis(quantized_basis);
-  DDC_ASSIGN_OR_RETURN(Eigen::MatrixXd coefficients, pca::ProjectOnBasis(trajectories, mean_hat, basis_hat));
-  stats.basis_size = basis_size;
-  stats.pca_kg = pca::KgErrorOfModel(trajectories, mean_hat, basis_hat, coefficients);
+  model.basis_payload = basis_out.Take();
+  model.mean_bytes = basis_stats.mean_bytes;
+  model.mean_hat = pca::DequantizeMean(quantized_basis);
+  model.basis_hat = pca::DequantizeBasis(quantized_basis);
+  DDC_ASSIGN_OR_RETURN(model.coefficients, pca::ProjectOnBasis(trajectories, model.mean_hat, model.basis_hat));
+  model.stats.basis_size = basis_size;
+  model.pca_kg_sums = pca::KgSumsOfModel(trajectories, model.mean_hat, model.basis_hat, model.coefficients);
+  model.stats.pca_kg = pca::KgFromSums(model.pca_kg_sums);
+  model.average_frame = AverageFrame(trajectories);
   timer.Lap("pca");
+  // Built after the PCA, whose passes are the input's peak, and kept for the later stages.
+  DDC_ASSIGN_OR_RETURN(model.topology, laplacian::MeshTopology::Build(model.num_vertices, triangles));
+  return model;
+}
+
+// The decoder's view of the stream and its KG, without the input: C is the least-squares
+// projection of the trajectories on range(B̂), so their residual R is orthogonal to it and,
+// for the decoder's C̃,
+//   |T - 1·m̂ᵀ - C̃·B̂ᵀ|² = |R|² + |(C - C̃)·B̂ᵀ|² = pca error + Σ_i Δ_i (B̂ᵀB̂) Δ_iᵀ.
+// C̃ is solved a few columns at a time and subtracted from C in place, so the check holds the
+// decoder's factor but no second V x r matrix. Until the normal equations are factored a
+// failure leaves the model as it was (*consumed stays false), for a retry.
+Result<double> VerifyStream(const std::vector<uint8_t>& bytes, Model* model, bool* consumed) {
+  const auto symbols = DecodeSymbols(bytes.data(), bytes.size(), DecoderLimits());
+  DDC_FAIL_IF(!symbols.ok(), kInternal, "the encoded stream does not decode: " + symbols.status().ToString());
+  const DecodedSymbols& decoded = symbols.value();
+  DDC_FAIL_IF(pca::DequantizeMean(decoded.basis) != model->mean_hat ||
+                  pca::DequantizeBasis(decoded.basis) != model->basis_hat,
+              kInternal, "the decoder rebuilt another mean or basis than the encoder coded");
+  const Result<AnchoredSolver> solver = FactorNormalEquations(decoded);
+  if (!solver.ok() && solver.status().code() != StatusCode::kNumericalFailure) return solver.status();
+  if (!solver.ok()) {
+    return Status(StatusCode::kNumericalFailure,
+                  std::string("the decoder could not solve this stream's normal equations (") +
+                      solver.status().message() + "); try more anchors, a larger dd_ridge or another Laplacian");
+  }
+  *consumed = true;
+  Eigen::MatrixXd& difference = model->coefficients;  // becomes C - C̃
+  DDC_RETURN_IF_ERROR(solver.value().SolveBlocks(
+      decoded.deltas, decoded.anchors.quantized_coefficients, decoded.parameters.delta_step,
+      [&](Eigen::Index c0, const Eigen::MatrixXd& block) { difference.middleCols(c0, block.cols()) -= block; }));
+  const Eigen::MatrixXd basis_gram = model->basis_hat.transpose() * model->basis_hat;
+  pca::KgSums sums = model->pca_kg_sums;
+  for (Eigen::Index b = 0; b < difference.rows(); b += pca::kTrajectoryBlockRows) {
+    const Eigen::Index count = std::min(pca::kTrajectoryBlockRows, difference.rows() - b);
+    const auto rows = difference.middleRows(b, count);
+    sums.error += ((rows * basis_gram).array() * rows.array()).sum();
+  }
+  return pca::KgFromSums(sums);
+}
+
+// The stages from the Laplacian on, at options.weight_bits (resolved: never 0 for kinds that
+// send weights): fit, anchors, δ, chunks, and the decoder's own view of the stream, which
+// consumes model->coefficients (VerifyStream; *consumed tells whether it began to).
+Result<EncodedStream> FinishStream(Model* model_in, const EncoderOptions& options, bool* consumed) {
+  Model& model = *model_in;
+  DDC_FAIL_IF(KindSendsWeights(options.laplacian) && options.weight_bits == 0, kInternal,
+              "automatic weight bits must be resolved before FinishStream");
+  EncodedStream result;
+  EncodeStats& stats = result.stats;
+  stats = model.stats;
+  StageTimer timer(&stats);
+  const laplacian::MeshTopology& topology = *model.topology;
+  const Eigen::MatrixXd& coefficients = model.coefficients;
+  const uint32_t num_vertices = model.num_vertices;
+  const double vertex_frames = static_cast<double>(num_vertices) * model.num_frames;
 
   // 3. Laplacian.
-  DDC_ASSIGN_OR_RETURN(const laplacian::MeshTopology topology,
-                       laplacian::MeshTopology::Build(num_vertices, triangles));
-  const Eigen::MatrixXd average_frame = AverageFrame(trajectories);
   DDC_ASSIGN_OR_RETURN(LaplacianChoice laplacian_choice,
-                       ChooseLaplacian(options, topology, coefficients, average_frame, &stats));
+                       ChooseLaplacian(options, topology, coefficients, model.average_frame, &stats));
   timer.Lap("laplacian");
 
   // 4. Anchors: one per component first, then farthest points on the average frame.
   const uint32_t requested_anchors =
       options.anchor_count > 0 ? options.anchor_count : std::max(1u, num_vertices / 50);
   const std::vector<uint32_t> anchors = SelectAnchors(
-      average_frame, topology.components(), topology.num_components(), requested_anchors);
+      model.average_frame, topology.components(), topology.num_components(), requested_anchors);
   stats.anchor_count = static_cast<uint32_t>(anchors.size());
   stats.weight_bits = KindSendsWeights(options.laplacian) ? options.weight_bits : 0;
   stats.num_components = topology.num_components();
@@ -215,7 +297,7 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   // space for every column, and equal steps balance the distortion among them.
   const double step = options.delta_step > 0
                           ? options.delta_step
-                          : FirstFrameDiagonal(input) * std::ldexp(1.0, -static_cast<int>(options.delta_bits));
+                          : model.first_frame_diagonal * std::ldexp(1.0, -static_cast<int>(options.delta_bits));
   DDC_FAIL_IF(!(step > 0) || !std::isfinite(step), kInvalidArgument,
               "the first frame has no extent: give an absolute delta_step");
   stats.delta_step = step;
@@ -225,8 +307,7 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   UniformDeltaQuantizer quantizer;
   DDC_ASSIGN_OR_RETURN(QuantizedDeltas quantized,
                        quantizer.Quantize({laplacian_choice.L, anchors, kAnchorWeight, step, deltas, anchor_values}));
-  // The V x r matrices are done with; free them before the self-check decodes the stream.
-  coefficients.resize(0, 0);
+  // δ is done with; free it before the self-check decodes the stream.
   deltas.resize(0, 0);
   timer.Lap("quantize");
 
@@ -239,26 +320,26 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   StreamParameters parameters;
   parameters.laplacian = options.laplacian;
   parameters.basis_bits = static_cast<uint8_t>(options.basis_bits);
-  parameters.mean_step = mean_step;
+  parameters.mean_step = model.mean_step;
   parameters.weight_bits = KindSendsWeights(options.laplacian) ? static_cast<uint8_t>(options.weight_bits) : 0;
   parameters.delta_step = step;
   parameters.anchor_weight = kAnchorWeight;
   parameters.num_anchors = static_cast<uint32_t>(anchors.size());
   const std::vector<uint8_t> parameter_payload = SerializeStreamParameters(parameters);
   const std::vector<uint8_t> metadata_payload =
-      bitstream::EncodeMetadata(StreamMetadata(input.frame_names, options, stats));
+      bitstream::EncodeMetadata(StreamMetadata(model.frame_names, options, stats));
 
   bitstream::ContainerHeader header;
   header.flags = HeaderFlags(options.laplacian, options.keep_vertex_order);
   header.num_vertices = num_vertices;
-  header.num_triangles = static_cast<uint32_t>(triangles.size() / 3);
-  header.num_frames = num_frames;
-  header.basis_size = basis_size;
+  header.num_triangles = model.num_triangles;
+  header.num_frames = model.num_frames;
+  header.basis_size = stats.basis_size;
   bitstream::ContainerWriter writer(header);
   const uint32_t required = bitstream::kChunkRequired;
   DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kParameters), required, parameter_payload));
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kConnectivity), required, connectivity.payload));
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kBasis), required, basis_payload));
+  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kConnectivity), required, model.connectivity_payload));
+  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kBasis), required, model.basis_payload));
   if (!laplacian_choice.payload.empty()) {
     DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kLaplacian), required, laplacian_choice.payload));
   }
@@ -268,9 +349,9 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   result.bytes = writer.Finish();
   timer.Lap("entropy_coding");
 
-  AddSection(&stats, "connectivity", connectivity.payload.size(), vertex_frames);
-  AddSection(&stats, "mean", basis_stats.mean_bytes, vertex_frames);
-  AddSection(&stats, "basis", basis_payload.size() - basis_stats.mean_bytes, vertex_frames);
+  AddSection(&stats, "connectivity", model.connectivity_payload.size(), vertex_frames);
+  AddSection(&stats, "mean", model.mean_bytes, vertex_frames);
+  AddSection(&stats, "basis", model.basis_payload.size() - model.mean_bytes, vertex_frames);
   if (laplacian_choice.section != nullptr) {
     AddSection(&stats, laplacian_choice.section, laplacian_choice.payload.size(), vertex_frames);
   }
@@ -280,21 +361,29 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
   uint64_t payload_bytes = 0;
   for (const auto& s : stats.sections) payload_bytes += s.bytes;
   AddSection(&stats, "container", result.bytes.size() - payload_bytes, vertex_frames);
+  laplacian_choice = LaplacianChoice();
+
   // The decoder's view of the stream: proves it decodes, and measures what it reconstructs.
-  const auto symbols = DecodeSymbols(result.bytes.data(), result.bytes.size(), DecoderLimits());
-  DDC_FAIL_IF(!symbols.ok(), kInternal, "the encoded stream does not decode: " + symbols.status().ToString());
-  const Result<DecodedModel> model = Reconstruct(symbols.value());
-  if (!model.ok()) {
-    return Status(StatusCode::kNumericalFailure,
-                  std::string("the decoder could not solve this stream's normal equations (") +
-                      model.status().message() + "); try more anchors, a larger dd_ridge or another Laplacian");
-  }
-  stats.kg = pca::KgErrorOfModel(trajectories, model.value().mean, model.value().basis,
-                                 model.value().coefficients);
+  DDC_ASSIGN_OR_RETURN(stats.kg, VerifyStream(result.bytes, &model, consumed));
   timer.Lap("verification");
   stats.total_bytes = result.bytes.size();
   stats.total_bpfv = 8.0 * static_cast<double>(result.bytes.size()) / vertex_frames;
   return result;
+}
+
+// FinishStream at the requested weight bits, or for automatic ones (0) at the economical
+// precision, and again at the fine one only when the quantized operator of the first turned
+// out singular (the self-check's failure). The retry starts from the Laplacian: the model,
+// PCA included, does not depend on the weights.
+Result<EncodedStream> FinishWithWeightBits(Model* model, const EncoderOptions& options) {
+  bool consumed = false;
+  if (options.weight_bits != 0 || !KindSendsWeights(options.laplacian)) return FinishStream(model, options, &consumed);
+  EncoderOptions resolved = options;
+  resolved.weight_bits = kAutoWeightBits;
+  Result<EncodedStream> stream = FinishStream(model, resolved, &consumed);
+  if (stream.ok() || stream.status().code() != StatusCode::kNumericalFailure || consumed) return stream;
+  resolved.weight_bits = kFallbackWeightBits;
+  return FinishStream(model, resolved, &consumed);
 }
 
 }  // namespace
@@ -302,17 +391,19 @@ Result<EncodedStream> EncodeImpl(const AnimatedMesh& input, const EncoderOptions
 
 Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options) {
   try {
-    if (options.weight_bits != 0 || !codec::KindSendsWeights(options.laplacian)) {
-      return codec::EncodeImpl(animation, options);
-    }
-    // Automatic weight bits: the economical precision, and the fine one only when the
-    // quantized operator of the first turned out singular (the self-check's failure).
-    EncoderOptions resolved = options;
-    resolved.weight_bits = kAutoWeightBits;
-    Result<EncodedStream> stream = codec::EncodeImpl(animation, resolved);
-    if (stream.ok() || stream.status().code() != StatusCode::kNumericalFailure) return stream;
-    resolved.weight_bits = kFallbackWeightBits;
-    return codec::EncodeImpl(animation, resolved);
+    DDC_ASSIGN_OR_RETURN(codec::Model model, codec::BuildModel(animation, options));
+    return codec::FinishWithWeightBits(&model, options);
+  } catch (const std::bad_alloc&) {
+    return Status(StatusCode::kResourceExhausted, "out of memory while encoding");
+  }
+}
+
+Result<EncodedStream> Encode(AnimatedMesh&& animation, const EncoderOptions& options) {
+  try {
+    AnimatedMesh input = std::exchange(animation, AnimatedMesh());
+    DDC_ASSIGN_OR_RETURN(codec::Model model, codec::BuildModel(input, options));
+    std::vector<float>().swap(input.positions);  // the model holds all the later stages read
+    return codec::FinishWithWeightBits(&model, options);
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::kResourceExhausted, "out of memory while encoding");
   }

@@ -123,10 +123,11 @@ expect 5 "missed --target-bpfv 0.01" "$ddenc" "$work/orig" -o "$work/low.ddm" --
 [ -s "$work/low.ddm" ] || fail "--best-effort wrote nothing"
 
 # --- Exit 6: an allocation fails (RESOURCE_EXHAUSTED). An address-space limit of 80 MB lets
-# the small animation encode but not a 14641-vertex one. The sanitizers reserve terabytes of
+# the small animation encode but not a 40401-vertex, 20-frame one (resolution 160 fails too;
+# 120 stopped failing once the encoder got leaner). The sanitizers reserve terabytes of
 # shadow memory, so there the small run fails too and the check is skipped. (OMP_NUM_THREADS:
 # libgomp aborts when it cannot create its threads.)
-"$ddgen" "$work/oom" --kind cloth --frames 20 --resolution 120 --format ply > /dev/null
+"$ddgen" "$work/oom" --kind cloth --frames 20 --resolution 200 --format ply > /dev/null
 memory_limited() { ( ulimit -v 80000; OMP_NUM_THREADS=1 exec "$@" ); }
 if memory_limited "$ddenc" "$work/orig" -o "$work/oom-small.ddm" -q --threads 1 2>/dev/null; then
   expect 6 "RESOURCE_EXHAUSTED: .*out of memory" memory_limited "$ddenc" "$work/oom" -o "$work/oom.ddm" -q --threads 1

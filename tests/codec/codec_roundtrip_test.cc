@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,30 @@ TEST_P(CodecRoundTripTest, DefaultOptionsGiveSmallErrorAndCompactStream) {
   EXPECT_LT(stats.total_bpfv, 12.0);
   const Result<AnimatedMesh> decoded = Decode(stream.value().bytes.data(), stream.value().bytes.size());
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
-  EXPECT_LT(KgOf(animation, decoded.value()), 2.0) << LaplacianKindName(GetParam());
+  const double measured = KgOf(animation, decoded.value());
+  EXPECT_LT(measured, 2.0) << LaplacianKindName(GetParam());
+  // The encoder's own KG comes from its coefficients and the decoder's (no second look at the
+  // input): it must be the KG of what the decoder outputs, up to the float32 output rounding.
+  EXPECT_NEAR(stats.kg, measured, 1e-4 * measured) << LaplacianKindName(GetParam());
+}
+
+TEST_P(CodecRoundTripTest, ConsumingEncodeWritesTheSameBytesAndEmptiesTheAnimation) {
+  const AnimatedMesh animation = Procedural(ProceduralKind::kTube, 24);
+  EncoderOptions options;
+  options.laplacian = GetParam();
+  const Result<EncodedStream> kept = Encode(animation, options);
+  AnimatedMesh handed_over = animation;
+  const Result<EncodedStream> consumed = Encode(std::move(handed_over), options);
+  ASSERT_TRUE(kept.ok() && consumed.ok());
+  EXPECT_EQ(kept.value().bytes, consumed.value().bytes);
+  EXPECT_EQ(kept.value().stats.kg, consumed.value().stats.kg);
+  EXPECT_TRUE(handed_over.positions.empty());
+  EXPECT_EQ(handed_over.num_frames, 0u);
+  // A rejected animation is still consumed, and the error is the same.
+  AnimatedMesh broken = animation;
+  broken.positions[5] = std::nanf("");
+  AnimatedMesh broken_copy = broken;
+  EXPECT_EQ(Encode(std::move(broken), options).status().code(), Encode(broken_copy, options).status().code());
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKinds, CodecRoundTripTest, ::testing::ValuesIn(kAllKinds),
