@@ -152,12 +152,14 @@ for signal in TERM HUP; do
     rm -rf "$work/int.ddm" "$work/int-dec"
     "$ddenc" "$work/big" -o "$work/int.ddm" -q --threads 1 & pid=$!
     sleep "$delay"; kill -s "$signal" "$pid" 2>/dev/null || true; status=0; { wait "$pid"; } 2>/dev/null || status=$?
-    if [ "$status" -eq 0 ]; then "$ddinfo" "$work/int.ddm" > /dev/null || fail "interrupted ddenc: bad output"
-    else [ ! -e "$work/int.ddm" ] || fail "interrupted ddenc ($status) left a file"; fi
+    # A signal that lands after the output is committed (renamed into place) still kills the
+    # process; then the output must be whole. Otherwise there must be none.
+    if [ -e "$work/int.ddm" ]; then "$ddinfo" "$work/int.ddm" > /dev/null || fail "interrupted ddenc ($status): bad output"
+    else [ "$status" -ne 0 ] || fail "ddenc succeeded without output"; fi
     "$dddec" "$work/big.ddm" -o "$work/int-dec" -q --format ply-ascii --threads 1 & pid=$!
     sleep "$delay"; kill -s "$signal" "$pid" 2>/dev/null || true; status=0; { wait "$pid"; } 2>/dev/null || status=$?
-    if [ "$status" -eq 0 ]; then [ "$(ls "$work/int-dec" | wc -l)" = 60 ] || fail "interrupted dddec: incomplete"
-    else [ ! -e "$work/int-dec" ] || fail "interrupted dddec ($status) left a folder"; fi
+    if [ -e "$work/int-dec" ]; then [ "$(ls "$work/int-dec" | wc -l)" = 60 ] || fail "interrupted dddec ($status): incomplete"
+    else [ "$status" -ne 0 ] || fail "dddec succeeded without output"; fi
     no_temporaries "$work"
   done
 done
