@@ -7,7 +7,7 @@
 
 namespace ddc::codec {
 
-Result<AnchoredSolver> AnchoredSolver::Factor(const Eigen::SparseMatrix<double>& L,
+Result<AnchoredSolver> AnchoredSolver::Factor(Eigen::SparseMatrix<double> L,
                                               const std::vector<uint32_t>& anchors,
                                               double anchor_weight,
                                               laplacian::SolverBackend backend) {
@@ -27,7 +27,7 @@ Result<AnchoredSolver> AnchoredSolver::Factor(const Eigen::SparseMatrix<double>&
   normal.makeCompressed();
   DDC_ASSIGN_OR_RETURN(laplacian::SparseSpdSolver solver,
                        laplacian::SparseSpdSolver::Factor(normal, backend));
-  return AnchoredSolver(L, anchors, anchor_weight, std::move(solver));
+  return AnchoredSolver(std::move(L), anchors, anchor_weight, std::move(solver));
 }
 
 Status AnchoredSolver::SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,

@@ -26,7 +26,7 @@ class AnchoredSolver {
   // L: V x V (any sign convention; rows with zero sums); anchors: distinct, < V.
   // Errors: kNumericalFailure when N is not positive definite (a component without an
   // anchor, or a degenerate operator).
-  static Result<AnchoredSolver> Factor(const Eigen::SparseMatrix<double>& L,
+  static Result<AnchoredSolver> Factor(Eigen::SparseMatrix<double> L,
                                        const std::vector<uint32_t>& anchors, double anchor_weight,
                                        laplacian::SolverBackend backend = laplacian::SolverBackend::kDefault);
 

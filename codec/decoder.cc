@@ -309,7 +309,7 @@ Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, Reco
   }
   record(&ReconstructTimings::operator_s);
   DDC_ASSIGN_OR_RETURN(AnchoredSolver solver,
-                       AnchoredSolver::Factor(L, symbols.anchors.indices, parameters.anchor_weight));
+                       AnchoredSolver::Factor(std::move(L), symbols.anchors.indices, parameters.anchor_weight));
   record(&ReconstructTimings::factor_s);
   return solver;
 }

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <algorithm>
 #include <new>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -159,7 +158,7 @@ struct Model {
   Eigen::MatrixXd basis_hat;   // 3F x r, dequantized: what the decoder multiplies with
   Eigen::MatrixXd coefficients;  // V x r, least-squares projection on basis_hat
   pca::KgSums pca_kg_sums;     // of the model mean_hat + C basis_hatᵀ against the input
-  std::optional<laplacian::MeshTopology> topology;  // set by BuildModel
+  std::vector<uint32_t> triangles;  // in the decoder's vertex order
   Eigen::MatrixXd average_frame;  // V x 3
 };
 
@@ -187,6 +186,7 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
   const std::vector<uint32_t>& triangles = options.keep_vertex_order ? input.triangles : view.triangles;
   model.num_triangles = static_cast<uint32_t>(triangles.size() / 3);
+  model.triangles = triangles;
   DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories,
                        pca::TrajectoryRows::OfAnimation(
                            input, options.keep_vertex_order ? std::vector<uint32_t>() : connectivity.vertex_order));
@@ -221,8 +221,6 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   model.stats.pca_kg = pca::KgFromSums(model.pca_kg_sums);
   model.average_frame = AverageFrame(trajectories);
   timer.Lap("pca");
-  // Built after the PCA, whose passes are the input's peak, and kept for the later stages.
-  DDC_ASSIGN_OR_RETURN(model.topology, laplacian::MeshTopology::Build(model.num_vertices, triangles));
   return model;
 }
 
@@ -262,18 +260,18 @@ Result<double> VerifyStream(const std::vector<uint8_t>& bytes, Model* model, boo
   return pca::KgFromSums(sums);
 }
 
-// The stages from the Laplacian on, at options.weight_bits (resolved: never 0 for kinds that
-// send weights): fit, anchors, δ, chunks, and the decoder's own view of the stream, which
-// consumes model->coefficients (VerifyStream; *consumed tells whether it began to).
-Result<EncodedStream> FinishStream(Model* model_in, const EncoderOptions& options, bool* consumed) {
-  Model& model = *model_in;
+// The stages from the Laplacian to the container, at options.weight_bits (resolved: never 0
+// for kinds that send weights): fit, anchors, δ, chunks. Everything it builds, the topology
+// included, is gone when it returns, before the self-check allocates the decoder's factor.
+Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& options) {
   DDC_FAIL_IF(KindSendsWeights(options.laplacian) && options.weight_bits == 0, kInternal,
               "automatic weight bits must be resolved before FinishStream");
   EncodedStream result;
   EncodeStats& stats = result.stats;
   stats = model.stats;
   StageTimer timer(&stats);
-  const laplacian::MeshTopology& topology = *model.topology;
+  DDC_ASSIGN_OR_RETURN(const laplacian::MeshTopology topology,
+                       laplacian::MeshTopology::Build(model.num_vertices, model.triangles));
   const Eigen::MatrixXd& coefficients = model.coefficients;
   const uint32_t num_vertices = model.num_vertices;
   const double vertex_frames = static_cast<double>(num_vertices) * model.num_frames;
@@ -361,13 +359,18 @@ Result<EncodedStream> FinishStream(Model* model_in, const EncoderOptions& option
   uint64_t payload_bytes = 0;
   for (const auto& s : stats.sections) payload_bytes += s.bytes;
   AddSection(&stats, "container", result.bytes.size() - payload_bytes, vertex_frames);
-  laplacian_choice = LaplacianChoice();
-
-  // The decoder's view of the stream: proves it decodes, and measures what it reconstructs.
-  DDC_ASSIGN_OR_RETURN(stats.kg, VerifyStream(result.bytes, &model, consumed));
-  timer.Lap("verification");
   stats.total_bytes = result.bytes.size();
   stats.total_bpfv = 8.0 * static_cast<double>(result.bytes.size()) / vertex_frames;
+  return result;
+}
+
+// WriteStream, then the decoder's view of the stream: proves it decodes, and measures what it
+// reconstructs. Consumes model->coefficients (VerifyStream; *consumed tells whether it began to).
+Result<EncodedStream> FinishStream(Model* model, const EncoderOptions& options, bool* consumed) {
+  DDC_ASSIGN_OR_RETURN(EncodedStream result, WriteStream(*model, options));
+  StageTimer timer(&result.stats);
+  DDC_ASSIGN_OR_RETURN(result.stats.kg, VerifyStream(result.bytes, model, consumed));
+  timer.Lap("verification");
   return result;
 }
 

@@ -61,12 +61,13 @@ class TrajectoryRows {
   Eigen::Index cols_ = 0;
 };
 
-// Rows per block for every pass over T: 256 × 3F doubles (samba: 1.1 MB) per buffer, one per
-// thread; 1024 cost the encoder 10 MB more at its PCA peak and was no faster (samba PCA
-// stage 0.37 s at 256 against 0.36-0.46 s at 1024). One
-// value for all passes, so that every sum over row blocks (mean, autocorrelation, projection,
-// KG) is taken in the same grouping whichever function computes it.
-inline constexpr Eigen::Index kTrajectoryBlockRows = 256;
+// Rows per block for every pass over T: 128 × 3F doubles (samba: 0.54 MB) per buffer, one per
+// thread. Measured on samba (ddenc default preset): 1024 rows cost the encoder 10 MB more at its
+// PCA peak than 256, and 128 another 1.5 MB less RSS than 256 and a faster PCA stage (0.28 s
+// against 0.37 s; the blocks stay in cache). One value for all passes, so that every sum over
+// row blocks (mean, autocorrelation, projection, KG) is taken in the same grouping whichever
+// function computes it.
+inline constexpr Eigen::Index kTrajectoryBlockRows = 128;
 
 // Calls visit(first_row, block) for consecutive row blocks of at most kTrajectoryBlockRows
 // rows covering [begin, end), in increasing order, reusing one buffer.
