@@ -45,7 +45,8 @@
 //    the multipliers solve the V' x V' Schur system G H_g^-1 G^T mu = G H_g^-1 g_g - 1 by
 //    matrix-free CG. gamma = 10 ||H||_inf clusters that spectrum near 1/gamma (Golub &
 //    Greif 2003), so CG needs a few iterations. Its factor of H_g is the memory cost:
-//    about six times H (samba: 15 MB against 2.2 MB). Its rcond detects rank deficiency.
+//    about seven times H's lower triangle (samba: 15 MB against 2.2 MB). Its rcond
+//    detects rank deficiency.
 //  - kSparseLu factors the whole (E + V') KKT matrix with Eigen's SparseLU (direct; slower;
 //    for cross-checks); never chosen by kAuto.
 // All drive the unit-sum error G w - 1 below options.tolerance (default 1e-13), re-checked

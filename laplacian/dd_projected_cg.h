@@ -12,7 +12,7 @@
 // Laplacian: SPD on a triangle mesh, whose components are never bipartite), factored once.
 // Memory: H is only multiplied, never factored, so beyond H the solver holds M's factor
 // (mesh-sized, like the decoder's) and a few E-vectors; the E x E factor of the
-// augmented-Lagrangian method (kSchurCg) is about six times H.
+// augmented-Lagrangian method (kSchurCg) is about seven times H's lower triangle.
 #ifndef DDC_LAPLACIAN_DD_PROJECTED_CG_H_
 #define DDC_LAPLACIAN_DD_PROJECTED_CG_H_
 

@@ -24,14 +24,15 @@ struct EncodedStream {
 // kResourceExhausted when memory runs out.
 // Deterministic: the same animation and options give the same bytes, whatever
 // options.threads is. Thread-safe: calls share no state.
-// Peak memory: the animation plus the larger of the encoder's working set and, for the
-// self-check, the decoder's (samba: about 1.2x the float32 positions each).
+// Peak memory: the animation plus the larger of the PCA's working set and, at the self-check,
+// the decoder's; samba's are 0.5x and 1.4x its float32 positions (bench/RESULTS.md).
 DDC_EXPORT Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options);
 
 // The same bytes as Encode(const AnimatedMesh&, ...), for a caller that needs the animation no
 // more: its positions are released once the PCA model is built, before the Laplacian, δ and
-// self-check stages, so the peak is about one animation less. `animation` is left empty
-// (a default AnimatedMesh).
+// self-check stages. The peak is then the animation plus the PCA's working set (samba: heap
+// 1.5x its float32 positions, ddenc's whole process 1.96x). `animation` is left empty (a
+// default AnimatedMesh).
 DDC_EXPORT Result<EncodedStream> Encode(AnimatedMesh&& animation, const EncoderOptions& options);
 
 }  // namespace ddc
