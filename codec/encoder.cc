@@ -141,14 +141,13 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
 }
 
 // What the stages from the Laplacian on need of the input: the coded connectivity and basis,
-// the coefficients, the topology, the average frame and a few numbers. Once it is built, the
+// the coefficients, the triangles (for the topology), the average frame and a few numbers. Once it is built, the
 // input's positions are no longer read (Encode(AnimatedMesh&&) releases them).
 struct Model {
   EncodeStats stats;  // sections and timings so far
   std::vector<std::string> frame_names;
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
-  uint32_t num_triangles = 0;
   double first_frame_diagonal = 0.0;
   std::vector<uint8_t> connectivity_payload;
   std::vector<uint8_t> basis_payload;
@@ -185,7 +184,6 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   // otherwise the connectivity coder's order. Trajectories are gathered from the float input
   // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
   const std::vector<uint32_t>& triangles = options.keep_vertex_order ? input.triangles : view.triangles;
-  model.num_triangles = static_cast<uint32_t>(triangles.size() / 3);
   model.triangles = triangles;
   DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories,
                        pca::TrajectoryRows::OfAnimation(
@@ -217,7 +215,9 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   model.basis_hat = pca::DequantizeBasis(quantized_basis);
   DDC_ASSIGN_OR_RETURN(model.coefficients, pca::ProjectOnBasis(trajectories, model.mean_hat, model.basis_hat));
   model.stats.basis_size = basis_size;
-  model.pca_kg_sums = pca::KgSumsOfModel(trajectories, model.mean_hat, model.basis_hat, model.coefficients);
+  // The PCA's mean is the trajectories' centroid the KG measures spread around.
+  model.pca_kg_sums =
+      pca::KgSumsOfModel(trajectories, pca_result.mean, model.mean_hat, model.basis_hat, model.coefficients);
   model.stats.pca_kg = pca::KgFromSums(model.pca_kg_sums);
   model.average_frame = AverageFrame(trajectories);
   timer.Lap("pca");
@@ -330,7 +330,7 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   bitstream::ContainerHeader header;
   header.flags = HeaderFlags(options.laplacian, options.keep_vertex_order);
   header.num_vertices = num_vertices;
-  header.num_triangles = model.num_triangles;
+  header.num_triangles = static_cast<uint32_t>(model.triangles.size() / 3);
   header.num_frames = model.num_frames;
   header.basis_size = stats.basis_size;
   bitstream::ContainerWriter writer(header);

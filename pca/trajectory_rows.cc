@@ -121,15 +121,16 @@ Eigen::VectorXd MeanTrajectory(const TrajectoryRows& trajectories, bool* all_fin
   return sum / static_cast<double>(std::max<Eigen::Index>(1, trajectories.rows()));
 }
 
-KgSums KgSumsOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
-                     const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients) {
-  assert(mean.size() == original.cols() && basis.rows() == original.cols() &&
-         coefficients.rows() == original.rows() && coefficients.cols() == basis.cols());
-  const Eigen::RowVectorXd centroid = MeanTrajectory(original, nullptr).transpose();
+KgSums KgSumsOfModel(const TrajectoryRows& original, const Eigen::VectorXd& centroid,
+                     const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis,
+                     const Eigen::MatrixXd& coefficients) {
+  assert(centroid.size() == original.cols() && mean.size() == original.cols() &&
+         basis.rows() == original.cols() && coefficients.rows() == original.rows() &&
+         coefficients.cols() == basis.cols());
   KgSums sums;
   Eigen::MatrixXd model;
   ForEachRowBlock(original, 0, original.rows(), [&](Eigen::Index b, const Eigen::MatrixXd& block) {
-    sums.spread += (block.rowwise() - centroid).squaredNorm();
+    sums.spread += (block.rowwise() - centroid.transpose()).squaredNorm();
     model.noalias() = coefficients.middleRows(b, block.rows()) * basis.transpose();
     model.rowwise() += mean.transpose();
     sums.error += (block - model).squaredNorm();
@@ -145,7 +146,7 @@ double KgFromSums(const KgSums& sums) {
 
 double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
                       const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients) {
-  return KgFromSums(KgSumsOfModel(original, mean, basis, coefficients));
+  return KgFromSums(KgSumsOfModel(original, MeanTrajectory(original, nullptr), mean, basis, coefficients));
 }
 
 }  // namespace ddc::pca

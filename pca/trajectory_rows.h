@@ -105,13 +105,15 @@ struct KgSums {
   double error = 0.0;
   double spread = 0.0;
 };
-// In two passes over row blocks: O(block · 3F) extra memory. Precondition: dimensions agree
-// (asserted).
-KgSums KgSumsOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
-                     const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients);
+// centroid: MeanTrajectory(original), which a caller after ComputePca already has (its mean),
+// so it is not computed again. One pass over row blocks: O(block · 3F) extra memory.
+// Precondition: dimensions agree (asserted).
+KgSums KgSumsOfModel(const TrajectoryRows& original, const Eigen::VectorXd& centroid,
+                     const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis,
+                     const Eigen::MatrixXd& coefficients);
 // 100·sqrt(error / spread); 0 for a zero error, infinity for a zero spread.
 double KgFromSums(const KgSums& sums);
-// KgFromSums(KgSumsOfModel(...)).
+// KgFromSums(KgSumsOfModel(original, MeanTrajectory(original), ...)): two passes.
 double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
                       const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients);
 
