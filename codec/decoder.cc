@@ -274,14 +274,28 @@ uint64_t SymbolLayerHash(const DecodedSymbols& symbols) {
   return hash;
 }
 
-Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, ReconstructTimings* timings) {
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point lap = Clock::now();
-  const auto record = [&lap, timings](double ReconstructTimings::*field) {
+namespace {
+
+// Writes the seconds since the previous lap into a ReconstructTimings field (when asked for).
+class ReconstructClock {
+ public:
+  explicit ReconstructClock(ReconstructTimings* timings) : timings_(timings), lap_(Clock::now()) {}
+  void Record(double ReconstructTimings::*field) {
     const Clock::time_point now = Clock::now();
-    if (timings != nullptr) timings->*field = std::chrono::duration<double>(now - lap).count();
-    lap = now;
-  };
+    if (timings_ != nullptr) timings_->*field = std::chrono::duration<double>(now - lap_).count();
+    lap_ = now;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  ReconstructTimings* timings_;
+  Clock::time_point lap_;
+};
+
+}  // namespace
+
+Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, ReconstructTimings* timings) {
+  ReconstructClock clock(timings);
   const laplacian::MeshTopology& topology = *symbols.topology;
   const StreamParameters& parameters = symbols.parameters;
   Eigen::SparseMatrix<double> L;
@@ -307,31 +321,25 @@ Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, Reco
       break;
     }
   }
-  record(&ReconstructTimings::operator_s);
+  clock.Record(&ReconstructTimings::operator_s);
   DDC_ASSIGN_OR_RETURN(AnchoredSolver solver,
                        AnchoredSolver::Factor(std::move(L), symbols.anchors.indices, parameters.anchor_weight));
-  record(&ReconstructTimings::factor_s);
+  clock.Record(&ReconstructTimings::factor_s);
   return solver;
 }
 
 Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings) {
-  using Clock = std::chrono::steady_clock;
   DDC_ASSIGN_OR_RETURN(const AnchoredSolver solver, FactorNormalEquations(symbols, timings));
-  Clock::time_point lap = Clock::now();
-  const auto record = [&lap, timings](double ReconstructTimings::*field) {
-    const Clock::time_point now = Clock::now();
-    if (timings != nullptr) timings->*field = std::chrono::duration<double>(now - lap).count();
-    lap = now;
-  };
+  ReconstructClock clock(timings);
   const StreamParameters& parameters = symbols.parameters;
   const double step = parameters.delta_step;
   DecodedModel model;
   DDC_ASSIGN_OR_RETURN(model.coefficients,
                        solver.Solve(symbols.deltas, symbols.anchors.quantized_coefficients, step));
-  record(&ReconstructTimings::solve_s);
+  clock.Record(&ReconstructTimings::solve_s);
   model.mean = pca::DequantizeMean(symbols.basis);
   model.basis = pca::DequantizeBasis(symbols.basis);
-  record(&ReconstructTimings::basis_s);
+  clock.Record(&ReconstructTimings::basis_s);
   return model;
 }
 
