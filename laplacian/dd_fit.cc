@@ -99,8 +99,8 @@ double SharedEndpoints(const MeshTopology& topology, Eigen::Index a, Eigen::Inde
 }
 
 // One solve of the KKT system for a fixed ridge, by the augmented Schur-complement CG.
-// hessian_lower: the data term's Hessian, lower triangle; shift: the ridge added to its diagonal (normalized
-// units); g: the linear term. The augmented matrix H + γ·GᵀG is made in one copy of
+// hessian_lower: the data term's Hessian, lower triangle; shift: the ridge added to its
+// diagonal (normalized units); g: the linear term. The augmented matrix H + γ·GᵀG is made in one copy of
 // hessian_lower, in place: GᵀG's pattern (edges sharing a vertex) is the data Hessian's, and
 // the values are those of (H + shift·I) + γ·GᵀG evaluated as sparse sums would, so the fit is
 // the same as with separate matrices, at a third of their memory. The copy dies once factored.
@@ -134,9 +134,7 @@ Result<Attempt> SolveSchurCg(const MeshTopology& topology, const internal::UnitS
   DDC_ASSIGN_OR_RETURN(SparseSpdSolver solver, std::move(factored));
   Attempt out;
   out.rcond = solver.ReciprocalConditionEstimate();
-  Eigen::MatrixXd rhs =
-      g + gamma * internal::ApplyGt(topology, c,
-                          Eigen::VectorXd::Ones(c.rows()));
+  Eigen::MatrixXd rhs = g + gamma * internal::ApplyGt(topology, c, Eigen::VectorXd::Ones(c.rows()));
   Eigen::MatrixXd sol;
   DDC_RETURN_IF_ERROR(solver.Solve(rhs, &sol));
   Eigen::VectorXd w = sol.col(0);
@@ -144,8 +142,7 @@ Result<Attempt> SolveSchurCg(const MeshTopology& topology, const internal::UnitS
   // Refinement passes: CG on S delta = G w - 1, S = G H_g^-1 G^T; w -= H_g^-1 G^T delta.
   const double stop = 0.1 * options.tolerance;
   for (int pass = 0; pass < 3; ++pass) {
-    Eigen::VectorXd r = internal::ApplyG(topology, c, w) -
-                        Eigen::VectorXd::Ones(c.rows());
+    Eigen::VectorXd r = internal::ApplyG(topology, c, w) - Eigen::VectorXd::Ones(c.rows());
     if (r.lpNorm<Eigen::Infinity>() <= stop) break;
     Eigen::VectorXd p = r;
     Eigen::VectorXd dw = Eigen::VectorXd::Zero(w.size());

@@ -28,7 +28,6 @@ bool IsCompressedLowerTriangle(const Eigen::SparseMatrix<double>& m) {
   return true;
 }
 
-
 Status NotPositiveDefinite(const std::string& detail) {
   return Status(StatusCode::kNumericalFailure, "matrix is not positive definite: " + detail);
 }
@@ -112,12 +111,13 @@ Result<SparseSpdSolver> SparseSpdSolver::Factor(const Eigen::SparseMatrix<double
   try {
     // The lower triangle, compressed: what both backends read. A matrix that is that already
     // is read in place (no copy next to the factor).
+    const bool in_place = IsCompressedLowerTriangle(spd);
     Eigen::SparseMatrix<double> lower_copy;
-    if (!IsCompressedLowerTriangle(spd)) {
+    if (!in_place) {
       lower_copy = spd.triangularView<Eigen::Lower>();
       lower_copy.makeCompressed();
     }
-    const Eigen::SparseMatrix<double>& lower = IsCompressedLowerTriangle(spd) ? spd : lower_copy;
+    const Eigen::SparseMatrix<double>& lower = in_place ? spd : lower_copy;
     for (Eigen::Index k = 0; k < lower.nonZeros(); ++k) {
       if (!std::isfinite(lower.valuePtr()[k])) {
         return Status(StatusCode::kInvalidArgument, "matrix has a non-finite entry");
