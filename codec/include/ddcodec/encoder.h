@@ -24,8 +24,9 @@ struct EncodedStream {
 // kResourceExhausted when memory runs out.
 // Deterministic: the same animation and options give the same bytes, whatever
 // options.threads is. Thread-safe: calls share no state.
-// Peak memory: the animation plus the larger of the PCA's working set and, at the self-check,
-// the decoder's; samba's are 0.5x and 1.4x its float32 positions (bench/RESULTS.md).
+// Peak memory: the animation plus the larger of the PCA's working set and the self-check's
+// (the model plus the decoder's working set); samba's are 0.5x and 1.4x its float32
+// positions (bench/RESULTS.md).
 DDC_EXPORT Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options);
 
 // The same bytes as Encode(const AnimatedMesh&, ...), for a caller that needs the animation no
