@@ -20,6 +20,7 @@ target_sources(ddcodec PRIVATE
   encoder.cc
   integer_columns_encoder.cc
   rate_control_encoder.cc
+  reference_extent_encoder.cc
   # decoder
   anchors_decoder.cc
   average_frame_decoder.cc

@@ -147,7 +147,8 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
   DDC_ASSIGN_OR_RETURN(const LaplacianKind kind, LaplacianKindFromHeaderFlags(header.flags));
   DDC_ASSIGN_OR_RETURN(model.parameters,
                        InChunk(ChunkId::kParameters,
-                               ParseStreamParameters(parameter_chunk->data, parameter_chunk->size, kind, V)));
+                               ParseStreamParameters(parameter_chunk->data, parameter_chunk->size, kind, V,
+                                                     header.format_version)));
   const StreamParameters& parameters = model.parameters;
 
   DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* connectivity_chunk, RequireChunk(view, ChunkId::kConnectivity));
@@ -170,6 +171,7 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
   layout.rank = r;
   layout.basis_bits = parameters.basis_bits;
   layout.mean_step = parameters.mean_step;
+  layout.mean_origin = parameters.mean_origin;
   bitstream::ByteReader basis_in(basis_chunk->data, basis_chunk->size);
   DDC_ASSIGN_OR_RETURN(model.basis, InChunk(ChunkId::kBasis, pca::DecodeBasis(&basis_in, layout)));
   DDC_FAIL_IF(!basis_in.AtEnd(), kCorruptData, "basis chunk: trailing bytes");

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <algorithm>
+#include <array>
 #include <new>
 #include <string>
 #include <utility>
@@ -23,6 +24,7 @@
 #include "codec/delta_quantizer_encoder.h"
 #include "codec/integer_columns_encoder.h"
 #include "codec/pipeline_shared.h"
+#include "codec/reference_extent_encoder.h"
 #include "codec/stream_parameters_shared.h"
 #include "codec/stream_decoder.h"
 #include "codec/stream_metadata_shared.h"
@@ -55,13 +57,6 @@ class StageTimer {
   EncodeStats* stats_;
   Clock::time_point start_;
 };
-
-// Diagonal of the axis-aligned bounding box of frame 0, the unit of relative steps.
-double FirstFrameDiagonal(const AnimatedMesh& animation) {
-  Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>> frame(
-      animation.frame(0), animation.num_vertices, 3);
-  return (frame.colwise().maxCoeff() - frame.colwise().minCoeff()).cast<double>().norm();
-}
 
 // Per-vertex temporal mean of the trajectories (V x 3F) -> V x 3.
 Eigen::MatrixXd AverageFrame(const pca::TrajectoryRows& trajectories) {
@@ -140,6 +135,20 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
   return Status(StatusCode::kInvalidArgument, "unknown Laplacian kind");
 }
 
+// The target of the PCA's KG rule, for the vertices triangles reference: unreferenced ones (a
+// stray point far away) would otherwise hold most of the energy KG is relative to, and the rule
+// would keep too few basis vectors for the mesh itself. KG over a subset of rows is KG ·
+// sqrt(total / subset) (pca::CentredEnergiesOf). triangles index the trajectories' rows.
+double PcaKgTargetOfReferencedRows(const pca::TrajectoryRows& trajectories, const std::vector<uint32_t>& triangles,
+                                   const ReferenceExtent& extent, double target_kg) {
+  if (extent.unreferenced_vertices == 0) return target_kg;
+  std::vector<uint8_t> referenced(static_cast<size_t>(trajectories.rows()), 0);
+  for (const uint32_t v : triangles) referenced[v] = 1;
+  const pca::CentredEnergies energies = pca::CentredEnergiesOf(trajectories, referenced);
+  if (!(energies.kept > 0) || !(energies.total > 0)) return target_kg;
+  return target_kg * std::sqrt(energies.kept / energies.total);
+}
+
 // What the stages from the Laplacian on need of the input: the coded connectivity and basis,
 // the coefficients, the triangles (for the topology), the average frame and a few numbers. Once it is built, the
 // input's positions are no longer read (Encode(AnimatedMesh&&) releases them).
@@ -148,11 +157,12 @@ struct Model {
   std::vector<std::string> frame_names;
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
-  double first_frame_diagonal = 0.0;
+  double first_frame_diagonal = 0.0;  // the unit of relative steps (reference_extent_encoder.h)
   std::vector<uint8_t> connectivity_payload;
   std::vector<uint8_t> basis_payload;
   uint64_t mean_bytes = 0;
   double mean_step = 0.0;
+  std::array<int64_t, 3> mean_origin{};
   Eigen::VectorXd mean_hat;    // 3F, dequantized: what the decoder adds
   Eigen::MatrixXd basis_hat;   // 3F x r, dequantized: what the decoder multiplies with
   Eigen::MatrixXd coefficients;  // V x r, least-squares projection on basis_hat
@@ -169,7 +179,10 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   model.num_vertices = input.num_vertices;
   model.num_frames = input.num_frames;
   model.frame_names = input.frame_names;
-  model.first_frame_diagonal = FirstFrameDiagonal(input);
+  const ReferenceExtent extent = FirstFrameReferenceExtent(input);
+  model.first_frame_diagonal = extent.diagonal;
+  model.stats.reference_diagonal = extent.diagonal;
+  model.stats.unreferenced_vertices = extent.unreferenced_vertices;
 
   // 1. Connectivity, and the mesh exactly as the decoder will rebuild it.
   connectivity::ConnectivityOptions connectivity_options;
@@ -196,13 +209,16 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   pca::PcaOptions pca_options;
   pca_options.rank = options.basis_size > 0
                          ? pca::RankChoice::Explicit(static_cast<int>(options.basis_size))
-                         : pca::RankChoice::TargetKg(options.target_pca_kg);
+                         : pca::RankChoice::TargetKg(PcaKgTargetOfReferencedRows(
+                               trajectories, triangles, extent, options.target_pca_kg));
   pca_options.num_threads = static_cast<int>(options.threads);
   pca_options.compute_coefficients = false;  // projected below, on the dequantized basis
   DDC_ASSIGN_OR_RETURN(const pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
   const auto basis_size = static_cast<uint32_t>(pca_result.rank());
   DDC_FAIL_IF(basis_size == 0, kInvalidArgument, "the animation has no motion to encode (PCA rank 0)");
-  model.mean_step = pca::DefaultMeanStep(trajectories);
+  // The mean is coded around its own centroid (pca/basis_shared.h), so only its motion, not its
+  // distance from the origin, must fit the integers at this step.
+  model.mean_step = pca::MeanStepForMotion(pca_result.mean, pca::MeanStepOfDiagonal(model.first_frame_diagonal));
   DDC_ASSIGN_OR_RETURN(const pca::QuantizedBasis quantized_basis,
                        pca::QuantizeBasis(pca_result.mean, pca_result.basis,
                                           static_cast<int>(options.basis_bits), model.mean_step));
@@ -210,6 +226,7 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   DDC_ASSIGN_OR_RETURN(const pca::BasisCodingStats basis_stats,
                        pca::EncodeBasis(quantized_basis, {}, &basis_out));
   model.basis_payload = basis_out.Take();
+  model.mean_origin = quantized_basis.layout.mean_origin;
   model.mean_bytes = basis_stats.mean_bytes;
   model.mean_hat = pca::DequantizeMean(quantized_basis);
   model.basis_hat = pca::DequantizeBasis(quantized_basis);
@@ -319,6 +336,7 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   parameters.laplacian = options.laplacian;
   parameters.basis_bits = static_cast<uint8_t>(options.basis_bits);
   parameters.mean_step = model.mean_step;
+  parameters.mean_origin = model.mean_origin;
   parameters.weight_bits = KindSendsWeights(options.laplacian) ? static_cast<uint8_t>(options.weight_bits) : 0;
   parameters.delta_step = step;
   parameters.anchor_weight = kAnchorWeight;

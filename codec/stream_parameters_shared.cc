@@ -5,8 +5,15 @@
 
 #include "base/status_macros.h"
 #include "codec/integer_math_shared.h"
+#include "pca/basis_shared.h"
 
 namespace ddc::codec {
+namespace {
+
+// Version 3 added the mean origin (pca/basis_shared.h) after the mean step.
+constexpr uint16_t kFirstVersionWithMeanOrigin = 3;
+
+}  // namespace
 
 bool KindSendsWeights(LaplacianKind kind) {
   return kind == LaplacianKind::kDd || kind == LaplacianKind::kDdAsymmetric;
@@ -33,6 +40,7 @@ std::vector<uint8_t> SerializeStreamParameters(const StreamParameters& parameter
   bitstream::ByteWriter out;
   out.WriteU8(parameters.basis_bits);
   out.WriteU64(DoubleToBits(parameters.mean_step));
+  for (const int64_t origin : parameters.mean_origin) out.WriteU64(static_cast<uint64_t>(origin));
   out.WriteU8(parameters.weight_bits);
   out.WriteU64(DoubleToBits(parameters.delta_step));
   out.WriteU64(DoubleToBits(parameters.anchor_weight));
@@ -41,7 +49,8 @@ std::vector<uint8_t> SerializeStreamParameters(const StreamParameters& parameter
 }
 
 Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,
-                                               LaplacianKind kind, uint32_t num_vertices) {
+                                               LaplacianKind kind, uint32_t num_vertices,
+                                               uint16_t format_version) {
   bitstream::ByteReader in(data, size);
   StreamParameters p;
   p.laplacian = kind;
@@ -51,6 +60,14 @@ Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,
   p.mean_step = BitsToDouble(mean_step_bits);
   DDC_FAIL_IF(!std::isfinite(p.mean_step) || !(p.mean_step > 0), kCorruptData,
               "parameters: mean step not positive");
+  if (format_version >= kFirstVersionWithMeanOrigin) {
+    for (int64_t& origin : p.mean_origin) {
+      DDC_ASSIGN_OR_RETURN(const uint64_t bits, in.ReadU64());
+      origin = static_cast<int64_t>(bits);
+      DDC_FAIL_IF(origin < -pca::kMaxMeanOrigin || origin > pca::kMaxMeanOrigin, kCorruptData,
+                  "parameters: mean origin " + std::to_string(origin) + " beyond 2^52 steps");
+    }
+  }
   DDC_ASSIGN_OR_RETURN(p.weight_bits, in.ReadU8());
   if (KindSendsWeights(p.laplacian)) {
     DDC_FAIL_IF(p.weight_bits < 4 || p.weight_bits > 20, kCorruptData,

@@ -3,6 +3,7 @@
 #ifndef DDC_CODEC_STREAM_PARAMETERS_SHARED_H_
 #define DDC_CODEC_STREAM_PARAMETERS_SHARED_H_
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,17 +27,22 @@ struct StreamParameters {
   LaplacianKind laplacian = LaplacianKind::kDd;  // from the header
   uint8_t basis_bits = 16;     // basis quantizer (pca/basis_shared.h), 8..24
   double mean_step = 0;        // mean trajectory quantization step, input units, > 0
+  std::array<int64_t, 3> mean_origin{};  // per-axis origin of the mean integers, in mean steps
+                                         // (format version >= 3; 0 in version 2)
   uint8_t weight_bits = 0;     // DD kinds: 4..20; otherwise 0
   double delta_step = 0;       // quantization step of δ and anchor coefficients, > 0
   double anchor_weight = 1.0;  // ω of the anchor rows in the normal equations, > 0
   uint32_t num_anchors = 0;    // 1..V
 };
 
+// The chunk as the current format version (bitstream::kContainerFormatVersion) lays it out.
 std::vector<uint8_t> SerializeStreamParameters(const StreamParameters& parameters);
 // Errors: kCorruptData for out-of-range fields or trailing bytes; kTruncated.
-// num_vertices bounds num_anchors. Safe on untrusted input.
+// num_vertices bounds num_anchors; format_version (>= 2) says whether the mean origin is
+// present (version 3 on). Safe on untrusted input.
 Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,
-                                               LaplacianKind kind, uint32_t num_vertices);
+                                               LaplacianKind kind, uint32_t num_vertices,
+                                               uint16_t format_version);
 
 bool KindSendsWeights(LaplacianKind kind);       // dd, dd-asym
 bool KindSendsAverageFrame(LaplacianKind kind);  // mv-average, cotan-average

@@ -100,14 +100,26 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
   DDC_RETURN_IF_ERROR(ValidateBasisLayout(q.layout));
   if (!mean.allFinite() || !basis.allFinite()) return Invalid("mean or basis is not finite");
 
+  const Eigen::Index third = mean.size() / 3;
   q.mean.resize(static_cast<size_t>(mean.size()));
-  for (Eigen::Index i = 0; i < mean.size(); ++i) {
-    const double scaled = std::round(mean[i] / mean_step);
-    if (std::abs(scaled) > kMaxMeanMagnitude) {
-      return Invalid("mean step " + std::to_string(mean_step) + " too small for mean value " +
-                     std::to_string(mean[i]));
+  for (int k = 0; k < 3; ++k) {
+    const auto values = mean.segment(k * third, third);
+    const double origin = std::round(values.mean() / mean_step);
+    if (!(std::abs(origin) <= double(kMaxMeanOrigin))) {
+      return Invalid("mean step " + std::to_string(mean_step) + " too small for a mean centred at " +
+                     std::to_string(values.mean()) + " (more than 2^52 steps from the origin)");
     }
-    q.mean[static_cast<size_t>(i)] = static_cast<int32_t>(scaled);
+    q.layout.mean_origin[k] = static_cast<int64_t>(origin);
+    for (Eigen::Index f = 0; f < third; ++f) {
+      // Both terms are integers below 2^53: the difference is exact.
+      const double scaled = std::round(values[f] / mean_step) - origin;
+      if (std::abs(scaled) > kMaxMeanMagnitude) {
+        return Invalid("mean step " + std::to_string(mean_step) + " too small for the mean's motion: " +
+                       std::to_string(values[f]) + " lies more than 2^28 steps from its centre " +
+                       std::to_string(values.mean()) + " (use MeanStepForMotion)");
+      }
+      q.mean[static_cast<size_t>(k * third + f)] = static_cast<int32_t>(scaled);
+    }
   }
   const int32_t scale = BasisScale(basis_bits);
   q.basis.resize(static_cast<size_t>(basis.size()));
@@ -122,6 +134,17 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
     }
   }
   return q;
+}
+
+double MeanStepForMotion(const Eigen::VectorXd& mean, double step) {
+  const Eigen::Index third = mean.size() / 3;
+  double spread = 0;
+  for (int k = 0; k < 3 && third > 0; ++k) {
+    const auto values = mean.segment(k * third, third);
+    spread = std::max(spread, (values.array() - values.mean()).abs().maxCoeff());
+  }
+  // Rounding the origin and each value adds at most one step to |q|.
+  return std::max(step, spread / double(kMaxMeanMagnitude - 2));
 }
 
 double DefaultMeanStep(const Eigen::MatrixXd& trajectories, uint32_t num_frames) {
@@ -142,7 +165,10 @@ double DefaultMeanStep(const TrajectoryRows& trajectories) {
     const double extent = column.maxCoeff() - column.minCoeff();
     diagonal2 += extent * extent;
   }
-  const double diagonal = std::sqrt(diagonal2);
+  return MeanStepOfDiagonal(std::sqrt(diagonal2));
+}
+
+double MeanStepOfDiagonal(double diagonal) {
   return (diagonal > 0.0 && std::isfinite(diagonal)) ? diagonal * kRelativeMeanStep : kRelativeMeanStep;
 }
 

@@ -29,8 +29,9 @@ namespace ddc::pca {
 // for orthonormal columns) as specified in pca/basis_shared.h.
 // Errors: kInvalidArgument when mean.size() is not a positive multiple of 3, basis.rows() differs
 // from it, a value is not finite, a basis entry has |b| > 1 + 1e-9, basis_bits is outside
-// [kMinBasisBits, kMaxBasisBits], mean_step is not finite and > 0, or |μ / mean_step| exceeds
-// kMaxMeanMagnitude (step too small for the extent). Thread-safe.
+// [kMinBasisBits, kMaxBasisBits], mean_step is not finite and > 0, a third's centroid lies more
+// than kMaxMeanOrigin steps from 0, or a value more than kMaxMeanMagnitude steps from its third's
+// centroid (step too small for the motion: see MeanStepForMotion). Thread-safe.
 Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis,
                                      int basis_bits, double mean_step);
 
@@ -40,6 +41,14 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
 // 2^-16 for a degenerate first frame (all vertices at one point).
 double DefaultMeanStep(const Eigen::MatrixXd& trajectories, uint32_t num_frames);
 double DefaultMeanStep(const TrajectoryRows& trajectories);
+// The same rule for a diagonal the caller measured (e.g. over the vertices faces reference).
+double MeanStepOfDiagonal(double diagonal);
+
+// `step`, or the finest coarser step at which every value of the mean (3F) lies within
+// kMaxMeanMagnitude steps of its third's rounded centroid (QuantizeBasis's range): an animation
+// that travels more than 2^28 steps (4096 first-frame diagonals at the default step) gets a
+// coarser mean rather than an error.
+double MeanStepForMotion(const Eigen::VectorXd& mean, double step);
 
 // How the temporal prediction order of each vector is chosen.
 enum class PredictionChoice {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "pca/basis_shared.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -32,6 +33,12 @@ Status ValidateBasisLayout(const BasisLayout& layout) {
   }
   if (!(layout.mean_step > 0.0) || !std::isfinite(layout.mean_step)) {
     return invalid("basis layout: mean step must be finite and > 0");
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (layout.mean_origin[k] < -kMaxMeanOrigin || layout.mean_origin[k] > kMaxMeanOrigin) {
+      return invalid("basis layout: mean origin " + std::to_string(layout.mean_origin[k]) +
+                     " of axis " + std::to_string(k) + " beyond 2^52 steps");
+    }
   }
   const uint64_t width = 3 * uint64_t{layout.num_frames};
   if (layout.rank > width) {
@@ -75,9 +82,13 @@ Status UndoPrediction(const int32_t* residuals, uint32_t num_frames, TemporalPre
 }
 
 Eigen::VectorXd DequantizeMean(const QuantizedBasis& quantized) {
+  const BasisLayout& layout = quantized.layout;
   Eigen::VectorXd mean(static_cast<Eigen::Index>(quantized.mean.size()));
   for (size_t i = 0; i < quantized.mean.size(); ++i) {
-    mean[static_cast<Eigen::Index>(i)] = quantized.mean[i] * quantized.layout.mean_step;
+    const size_t axis = std::min<size_t>(i / layout.num_frames, 2);
+    // o_k + q is an integer below 2^52: exact in a double, so one rounding, the product's.
+    const auto steps = static_cast<double>(layout.mean_origin[axis] + quantized.mean[i]);
+    mean[static_cast<Eigen::Index>(i)] = steps * layout.mean_step;
   }
   return mean;
 }

@@ -6,10 +6,13 @@
 // Quantization (all vectors in the trajectory layout of pca/trajectory_layout.h, index k·F + f):
 //   basis  B (3F × r), orthonormal, so every entry lies in [−1, 1]:
 //            q = round(b · S),  S = 2^(basis_bits − 1) − 1,  q in [−S, S];  b̂ = q / S
-//   mean   μ (3F), in the animation's units, with a step h > 0 chosen by the encoder:
-//            q = round(μ / h),  |q| <= kMaxMeanMagnitude;                 μ̂ = q · h
+//   mean   μ (3F), in the animation's units, with a step h > 0 chosen by the encoder and an
+//          origin o_k per axis (integer, in steps: the rounded centroid of the axis's third):
+//            q = round(μ / h) − o_k,  |q| <= kMaxMeanMagnitude;          μ̂ = (o_k + q) · h
 // round() is to nearest, halves away from zero. b̂ and μ̂ are single IEEE-754 double operations
-// on both sides (one division, one multiplication), hence bit-identical everywhere.
+// on both sides (one division, one multiplication of an exact integer), hence bit-identical
+// everywhere. The origin makes the mean's range relative to the motion, not to the position:
+// an animation 10 km from the origin quantizes as finely as one at it.
 //
 // Temporal prediction, in integers, inside each 3F-vector and separately in each of its x, y, z
 // thirds s_0 .. s_{F−1} (the thirds never predict from each other):
@@ -34,6 +37,8 @@ inline constexpr int kMinBasisBits = 2;
 inline constexpr int kMaxBasisBits = 24;
 // Largest |q| of a quantized mean entry (so second-order residuals fit in int32 comfortably).
 inline constexpr int32_t kMaxMeanMagnitude = (1 << 28) - 1;
+// Largest |o_k| of a mean origin: o_k + q stays below 2^52, so it is exact in a double.
+inline constexpr int64_t kMaxMeanOrigin = (int64_t{1} << 52) - (int64_t{1} << 28);
 
 // S = 2^(bits − 1) − 1 for bits in [kMinBasisBits, kMaxBasisBits].
 inline int32_t BasisScale(int basis_bits) { return (int32_t{1} << (basis_bits - 1)) - 1; }
@@ -53,10 +58,11 @@ struct BasisLayout {
   uint32_t rank = 0;        // r >= 0 basis vectors
   int basis_bits = 0;       // in [kMinBasisBits, kMaxBasisBits]
   double mean_step = 0.0;   // h: finite, > 0
+  std::array<int64_t, 3> mean_origin{};  // o_k, in steps of h: |o_k| <= kMaxMeanOrigin
 };
 
 // Checks a layout: kInvalidArgument naming the bad field (F = 0, bits out of range, step not
-// finite or <= 0, r > 3F, or 3F·(r + 1) values exceeding 2^31).
+// finite or <= 0, an origin beyond kMaxMeanOrigin, r > 3F, or 3F·(r + 1) values exceeding 2^31).
 Status ValidateBasisLayout(const BasisLayout& layout);
 
 // The quantized mean and basis: every integer that is entropy-coded.

@@ -6,6 +6,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <new>
 #include <string>
@@ -235,6 +236,22 @@ Result<PcaResult> ComputePca(const TrajectoryRows& trajectories, const PcaOption
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::kResourceExhausted, "out of memory in trajectory PCA");
   }
+}
+
+CentredEnergies CentredEnergiesOf(const TrajectoryRows& trajectories, const std::vector<uint8_t>& kept) {
+  assert(kept.size() == static_cast<size_t>(trajectories.rows()));
+  bool finite = true;
+  const Eigen::VectorXd mean = MeanTrajectory(trajectories, &finite);
+  CentredEnergies energies;
+  ForEachCentredRowBlock(trajectories, 0, trajectories.rows(), mean,
+                         [&](Eigen::Index first, const Eigen::MatrixXd& block) {
+                           for (Eigen::Index i = 0; i < block.rows(); ++i) {
+                             const double e = block.row(i).squaredNorm();
+                             energies.total += e;
+                             if (kept[static_cast<size_t>(first + i)]) energies.kept += e;
+                           }
+                         });
+  return energies;
 }
 
 double ResidualEnergy(const Eigen::VectorXd& spectrum, double total_energy, int r) {

@@ -103,6 +103,15 @@ Result<PcaResult> ComputePca(const Eigen::MatrixXd& trajectories, const PcaOptio
 // Bit-identical to the matrix overload on the same values.
 Result<PcaResult> ComputePca(const TrajectoryRows& trajectories, const PcaOptions& options = {});
 
+// The energy of the centred trajectories, ‖T − 1·μᵀ‖_F² with μ the mean of all rows (the PCA's
+// mean), in total and over the rows with kept[v] != 0 alone: a KG that counts only those rows
+// is KG · sqrt(total / kept) at any rank. kept has one entry per row (asserted). Thread-safe.
+struct CentredEnergies {
+  double total = 0.0;
+  double kept = 0.0;
+};
+CentredEnergies CentredEnergiesOf(const TrajectoryRows& trajectories, const std::vector<uint8_t>& kept);
+
 // --- Spectrum queries, for rate control. spectrum: λ descending; total_energy: Σ λ (= ‖X‖_F²).
 // Residual energy ‖X − X·B_r·B_rᵀ‖_F² = total − Σ_{i<=r} λ_i, clamped at 0. r is clamped to
 // [0, spectrum.size()].

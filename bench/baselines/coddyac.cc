@@ -45,7 +45,7 @@ namespace {
 
 using ddc::laplacian::MeshTopology;
 constexpr uint32_t kNone = MeshTopology::kNone;
-constexpr uint64_t kHeaderBytes = 32;  // V, F, r, bits, steps: what a container would hold
+constexpr uint64_t kHeaderBytes = 56;  // V, F, r, bits, steps, mean origin: what a container would hold
 
 // One vertex in coding order and its predictor: parallelogram ref[0] + ref[1] - ref[2], or
 // the floor of the mean of ref[0 .. count) (count 0: zero).
@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
       ddc::connectivity::DecodeConnectivity(connectivity_payload.data(), connectivity_payload.size());
   if (!decoded_connectivity.ok()) return ddc::bench::Fail("decode connectivity", decoded_connectivity.status());
   ddc::bitstream::ByteReader basis_in(basis_payload.data(), basis_payload.size());
-  const ddc::pca::BasisLayout layout{F, static_cast<uint32_t>(Cq.cols()), basis_bits, mean_step};
+  const ddc::pca::BasisLayout layout = quantized_basis.value().layout;  // what the header carries
   auto decoded_basis = ddc::pca::DecodeBasis(&basis_in, layout);
   if (!decoded_basis.ok()) return ddc::bench::Fail("decode basis", decoded_basis.status());
   auto decoded_topology = ddc::laplacian::MeshTopology::Build(

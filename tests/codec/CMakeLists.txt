@@ -4,9 +4,10 @@ ddc_add_gtest(NAME codec_tests SOURCES
   coding_blocks_test.cc
   dd_weight_coding_test.cc
   decode_robustness_test.cc
-  frame_decoder_test.cc)
+  frame_decoder_test.cc
+  reference_extent_test.cc)
 
-# Golden streams (tests/golden/v2): content shared by the test and the one-off generator.
+# Golden streams (tests/golden/v2, v3): content shared by the test and the one-off generator.
 add_library(codec_golden_streams STATIC golden_streams.cc)
 target_link_libraries(codec_golden_streams PUBLIC ddc_internal)
 ddc_add_gtest(NAME codec_golden_tests SOURCES golden_codec_test.cc LABELS golden)

@@ -2,9 +2,11 @@
 // The codec's own coding blocks, each round-tripped on its own.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "bitstream/byte_io.h"
+#include "bitstream/container_shared.h"
 #include "codec/anchors_decoder.h"
 #include "codec/anchors_encoder.h"
 #include "codec/integer_columns_decoder.h"
@@ -83,6 +85,7 @@ TEST(AnchorsTest, RoundTripsIndicesAndCoefficients) {
 }
 
 TEST(StreamParametersTest, RoundTripsAndRejectsBadFields) {
+  constexpr uint16_t kVersion = bitstream::kContainerFormatVersion;
   StreamParameters p;
   p.laplacian = LaplacianKind::kDd;
   p.weight_bits = 10;
@@ -90,25 +93,54 @@ TEST(StreamParametersTest, RoundTripsAndRejectsBadFields) {
   p.mean_step = 1.0 / 4096;
   p.anchor_weight = 1.0;
   p.num_anchors = 7;
+  p.mean_origin = {-5, 0, int64_t{1} << 40};
   std::vector<uint8_t> bytes = SerializeStreamParameters(p);
-  const auto parsed = ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100);
+  const auto parsed = ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100, kVersion);
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   EXPECT_EQ(parsed.value().weight_bits, 10);
   EXPECT_EQ(parsed.value().delta_step, 0.125);
   EXPECT_EQ(parsed.value().num_anchors, 7u);
+  EXPECT_EQ(parsed.value().mean_origin, p.mean_origin);
   // Weight bits are meaningless for Tutte.
-  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kTutte, 100).status().code(),
+  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kTutte, 100, kVersion).status().code(),
             StatusCode::kCorruptData);
   // More anchors than vertices.
-  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 5).status().code(),
+  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 5, kVersion).status().code(),
             StatusCode::kCorruptData);
   bytes.push_back(0);
-  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100).status().code(),
+  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100, kVersion).status().code(),
             StatusCode::kCorruptData);
   EXPECT_EQ(LaplacianKindFromHeaderFlags(HeaderFlags(LaplacianKind::kCotanAverage, true)).value(),
             LaplacianKind::kCotanAverage);
   EXPECT_FALSE(LaplacianKindFromHeaderFlags(1u << 20).ok());
   EXPECT_FALSE(LaplacianKindFromHeaderFlags(200u << kHeaderLaplacianShift).ok());
+}
+
+TEST(StreamParametersTest, MeanOriginIsReadFromVersion3AndAbsentBefore) {
+  StreamParameters p;
+  p.laplacian = LaplacianKind::kTutte;
+  p.weight_bits = 0;
+  p.delta_step = 0.5;
+  p.mean_step = 0.25;
+  p.num_anchors = 1;
+  p.mean_origin = {7, -8, 9};
+  const std::vector<uint8_t> v3 = SerializeStreamParameters(p);
+  const auto parsed = ParseStreamParameters(v3.data(), v3.size(), LaplacianKind::kTutte, 4, 3);
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  EXPECT_EQ(parsed.value().mean_origin, p.mean_origin);
+  // Version 2 has no origin: the same fields without the 24 origin bytes, origin 0.
+  std::vector<uint8_t> v2 = v3;
+  v2.erase(v2.begin() + 9, v2.begin() + 33);  // after u8 basis_bits, f64 mean_step
+  const auto old = ParseStreamParameters(v2.data(), v2.size(), LaplacianKind::kTutte, 4, 2);
+  ASSERT_TRUE(old.ok()) << old.status().ToString();
+  EXPECT_EQ(old.value().mean_origin, (std::array<int64_t, 3>{0, 0, 0}));
+  EXPECT_EQ(old.value().delta_step, 0.5);
+  // A version-3 reader sees the short chunk as truncated; an origin beyond 2^52 is corrupt.
+  EXPECT_FALSE(ParseStreamParameters(v2.data(), v2.size(), LaplacianKind::kTutte, 4, 3).ok());
+  p.mean_origin[1] = int64_t{1} << 53;
+  const std::vector<uint8_t> far = SerializeStreamParameters(p);
+  EXPECT_EQ(ParseStreamParameters(far.data(), far.size(), LaplacianKind::kTutte, 4, 3).status().code(),
+            StatusCode::kCorruptData);
 }
 
 }  // namespace

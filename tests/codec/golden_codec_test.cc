@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// Golden streams of format version 2: the decoder still reads them, to the same integers
-// (symbol-layer hash) and within tolerance of the reference positions; the encoder still
-// writes them byte for byte on this build's reference platform.
+// Golden streams of every format version that carries an animation (2, 3): the decoder still
+// reads them, to the same integers (symbol-layer hash) and within tolerance of the reference
+// positions; the encoder writes the newest version's symbols again on this build's reference
+// platform.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -23,19 +24,29 @@ std::vector<uint8_t> ReadBytes(const std::string& path) {
   return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-class CodecGoldenTest : public ::testing::Test {
+// The newest golden directory: what the encoder writes today.
+constexpr const char* kCurrentGoldenVersion = "v3";
+
+std::string GoldenDir(const std::string& version) { return ddc::testing::TestDataDir() + "/golden/" + version + "/"; }
+
+nlohmann::json ReadExpected(const std::string& dir) {
+  std::ifstream in(dir + "expected_codec.json");
+  EXPECT_TRUE(in) << "missing " << dir << "expected_codec.json";
+  return in ? nlohmann::json::parse(in) : nlohmann::json::object();
+}
+
+class CodecGoldenTest : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
-    dir_ = ddc::testing::TestDataDir() + "/golden/v2/";
-    std::ifstream in(dir_ + "expected_codec.json");
-    ASSERT_TRUE(in) << "missing " << dir_ << "expected_codec.json";
-    expected_ = nlohmann::json::parse(in);
+    dir_ = GoldenDir(GetParam());
+    expected_ = ReadExpected(dir_);
+    ASSERT_FALSE(expected_.empty());
   }
   std::string dir_;
   nlohmann::json expected_;
 };
 
-TEST_F(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
+TEST_P(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
   ASSERT_EQ(expected_.size(), ddc::testing::CodecGoldenStreams().size());
   for (const auto& [name, e] : expected_.items()) {
     SCOPED_TRACE(name);
@@ -63,7 +74,7 @@ TEST_F(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
   }
 }
 
-TEST_F(CodecGoldenTest, EveryStrictPrefixAndFlippedByteOfAGoldenStreamIsRejected) {
+TEST_P(CodecGoldenTest, EveryStrictPrefixAndFlippedByteOfAGoldenStreamIsRejected) {
   const std::vector<uint8_t> bytes = ReadBytes(dir_ + "tube_dd.ddm");
   ASSERT_FALSE(bytes.empty());
   for (size_t n = 0; n < bytes.size(); ++n) {
@@ -77,23 +88,28 @@ TEST_F(CodecGoldenTest, EveryStrictPrefixAndFlippedByteOfAGoldenStreamIsRejected
   }
 }
 
-TEST_F(CodecGoldenTest, SymbolLayerIsReproducedByTheEncoder) {
+TEST(CodecGoldenEncoderTest, SymbolLayerIsReproducedByTheEncoder) {
   // The entropy-coded integers depend on floating-point PCA and fits, so only a build that
   // computes them identically reproduces them; the symbols (not the metadata, which holds
-  // the library version) must then match.
+  // the library version) must then match. Older versions' symbols are history.
+  const nlohmann::json expected = ReadExpected(GoldenDir(kCurrentGoldenVersion));
+  ASSERT_EQ(expected.size(), ddc::testing::CodecGoldenStreams().size());
   for (const auto& golden : ddc::testing::CodecGoldenStreams()) {
     SCOPED_TRACE(golden.name);
     const auto stream = Encode(golden.animation(), golden.options);
     ASSERT_TRUE(stream.ok()) << stream.status().ToString();
     const auto symbols = codec::DecodeSymbols(stream.value().bytes.data(), stream.value().bytes.size(), {});
     ASSERT_TRUE(symbols.ok());
-    const auto& e = expected_[golden.name];
+    const auto& e = expected[golden.name];
     if (codec::SymbolLayerHash(symbols.value()) != std::stoull(e["symbol_hash"].get<std::string>(), nullptr, 16)) {
       ADD_FAILURE() << "re-encoding gives other symbols: the encoder changed (or this platform's "
                        "floating point differs from the golden files' machine)";
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest, ::testing::Values("v2", "v3"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
 
 }  // namespace
 }  // namespace ddc

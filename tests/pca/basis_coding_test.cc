@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -58,7 +59,10 @@ TEST(QuantizeBasisTest, ScalesAndRoundsAsDocumented) {
   EXPECT_EQ(q.layout.num_frames, 2u);
   EXPECT_EQ(q.layout.rank, 2u);
   EXPECT_EQ(BasisScale(8), 127);
-  EXPECT_EQ(q.mean, (std::vector<int32_t>{0, 3, -3, 6, 2000, -15}));  // halves away from zero
+  // round(μ / h) = {0, 3 | -3, 6 | 2000, -15} (halves away from zero), less each third's origin
+  // round(centroid / h) = round(1.25), round(1.75), round(992.6).
+  EXPECT_EQ(q.layout.mean_origin, (std::array<int64_t, 3>{1, 2, 993}));
+  EXPECT_EQ(q.mean, (std::vector<int32_t>{-1, 2, -5, 4, 1007, -1008}));
   EXPECT_EQ(q.vector(0)[0], 127);
   EXPECT_EQ(q.vector(1)[0], -127);
   EXPECT_EQ(q.vector(0)[1], 64);  // round(63.5)
@@ -85,8 +89,31 @@ TEST(QuantizeBasisTest, RejectsWhatCannotBeQuantized) {
   EXPECT_EQ(QuantizeBasis(mean, basis, 16, 1e-3).status().code(), StatusCode::kInvalidArgument);
   basis(2, 0) = 0.0;
   Eigen::VectorXd far = mean;
-  far[1] = 1e6;  // 1e9 steps > kMaxMeanMagnitude
+  far[1] = 1e6;  // moves 1e9 steps: more than kMaxMeanMagnitude from its centroid
   EXPECT_EQ(QuantizeBasis(far, basis, 16, 1e-3).status().code(), StatusCode::kInvalidArgument);
+  // A coarser step that MeanStepForMotion finds fits it, to within half a step.
+  const double step = MeanStepForMotion(far, 1e-3);
+  EXPECT_GT(step, 1e-3);
+  const Result<QuantizedBasis> fitted = QuantizeBasis(far, basis, 16, step);
+  ASSERT_TRUE(fitted.ok()) << fitted.status().ToString();
+  EXPECT_LE((DequantizeMean(fitted.value()) - far).cwiseAbs().maxCoeff(), 0.5 * step * (1 + 1e-12));
+  EXPECT_EQ(MeanStepForMotion(mean, 1e-3), 1e-3);  // already fits: unchanged
+}
+
+TEST(QuantizeBasisTest, FarFromTheOriginQuantizesAsFinelyAsAtIt) {
+  // The same motion 10^7 steps away: the origin takes the offset, the integers stay small.
+  Eigen::VectorXd near(6);
+  near << 0.1, -0.2, 0.3, 0.25, -0.05, 0.0;
+  const Eigen::VectorXd far = near.array() + 1e4;
+  const Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(6, 1);
+  const QuantizedBasis qn = QuantizeBasis(near, basis, 16, 1e-3).value();
+  const QuantizedBasis qf = QuantizeBasis(far, basis, 16, 1e-3).value();
+  EXPECT_EQ(qf.layout.mean_origin[0], qn.layout.mean_origin[0] + 10000000);
+  for (int32_t v : qf.mean) EXPECT_LE(std::abs(v), 300);
+  EXPECT_LE((DequantizeMean(qf) - far).cwiseAbs().maxCoeff(), 0.5e-3 + 1e-9);
+  // Beyond 2^52 steps from the origin there is no exact integer grid left.
+  const Eigen::VectorXd beyond = near.array() + 1e13;
+  EXPECT_EQ(QuantizeBasis(beyond, basis, 16, 1e-3).status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(DefaultMeanStepTest, IsFirstFrameDiagonalOver65536) {

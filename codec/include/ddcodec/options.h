@@ -50,7 +50,8 @@ struct EncoderOptions {
 
   // δ quantization: one uniform step for all r coefficient columns. `delta_step` > 0 is
   // absolute, in input units; otherwise step = diagonal of the first frame's bounding box
-  // times 2^-delta_bits (so +1 bit halves the step). delta_bits in 1..30.
+  // (over the vertices that triangles reference: EncodeStats::reference_diagonal) times
+  // 2^-delta_bits (so +1 bit halves the step). delta_bits in 1..30.
   double delta_step = 0.0;
   uint32_t delta_bits = 11;
 
@@ -111,6 +112,10 @@ struct EncodeStats {
   uint32_t weight_bits = 0;    // DD kinds: weight bits actually used; 0 for the other kinds
   uint32_t num_components = 0;
   double delta_step = 0;       // step actually used, input units
+  // The unit of relative steps: frame 0's bounding-box diagonal over the vertices some
+  // triangle references; unreferenced_vertices were left out of it (but are coded).
+  double reference_diagonal = 0;
+  uint32_t unreferenced_vertices = 0;
   double pca_kg = 0;           // KG error (percent) of the PCA alone, before δ quantization
   double kg = 0;               // KG error (percent) of what the decoder reconstructs: the
                                // encoder decodes its own stream before returning it
