@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "base/status_macros.h"
+#include "codec/reference_extent_encoder.h"
 #include "ddcodec/decoder.h"
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
@@ -52,22 +53,6 @@ constexpr double kMaxStepMove = 4.0;      // bits per secant move before a brack
 constexpr uint32_t kMaxInnerTrials = 8;   // per step search
 constexpr double kMoveGain = 0.005;       // a shape must be 0.5 % better to be taken
 
-// Diagonal of the axis-aligned bounding box of frame 0 (the encoder's unit of relative
-// steps, options.h).
-double FirstFrameDiagonal(const AnimatedMesh& animation) {
-  double lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = animation.positions[k];
-  for (uint32_t v = 0; v < animation.num_vertices; ++v) {
-    for (int k = 0; k < 3; ++k) {
-      const double x = animation.positions[size_t{v} * 3 + k];
-      lo[k] = std::min(lo[k], x);
-      hi[k] = std::max(hi[k], x);
-    }
-  }
-  return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
-
 // The parameters a candidate fixes; the δ step is searched for each.
 struct Shape {
   uint32_t basis_size = 0;    // 0: the encoder's rule (base.target_pca_kg)
@@ -79,7 +64,10 @@ struct Shape {
   }
 };
 
+bool SameShape(const Shape& a, const Shape& b) { return !(a < b) && !(b < a); }
+
 struct Evaluated {
+  Shape shape;  // the shape the trial encoded
   RateControlTrial trial;
   EncodedStream stream;
   EncoderOptions options;
@@ -126,12 +114,15 @@ class Searcher {
   Result<Evaluated> Trial(const Shape& shape, double delta_bits, bool measure);
   Status Measure(Evaluated* e);
   Status Finish();
-  Result<Candidate> Evaluate(const Shape& shape, double start_bits);
+  // The step search of one shape, from start_bits; `seed`, a trial of the same shape made
+  // earlier (the probe), is its first point instead of a new trial.
+  Result<Candidate> Evaluate(const Shape& shape, double start_bits, const Evaluated* seed);
   void Score(Candidate* c) const;
   static bool Better(const Candidate& a, const Candidate& b, double gain);
-  // Evaluates a shape not tried before (its step search starts from `reference`'s step, or
-  // kStartDeltaBits); with follow_rule, a shape whose step ends far from the one its basis
-  // bits were chosen for is evaluated again with the rule's bits. True if it became the best.
+  // Evaluates a shape whose step search has not run (it starts from `reference`'s step, or
+  // kStartDeltaBits; a reference of the same shape is the search's first point); with
+  // follow_rule, a shape whose step ends far from the one its basis bits were chosen for is
+  // evaluated again with the rule's bits. True if it became the best.
   Result<bool> TryShape(const Shape& shape, const Evaluated* reference, bool follow_rule);
   Status PatternSearch();
 
@@ -143,7 +134,7 @@ class Searcher {
   double rate_slope_ = kDefaultRateSlope;           // g-units (ln) per δ bit
   double distortion_slope_ = kDefaultDistortionSlope;
   std::vector<RateControlTrial> trials_;
-  std::map<Shape, bool> tried_;
+  std::map<Shape, bool> tried_;  // shapes whose step search ran (a lone probe trial is not one)
   int bits_offset_ = 0;  // learned correction of the basis-bits rule (effort 2)
   std::optional<Candidate> best_;
   Clock::time_point start_ = Clock::now();
@@ -219,6 +210,7 @@ Status Searcher::Measure(Evaluated* e) {
 Result<Evaluated> Searcher::Trial(const Shape& shape, double delta_bits, bool measure) {
   const auto t0 = Clock::now();
   Evaluated e;
+  e.shape = shape;
   e.options = base_;
   e.options.basis_size = shape.basis_size;
   e.options.anchor_count = shape.anchor_count;
@@ -251,7 +243,7 @@ Result<Evaluated> Searcher::Trial(const Shape& shape, double delta_bits, bool me
 // Secant steps (slope learned from earlier shapes) until the goal is bracketed, then
 // regula falsi with the Illinois modification. Returns an invalid candidate when the trial
 // budget ran out before any trial of this shape.
-Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits) {
+Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits, const Evaluated* seed) {
   const bool rate = RateTarget();
   const double tol = rc_.tolerance;
   const double rate_tol = std::min(tol / 3, 0.01);
@@ -279,9 +271,17 @@ Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits) {
     return fa ? a.trial.bpfv < b.trial.bpfv : Distortion(a, measure) < Distortion(b, measure);
   };
 
-  double x = std::clamp(start_bits, kMinDeltaBits, kMaxDeltaBits);
-  for (uint32_t inner = 0; inner < kMaxInnerTrials && BudgetLeft(); ++inner) {
-    DDC_ASSIGN_OR_RETURN(Evaluated e, Trial(shape, x, /*measure=*/measure == RateMeasure::kSted && !rate));
+  double x = seed ? seed->trial.delta_bits : std::clamp(start_bits, kMinDeltaBits, kMaxDeltaBits);
+  for (uint32_t inner = 0; inner < kMaxInnerTrials; ++inner) {
+    const bool seeded = seed != nullptr && inner == 0;
+    if (!seeded && !BudgetLeft()) break;
+    Evaluated e;
+    if (seeded) {
+      e = *seed;
+      if (measure == RateMeasure::kSted && !rate) DDC_RETURN_IF_ERROR(Measure(&e));
+    } else {
+      DDC_ASSIGN_OR_RETURN(e, Trial(shape, x, /*measure=*/measure == RateMeasure::kSted && !rate));
+    }
     const double g = rate ? std::log(e.trial.bpfv / goal)
                           : std::log(goal / std::max(Distortion(e, measure), 1e-300));
     const bool done = accepted(e);
@@ -366,15 +366,16 @@ bool Searcher::Better(const Candidate& a, const Candidate& b, double gain) {
 Result<bool> Searcher::TryShape(const Shape& shape, const Evaluated* reference, bool follow_rule) {
   if (tried_.count(shape) || !BudgetLeft()) return false;
   tried_[shape] = true;
-  DDC_ASSIGN_OR_RETURN(Candidate c,
-                       Evaluate(shape, reference ? StartBits(shape, *reference) : kStartDeltaBits));
+  const Evaluated* seed = reference != nullptr && SameShape(reference->shape, shape) ? reference : nullptr;
+  DDC_ASSIGN_OR_RETURN(
+      Candidate c, Evaluate(shape, reference ? StartBits(shape, *reference) : kStartDeltaBits, seed));
   if (!c.valid) return false;
   if (follow_rule && rc_.search_basis_bits && BudgetLeft()) {
     Shape fixed = shape;
     fixed.basis_bits = BasisBits(c.best.trial.delta_bits);
     if (fixed.basis_bits != shape.basis_bits && !tried_.count(fixed)) {
       tried_[fixed] = true;
-      DDC_ASSIGN_OR_RETURN(Candidate again, Evaluate(fixed, StartBits(fixed, c.best)));
+      DDC_ASSIGN_OR_RETURN(Candidate again, Evaluate(fixed, StartBits(fixed, c.best), nullptr));
       if (again.valid && Better(again, c, 0)) c = std::move(again);
     }
   }
@@ -421,7 +422,7 @@ Status Searcher::PatternSearch() {
         break;
     }
     if (!rc_.search_basis_bits) t.basis_bits = base_.basis_bits;
-    if (!(t < s) && !(s < t)) return std::nullopt;
+    if (SameShape(t, s)) return std::nullopt;
     return t;
   };
   const int rounds = rc_.effort >= 2 ? 2 : 1;
@@ -451,7 +452,7 @@ Status Searcher::PatternSearch() {
 }
 
 Status Searcher::Run() {
-  diagonal_ = FirstFrameDiagonal(animation_);
+  diagonal_ = FirstFrameReferenceExtent(animation_).diagonal;  // the encoder's unit too
   DDC_FAIL_IF(!(diagonal_ > 0) || !std::isfinite(diagonal_), kInvalidArgument,
               "the first frame has no extent: rate control needs a nonzero bounding box");
   {
@@ -484,9 +485,10 @@ Status Searcher::Run() {
     } else {
       // A probe at a small r measures the rate parts that do not grow with r (rate targets),
       // or relates STED to KG so that the KG rule applies (STED targets).
+      // The probe is a trial, not a search: when the first shape below is the probe's (small
+      // meshes, whose r rule gives kProbeBasisSize), its step search starts from this trial.
       const Shape probe_shape = RuleShape(std::min<uint32_t>(MaxRank(), kProbeBasisSize),
                                           anchor_count, nullptr);
-      tried_[probe_shape] = true;
       DDC_ASSIGN_OR_RETURN(probe, Trial(probe_shape, kStartDeltaBits, /*measure=*/!RateTarget()));
       if (RateTarget()) {
         double variable = 0;
@@ -502,8 +504,9 @@ Status Searcher::Run() {
       }
     }
   }
-  // The first shape; its step search starts where the probe predicts the target.
-  const Evaluated* reference = probe && RateTarget() ? &*probe : nullptr;
+  // The first shape; its step search starts where the probe predicts the target (rate
+  // targets), or from the probe itself when the shapes agree.
+  const Evaluated* reference = probe ? &*probe : nullptr;
   DDC_RETURN_IF_ERROR(
       TryShape(RuleShape(basis_size, anchor_count, reference), reference, /*follow_rule=*/true).status());
   if (!best_) return Status(StatusCode::kInternal, "rate control ran no trial");

@@ -3,7 +3,8 @@
 # builds, runs every test, builds the golden tests at -O0 (Debug) and runs them (the encoder
 # must give the same symbols in both build types, docs/DETERMINISM.md), then rebuilds with
 # AddressSanitizer + UndefinedBehaviorSanitizer and runs the suite again (the install
-# consumers and benchmarks are left out of that last run). DDC_SKIP_DEBUG=1 and
+# consumers, benchmarks and the rate-control property sweep, ctest label property, are left
+# out of that last run). DDC_SKIP_DEBUG=1 and
 # DDC_SKIP_SANITIZERS=1 skip those stages.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -24,5 +25,5 @@ if [ "${DDC_SKIP_SANITIZERS:-0}" != 1 ]; then
   bash "$root/scripts/build.sh" "$root/build-asan" -DDDC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DDDC_BUILD_BENCH=OFF
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure -LE 'install|bench'
+    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure -LE 'install|bench|property'
 fi

@@ -24,6 +24,10 @@ ddc_add_gtest(NAME codec_tools_tests SOURCES
   rate_control_test.cc
   stream_inspect_test.cc)
 
+# Every rate and distortion target on every procedural kind ends in a stream (issue 16).
+ddc_add_gtest(NAME codec_rate_control_property_tests SOURCES rate_control_property_test.cc
+  LABELS "unit;property" TIMEOUT 600)
+
 # Hostile headers (issue 11): its own binary, because it replaces operator new and wraps malloc
 # and friends to count what the decoder allocates (Eigen's storage included).
 ddc_add_gtest(NAME codec_hostile_header_tests SOURCES hostile_header_test.cc)
