@@ -54,6 +54,21 @@ int Fail(const char* tool, const Status& status, Phase phase);
 // Prints "TOOL: error: MESSAGE" on stderr and returns code.
 int Fail(const char* tool, ExitCode code, const std::string& message);
 
+// A tool's failure report: always the Fail line on stderr; when `json` is set (the tool's
+// --json), also one object on stdout, {"error": {"tool", "exit_code", "status" (the StatusCode
+// name, for a Status), "message"}}, so that a script reading stdout learns why it failed.
+class FailureReport {
+ public:
+  FailureReport(const char* tool, bool json) : tool_(tool), json_(json) {}
+  int operator()(const Status& status, Phase phase) const;
+  int operator()(ExitCode code, const std::string& message) const;
+
+ private:
+  void PrintJson(ExitCode code, const char* status_name, const std::string& message) const;
+  const char* tool_;
+  bool json_;
+};
+
 // Parses the command line. Returns -1 when the tool should go on; otherwise the exit code
 // to return now (0 after --help / --version, kUsage after a parse error, message printed).
 // Adds --version ("TOOL (ddcodec X.Y.Z)") and the exit-code table to the help footer.

@@ -148,24 +148,26 @@ int Main(int argc, char** argv) {
                "rate control: write the closest result even when the target is missed");
 
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
+  // From here on every failure also reaches stdout as JSON with --json.
+  const ddc::cli::FailureReport fail(kTool, json);
 
   // --- Values that CLI11 cannot check alone.
   const ddc::Result<ddc::LaplacianKind> kind = ddc::ParseLaplacianKind(laplacian_name);
-  if (!kind.ok()) return ddc::cli::Fail(kTool, kind.status(), Phase::kUsage);
+  if (!kind.ok()) return fail(kind.status(), Phase::kUsage);
   options.laplacian = kind.value();
   const Preset* preset = FindPreset(preset_name);
   if (preset == nullptr) {
-    return ddc::cli::Fail(kTool, ExitCode::kUsage,
+    return fail(ExitCode::kUsage,
                           "unknown preset '" + preset_name + "' (valid: small, balanced, high)");
   }
   const bool targeted = bpfv_opt->count() + kg_opt->count() + sted_opt->count() > 0;
   if (targeted && (delta_bits_opt->count() || delta_step_opt->count())) {
-    return ddc::cli::Fail(kTool, ExitCode::kUsage,
+    return fail(ExitCode::kUsage,
                           "--delta-bits / --delta-step cannot be combined with a target: rate "
                           "control chooses the step");
   }
   if (targeted && preset_opt->count()) {
-    return ddc::cli::Fail(kTool, ExitCode::kUsage, "--preset cannot be combined with a target");
+    return fail(ExitCode::kUsage, "--preset cannot be combined with a target");
   }
   if (!targeted) {
     // The preset fills what was not given explicitly.
@@ -176,7 +178,7 @@ int Main(int argc, char** argv) {
   options.keep_vertex_order = !no_keep_order;
   options.threads = threads;
   if (const ddc::Status s = ddc::ValidateEncoderOptions(options); !s.ok()) {
-    return ddc::cli::Fail(kTool, s, Phase::kUsage);
+    return fail(s, Phase::kUsage);
   }
   if (targeted) {
     if (bpfv_opt->count()) {
@@ -194,21 +196,21 @@ int Main(int argc, char** argv) {
     } else if (minimize_name == "sted") {
       rc.minimize = ddc::RateMeasure::kSted;
     } else {
-      return ddc::cli::Fail(kTool, ExitCode::kUsage,
+      return fail(ExitCode::kUsage,
                             "unknown --minimize '" + minimize_name + "' (valid: kg, sted)");
     }
     if (!(rc.value > 0) || !std::isfinite(rc.value)) {
-      return ddc::cli::Fail(kTool, ExitCode::kUsage, "the target must be a positive number");
+      return fail(ExitCode::kUsage, "the target must be a positive number");
     }
-    if (rc.effort > 2) return ddc::cli::Fail(kTool, ExitCode::kUsage, "--effort must be 0, 1 or 2");
+    if (rc.effort > 2) return fail(ExitCode::kUsage, "--effort must be 0, 1 or 2");
     if (!(rc.tolerance > 0 && rc.tolerance <= 0.5)) {
-      return ddc::cli::Fail(kTool, ExitCode::kUsage, "--tolerance must be in (0, 0.5]");
+      return fail(ExitCode::kUsage, "--tolerance must be in (0, 0.5]");
     }
-    if (rc.max_trials < 4) return ddc::cli::Fail(kTool, ExitCode::kUsage, "--max-trials must be >= 4");
+    if (rc.max_trials < 4) return fail(ExitCode::kUsage, "--max-trials must be >= 4");
     const bool sted = rc.target == ddc::RateMeasure::kSted ||
                       (rc.target == ddc::RateMeasure::kBpfv && rc.minimize == ddc::RateMeasure::kSted);
     if (sted && no_keep_order) {
-      return ddc::cli::Fail(kTool, ExitCode::kUsage,
+      return fail(ExitCode::kUsage,
                             "STED (--target-sted, --minimize sted) needs the vertex order: drop "
                             "--no-keep-order");
     }
@@ -221,12 +223,12 @@ int Main(int argc, char** argv) {
   }
 
   if (measure && no_keep_order) {
-    return ddc::cli::Fail(kTool, ExitCode::kUsage, "--measure needs the vertex order: drop --no-keep-order");
+    return fail(ExitCode::kUsage, "--measure needs the vertex order: drop --no-keep-order");
   }
 
   // --- Refuse an existing output before doing any work.
   if (const ddc::Status s = ddc::cli::CheckOutputFile(output, force); !s.ok()) {
-    return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
+    return fail(s, Phase::kWriteOutput);
   }
 
   ddc::cli::Progress progress(quiet || json);
@@ -236,7 +238,7 @@ int Main(int argc, char** argv) {
   std::optional<ddc::Result<ddc::AnimationReadResult>> read;
   ddc::cli::RunWithProgress(&progress, "reading", nullptr,
                             [&] { read.emplace(ddc::ReadAnimationFolder(input, read_options)); });
-  if (!read->ok()) return ddc::cli::Fail(kTool, read->status(), Phase::kReadInput);
+  if (!read->ok()) return fail(read->status(), Phase::kReadInput);
   ddc::AnimatedMesh& animation = read->value().animation;
   // Kept for the report: without --measure the encoder takes the animation over.
   const uint32_t num_frames = animation.num_frames, num_vertices = animation.num_vertices;
@@ -284,7 +286,7 @@ int Main(int argc, char** argv) {
     };
     ddc::cli::RunWithProgress(&progress, "encoding", &trial_text,
                               [&] { controlled.emplace(ddc::EncodeToTarget(animation, options, rc)); });
-    if (!controlled->ok()) return ddc::cli::Fail(kTool, controlled->status(), Phase::kProcess);
+    if (!controlled->ok()) return fail(controlled->status(), Phase::kProcess);
   } else {
     ddc::cli::RunWithProgress(&progress, "encoding", nullptr,
                               [&] {
@@ -293,7 +295,7 @@ int Main(int argc, char** argv) {
                                 encoded.emplace(measure ? ddc::Encode(animation, options)
                                                         : ddc::Encode(std::move(animation), options));
                               });
-    if (!encoded->ok()) return ddc::cli::Fail(kTool, encoded->status(), Phase::kProcess);
+    if (!encoded->ok()) return fail(encoded->status(), Phase::kProcess);
   }
   const double encode_seconds = ddc::cli::SecondsSince(start);
   const ddc::EncodedStream& stream = targeted ? controlled->value().stream : encoded->value();
@@ -312,11 +314,11 @@ int Main(int argc, char** argv) {
     quality = controlled->value().quality;
   } else if (measure) {
     const auto decoded = ddc::Decode(stream.bytes.data(), stream.bytes.size());
-    if (!decoded.ok()) return ddc::cli::Fail(kTool, decoded.status(), Phase::kProcess);
+    if (!decoded.ok()) return fail(decoded.status(), Phase::kProcess);
     ddc::MetricOptions metric_options;
     metric_options.num_threads = threads;
     const auto compared = ddc::CompareAnimations(animation, decoded.value(), metric_options);
-    if (!compared.ok()) return ddc::cli::Fail(kTool, compared.status(), Phase::kProcess);
+    if (!compared.ok()) return fail(compared.status(), Phase::kProcess);
     quality = compared.value();
     have_quality = true;
   }
@@ -330,13 +332,13 @@ int Main(int argc, char** argv) {
                   have_quality ? (", KG " + std::to_string(quality.kg) + ", STED " +
                                   std::to_string(quality.sted)).c_str()
                                : "");
-    return ddc::cli::Fail(kTool, ExitCode::kTargetMissed, text);
+    return fail(ExitCode::kTargetMissed, text);
   }
 
   // --- Write.
   start = std::chrono::steady_clock::now();
   if (const ddc::Status s = ddc::cli::WriteFileAtomically(output, stream.bytes, force); !s.ok()) {
-    return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
+    return fail(s, Phase::kWriteOutput);
   }
   const double write_seconds = ddc::cli::SecondsSince(start);
   progress.Done("writing", output);
@@ -358,6 +360,8 @@ int Main(int argc, char** argv) {
     j.Bool("keep_vertex_order", used.keep_vertex_order);
     j.EndObject();
     j.Number("pca_kg", stats.pca_kg).Number("decoder_kg", stats.kg);
+    j.Number("reference_diagonal", stats.reference_diagonal);
+    j.Integer("unreferenced_vertices", stats.unreferenced_vertices);
     j.Integer("components", stats.num_components);
     j.BeginObject("sections");
     for (const ddc::SectionSize& s : stats.sections) {
@@ -399,6 +403,11 @@ int Main(int argc, char** argv) {
     std::printf("  %s, r=%u, basis bits %u, step %.6g, %u anchors, PCA KG %.4f %%\n",
                 ddc::LaplacianKindName(used.laplacian), stats.basis_size, used.basis_bits,
                 stats.delta_step, stats.anchor_count, stats.pca_kg);
+    std::printf("  relative steps in frame 0's bbox diagonal %.6g", stats.reference_diagonal);
+    if (stats.unreferenced_vertices > 0) {
+      std::printf(" (%u unreferenced vertices left out of the box, still coded)", stats.unreferenced_vertices);
+    }
+    std::printf("\n");
     for (const ddc::SectionSize& s : stats.sections) {
       std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", s.name.c_str(), s.bytes, s.bpfv);
     }

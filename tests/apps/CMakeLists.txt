@@ -18,6 +18,10 @@ if(TARGET ddenc AND TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ddtools_test.sh
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/ddtools_work)
   set_tests_properties(ddtools_cli PROPERTIES LABELS cli TIMEOUT 300)
+  add_test(NAME ddenc_targets_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ddenc_targets_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/ddenc_targets_work)
+  set_tests_properties(ddenc_targets_cli PROPERTIES LABELS cli TIMEOUT 300)
   ddc_add_gtest(NAME cli_common_tests SOURCES cli_common_test.cc LABELS cli unit)
   target_link_libraries(cli_common_tests PRIVATE ddc_cli_common)
 endif()
