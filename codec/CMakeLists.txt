@@ -24,6 +24,7 @@ target_sources(ddcodec PRIVATE
   # decoder
   anchors_decoder.cc
   average_frame_decoder.cc
+  chunk_table_decoder.cc
   dd_weight_decoder.cc
   decoder.cc
   integer_columns_decoder.cc

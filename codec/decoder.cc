@@ -18,6 +18,7 @@
 #include "codec/anchors_decoder.h"
 #include "codec/average_frame_decoder.h"
 #include "codec/chunk_ids_shared.h"
+#include "codec/chunk_table_decoder.h"
 #include "codec/dd_weight_decoder.h"
 #include "codec/integer_columns_decoder.h"
 #include "codec/pipeline_shared.h"
@@ -32,15 +33,6 @@
 namespace ddc {
 namespace codec {
 namespace {
-
-const std::vector<uint32_t>& KnownChunkIds() {
-  static const std::vector<uint32_t> ids = {
-      static_cast<uint32_t>(ChunkId::kParameters), static_cast<uint32_t>(ChunkId::kConnectivity),
-      static_cast<uint32_t>(ChunkId::kBasis),      static_cast<uint32_t>(ChunkId::kLaplacian),
-      static_cast<uint32_t>(ChunkId::kAnchors),    static_cast<uint32_t>(ChunkId::kDeltas),
-      static_cast<uint32_t>(ChunkId::kMetadata)};
-  return ids;
-}
 
 const char* ChunkName(ChunkId id) {
   switch (id) {
@@ -72,15 +64,6 @@ template <typename T>
 Result<T> InChunk(ChunkId id, Result<T> result) {
   if (result.ok()) return result;
   return InChunk(id, result.status());
-}
-
-bitstream::ContainerLimits ToContainerLimits(const DecoderLimits& limits) {
-  bitstream::ContainerLimits c;
-  c.max_vertices = limits.max_vertices;
-  c.max_triangles = limits.max_triangles;
-  c.max_frames = limits.max_frames;
-  c.max_basis_size = limits.max_basis_size;
-  return c;
 }
 
 Status CheckHeader(const bitstream::ContainerHeader& header, const DecoderLimits& limits) {
@@ -131,8 +114,7 @@ Status DecodeLaplacianSymbols(const bitstream::ContainerView& view, DecodedSymbo
 
 Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const DecoderLimits& limits) {
   DDC_FAIL_IF(data == nullptr && size > 0, kInvalidArgument, "null data with nonzero size");
-  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view,
-                       bitstream::ReadContainer(data, size, ToContainerLimits(limits), KnownChunkIds()));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view, ReadCodecContainer(data, size, limits));
   DecodedSymbols model;
   model.header = view.header;
   const bitstream::ContainerHeader& header = view.header;
@@ -364,9 +346,7 @@ Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size) {
 Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
     const uint8_t* data, size_t size, const DecoderLimits& limits) {
   DDC_FAIL_IF(data == nullptr && size > 0, kInvalidArgument, "null data with nonzero size");
-  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view,
-                       bitstream::ReadContainer(data, size, codec::ToContainerLimits(limits),
-                                                codec::KnownChunkIds()));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view, codec::ReadCodecContainer(data, size, limits));
   const bitstream::ChunkView* chunk = view.Find(static_cast<uint32_t>(codec::ChunkId::kMetadata));
   if (chunk == nullptr) return std::vector<std::pair<std::string, std::string>>();
   return codec::InChunk(codec::ChunkId::kMetadata, bitstream::DecodeMetadata(chunk->data, chunk->size));

@@ -334,5 +334,47 @@ TEST(HostileHeaderTest, MetadataDeclaringHugeContentIsRejectedBeforeDecompressin
   EXPECT_LT(a.largest, 1u << 20) << a.largest;
 }
 
+// ---- Hostile streams (issue 16, section 3) ------------------------------------------------
+// Valid checksums, invalid content: every entry point must say kCorruptData.
+
+bool Mentions(const Status& status, const std::string& piece) {
+  return status.message().find(piece) != std::string::npos;
+}
+
+TEST(HostileStreamTest, EveryRepeatedKnownChunkIsRejectedByEveryReader) {
+  const Stream original = SmallStream();
+  for (size_t i = 0; i < original.chunks.size(); ++i) {
+    Stream s = original;
+    s.chunks.push_back(s.chunks[i]);  // a second copy, last: the reader used to take the first
+    const std::vector<uint8_t> b = s.Bytes();
+    const std::string what = "repeated id " + std::to_string(original.chunks[i].id);
+    for (const Status& status : {Decode(b.data(), b.size()).status(), InspectStream(b.data(), b.size()).status(),
+                                 ReadStreamMetadata(b.data(), b.size()).status()}) {
+      EXPECT_EQ(status.code(), StatusCode::kCorruptData) << what << ": " << status.ToString();
+      EXPECT_TRUE(Mentions(status, "repeats chunk")) << what << ": " << status.ToString();
+    }
+  }
+}
+
+TEST(HostileStreamTest, EveryKnownChunkMustCarryTheRequiredFlagTheFormatGivesIt) {
+  const Stream original = SmallStream();
+  for (size_t i = 0; i < original.chunks.size(); ++i) {
+    Stream s = original;
+    s.chunks[i].flags ^= bitstream::kChunkRequired;
+    const std::vector<uint8_t> b = s.Bytes();
+    const std::string what = "id " + std::to_string(original.chunks[i].id) + " flags " + std::to_string(s.chunks[i].flags);
+    for (const Status& status : {Decode(b.data(), b.size()).status(), InspectStream(b.data(), b.size()).status(),
+                                 ReadStreamMetadata(b.data(), b.size()).status()}) {
+      EXPECT_EQ(status.code(), StatusCode::kCorruptData) << what << ": " << status.ToString();
+      EXPECT_TRUE(Mentions(status, "required flag")) << what << ": " << status.ToString();
+    }
+  }
+  // Reserved flag bits stay ignored (FORMAT.md: written as 0, ignored by readers).
+  Stream reserved = original;
+  for (Chunk& c : reserved.chunks) c.flags |= 0x80000000u;
+  const std::vector<uint8_t> b = reserved.Bytes();
+  EXPECT_TRUE(Decode(b.data(), b.size()).ok());
+}
+
 }  // namespace
 }  // namespace ddc

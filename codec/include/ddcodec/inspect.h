@@ -43,7 +43,8 @@ struct StreamLayout {
 // (header, each chunk, the end chunk's whole-stream hash); chunk payloads are not decoded, so
 // a stream that inspects cleanly may still fail to Decode.
 // Errors: as ReadStreamMetadata: kTruncated (every strict prefix of a stream), kCorruptData
-// (bad magic, checksum mismatch, trailing bytes), kUnsupportedVersion (newer format version
+// (bad magic, checksum mismatch, trailing bytes, a repeated known chunk id, a known chunk whose
+// required flag is not the format's), kUnsupportedVersion (newer format version
 // or an unknown required chunk), kLimitExceeded (header counts above `limits`),
 // kInvalidArgument (data null with size > 0).
 // Safe on untrusted input. Thread-safe.
