@@ -32,6 +32,7 @@
 #include "connectivity/connectivity_encoder.h"
 #include "laplacian/dd_fit.h"
 #include "laplacian/mesh_topology.h"
+#include "mesh/frame_names.h"
 #include "pca/basis_encoder.h"
 #include "pca/basis_shared.h"
 #include "pca/trajectory_layout.h"
@@ -173,6 +174,8 @@ struct Model {
 
 Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& options) {
   DDC_RETURN_IF_ERROR(ValidateAnimation(input));
+  // Names the decoder would refuse (they become file names): refused here, not in the self-check.
+  DDC_RETURN_IF_ERROR(mesh::CheckFrameNames(input.frame_names));
   DDC_RETURN_IF_ERROR(ValidateEncoderOptions(options));
   Model model;
   StageTimer timer(&model.stats);

@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "ddcodec/version.h"
+#include "mesh/frame_names.h"
 
 namespace ddc::codec {
 namespace {
@@ -58,6 +59,11 @@ Result<std::vector<std::string>> FrameNamesFromMetadata(const bitstream::Metadat
       return Status(StatusCode::kCorruptData, "metadata: " + std::to_string(names.size()) +
                                                   " frame names for " + std::to_string(num_frames) + " frames");
     }
+  }
+  // Names become file names: one the writer would refuse ("../x", hidden, '/' or a control
+  // character inside) makes the stream invalid, whoever reads it.
+  if (const Status valid = mesh::CheckFrameNames(names); !valid.ok()) {
+    return Status(StatusCode::kCorruptData, "metadata: " + valid.message());
   }
   return names;
 }

@@ -21,7 +21,7 @@ bitstream::Metadata StreamMetadata(const std::vector<std::string>& frame_names,
                                    const EncoderOptions& options, const EncodeStats& stats);
 
 // The frame names stored under kFrameNamesKey: empty when absent; kCorruptData when the
-// count differs from num_frames.
+// count differs from num_frames or a name breaks mesh::CheckFrameNames's rule.
 Result<std::vector<std::string>> FrameNamesFromMetadata(const bitstream::Metadata& metadata,
                                                         uint32_t num_frames);
 

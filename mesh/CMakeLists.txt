@@ -4,6 +4,7 @@ target_sources(ddcodec PRIVATE
   animation_writer.cc
   face_sink.cc
   file_buffer.cc
+  frame_names.cc
   mesh_format.cc
   natural_sort.cc
   obj_parser.cc

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "ddcodec/animation_io.h"
-#include "mesh/natural_sort.h"
+#include "mesh/frame_names.h"
 #include "mesh/parallel.h"
 
 namespace ddc::mesh {
@@ -185,29 +185,6 @@ Status WriteWholeFile(const std::string& path, const std::string& bytes) {
     return IoError("cannot write " + path + ": " + ErrnoText(write_errno));
   }
   if (!closed) return IoError("cannot write " + path + ": " + ErrnoText(errno));
-  return OkStatus();
-}
-
-Status CheckFrameNames(const std::vector<std::string>& names) {
-  for (size_t f = 0; f < names.size(); ++f) {
-    const std::string& name = names[f];
-    const std::string which = "frame " + std::to_string(f) + " name '" + name + "'";
-    if (name.empty()) return Status(StatusCode::kInvalidArgument, "frame " + std::to_string(f) + " has an empty name");
-    if (name[0] == '.') {
-      return Status(StatusCode::kInvalidArgument, which + " starts with '.' (hidden files are not read)");
-    }
-    if (name.find_first_of(std::string("/\\\0", 3)) != std::string::npos) {
-      return Status(StatusCode::kInvalidArgument, which + " holds '/', '\\' or NUL");
-    }
-    if (name.size() > 240) return Status(StatusCode::kInvalidArgument, which + " is too long");
-    if (f > 0 && NaturalCompare(names[f - 1], name) >= 0) {
-      return Status(StatusCode::kInvalidArgument,
-                    "frame names '" + names[f - 1] + "' (frame " + std::to_string(f - 1) + ") and '" +
-                        name + "' (frame " + std::to_string(f) +
-                        ") are not in increasing natural order: the files would read back in "
-                        "another order");
-    }
-  }
   return OkStatus();
 }
 

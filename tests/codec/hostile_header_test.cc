@@ -376,5 +376,25 @@ TEST(HostileStreamTest, EveryKnownChunkMustCarryTheRequiredFlagTheFormatGivesIt)
   EXPECT_TRUE(Decode(b.data(), b.size()).ok());
 }
 
+TEST(HostileStreamTest, EncoderRefusesFrameNamesItsDecoderWouldRefuse) {
+  ProceduralOptions p;
+  p.frames = 3;
+  p.resolution = 3;
+  Result<AnimatedMesh> animation = MakeProceduralAnimation(ProceduralKind::kTube, p);
+  ASSERT_TRUE(animation.ok());
+  EncoderOptions options;
+  options.laplacian = LaplacianKind::kTutte;
+  options.basis_size = 2;
+  options.threads = 1;
+  for (const std::vector<std::string>& names : std::vector<std::vector<std::string>>{
+           {"a", "b", "../x"}, {".a", "b", "c"}, {"a", "b/c", "d"}, {"a", "", "c"}, {"a", "b\x1b", "c"}, {"c", "b", "a"}}) {
+    animation.value().frame_names = names;
+    const Status status = Encode(animation.value(), options).status();
+    EXPECT_EQ(status.code(), StatusCode::kInvalidArgument) << names[1] << ": " << status.ToString();
+  }
+  animation.value().frame_names = {"f1", "f2", "f10"};  // natural order
+  EXPECT_TRUE(Encode(animation.value(), options).ok());
+}
+
 }  // namespace
 }  // namespace ddc
