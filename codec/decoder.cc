@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <new>
 
@@ -231,6 +232,23 @@ void SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t f
   }
 }
 
+// Synthesized frames are float32: a stream whose parameters are within their bounds can still
+// describe coordinates beyond FLT_MAX (a huge basis coefficient times a huge mean). That is a
+// corrupt stream, found here rather than by whoever reads the output.
+Status CheckFramesFinite(const float* positions, uint32_t first_frame, uint32_t frame_count,
+                         size_t num_vertices) {
+  const size_t n = size_t{frame_count} * num_vertices * 3;
+  for (size_t i = 0; i < n; ++i) {
+    if (std::isfinite(positions[i])) continue;
+    return Status(StatusCode::kCorruptData,
+                  "frame " + std::to_string(first_frame + i / (num_vertices * 3)) + ", vertex " +
+                      std::to_string(i / 3 % num_vertices) + ": decoded coordinate is " +
+                      (std::isnan(positions[i]) ? "NaN" : "infinite") +
+                      " (the stream's model exceeds the float32 range)");
+  }
+  return OkStatus();
+}
+
 }  // namespace
 
 Result<DecodedSymbols> DecodeSymbols(const uint8_t* data, size_t size, const DecoderLimits& limits) {
@@ -365,7 +383,13 @@ Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size, const 
     {
       // The symbols (deltas, topology, weights) die here, before any frame is synthesized.
       DDC_ASSIGN_OR_RETURN(codec::DecodedSymbols symbols, codec::DecodeSymbols(data, size, limits));
-      DDC_ASSIGN_OR_RETURN(model->model, codec::Reconstruct(symbols));
+      Result<codec::DecodedModel> reconstructed = codec::Reconstruct(symbols);
+      // Every value Reconstruct sees came from the stream, already range-checked: an argument
+      // the solver still refuses (a non-finite matrix entry) is the stream's fault.
+      if (reconstructed.status().code() == StatusCode::kInvalidArgument) {
+        return Status(StatusCode::kCorruptData, "reconstruction: " + reconstructed.status().message());
+      }
+      DDC_ASSIGN_OR_RETURN(model->model, std::move(reconstructed));
       model->num_frames = symbols.header.num_frames;
       model->triangles = std::move(symbols.triangles);
       model->frame_names = std::move(symbols.frame_names);
@@ -389,6 +413,7 @@ Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count, fl
   DDC_FAIL_IF(positions == nullptr, kInvalidArgument, "null output positions");
   try {
     codec::SynthesizeFrames(model_->model, F, first_frame, frame_count, positions);
+    DDC_RETURN_IF_ERROR(codec::CheckFramesFinite(positions, first_frame, frame_count, num_vertices()));
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::kResourceExhausted, "out of memory while synthesizing frames");
   }
@@ -424,6 +449,8 @@ Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, uint32_t fir
   // A bad range fails before the solve.
   DDC_ASSIGN_OR_RETURN(const StreamInfo info, PeekStreamInfo(data, size));
   const uint32_t F = info.num_frames;
+  // A stream without frames is corrupt, not a bad request: say so before checking the range.
+  DDC_FAIL_IF(F == 0, kCorruptData, "header: zero frames");
   if (frame_count == ~0u) {
     DDC_FAIL_IF(first_frame > F, kInvalidArgument, "first frame beyond the stream's frames");
     frame_count = F - first_frame;

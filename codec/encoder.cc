@@ -344,6 +344,10 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   parameters.delta_step = step;
   parameters.anchor_weight = kAnchorWeight;
   parameters.num_anchors = static_cast<uint32_t>(anchors.size());
+  if (const Status bounds = CheckParameterBounds(parameters); !bounds.ok()) {
+    // Only an absurd extent or an absolute --delta-step gets here; the decoder would refuse it.
+    return Status(StatusCode::kInvalidArgument, "cannot encode with these steps: " + bounds.message());
+  }
   const std::vector<uint8_t> parameter_payload = SerializeStreamParameters(parameters);
   const std::vector<uint8_t> metadata_payload =
       bitstream::EncodeMetadata(StreamMetadata(model.frame_names, options, stats));

@@ -2,6 +2,8 @@
 #include "codec/stream_parameters_shared.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "base/status_macros.h"
 #include "codec/integer_math_shared.h"
@@ -34,6 +36,25 @@ Result<LaplacianKind> LaplacianKindFromHeaderFlags(uint32_t flags) {
   DDC_FAIL_IF(kind > static_cast<uint32_t>(LaplacianKind::kKirchhoff), kCorruptData,
               "header: unknown Laplacian kind " + std::to_string(kind));
   return static_cast<LaplacianKind>(kind);
+}
+
+namespace {
+
+// "parameters: NAME VALUE outside [2^LO, 2^HI]" unless value is in that range.
+Status CheckInPowersOfTwo(const char* name, double value, int lo, int hi) {
+  if (value >= std::ldexp(1.0, lo) && value <= std::ldexp(1.0, hi)) return OkStatus();
+  char text[160];
+  std::snprintf(text, sizeof text, "parameters: %s %.9g outside [2^%d, 2^%d]", name, value, lo, hi);
+  return Status(StatusCode::kCorruptData, text);
+}
+
+}  // namespace
+
+Status CheckParameterBounds(const StreamParameters& p) {
+  DDC_RETURN_IF_ERROR(CheckInPowersOfTwo("mean step", p.mean_step, kMinStepExponent, kMaxMeanStepExponent));
+  DDC_RETURN_IF_ERROR(CheckInPowersOfTwo("delta step", p.delta_step, kMinStepExponent, kMaxDeltaStepExponent));
+  return CheckInPowersOfTwo("anchor weight", p.anchor_weight, -kMaxAnchorWeightExponent,
+                            kMaxAnchorWeightExponent);
 }
 
 std::vector<uint8_t> SerializeStreamParameters(const StreamParameters& parameters) {
@@ -88,6 +109,7 @@ Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,
               "parameters: anchor count out of range");
   p.num_anchors = static_cast<uint32_t>(anchors);
   DDC_FAIL_IF(!in.AtEnd(), kCorruptData, "parameters: trailing bytes");
+  DDC_RETURN_IF_ERROR(CheckParameterBounds(p));
   return p;
 }
 

@@ -35,9 +35,27 @@ struct StreamParameters {
   uint32_t num_anchors = 0;    // 1..V
 };
 
+// Bounds of the f64 fields (docs/FORMAT.md, "Parameters chunk"), as powers of two. The steps
+// keep every dequantized integer (|mean| < 2^28, |δ| and |anchor| < 2^30) a finite float32 and
+// the arithmetic out of the subnormal range, where it is slow; ω keeps ω² and ω²·values far
+// inside the double range (the reference encoder writes ω = 1). A finite but absurd value
+// (a mean step of 1e35) would otherwise decode to infinite coordinates. (A version-3 mean
+// origin, up to 2^52 steps, can still carry the mean past FLT_MAX: the decoder's check of
+// the synthesized frames catches that.)
+inline constexpr int kMinStepExponent = -126;         // 2^-126: the smallest normal float32
+inline constexpr int kMaxMeanStepExponent = 99;       // 2^99 · 2^28 < FLT_MAX
+inline constexpr int kMaxDeltaStepExponent = 97;      // 2^97 · 2^30 < FLT_MAX
+inline constexpr int kMaxAnchorWeightExponent = 32;   // ω in [2^-32, 2^32]
+
+// kCorruptData naming the field and its value when mean_step, delta_step or anchor_weight is
+// outside its bounds (NaN and infinities included). The encoder runs it too, so that it never
+// writes a stream its decoder refuses.
+Status CheckParameterBounds(const StreamParameters& parameters);
+
 // The chunk as the current format version (bitstream::kContainerFormatVersion) lays it out.
 std::vector<uint8_t> SerializeStreamParameters(const StreamParameters& parameters);
-// Errors: kCorruptData for out-of-range fields or trailing bytes; kTruncated.
+// Errors: kCorruptData for out-of-range fields (CheckParameterBounds) or trailing bytes;
+// kTruncated.
 // num_vertices bounds num_anchors; format_version (>= 2) says whether the mean origin is
 // present (version 3 on). Safe on untrusted input.
 Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,

@@ -30,6 +30,15 @@ ddc_add_gtest(NAME codec_rate_control_property_tests SOURCES rate_control_proper
 
 # Hostile headers (issue 11): its own binary, because it replaces operator new and wraps malloc
 # and friends to count what the decoder allocates (Eigen's storage included).
+# Hostile streams (issue 16): crafted from a real one, shared with the command-line tests,
+# which get them as files from make_hostile_streams.
+add_library(codec_hostile_streams STATIC hostile_streams.cc)
+target_link_libraries(codec_hostile_streams PUBLIC ddc_internal)
+ddc_target_warnings(codec_hostile_streams)
+add_executable(make_hostile_streams make_hostile_streams.cc)
+target_link_libraries(make_hostile_streams PRIVATE codec_hostile_streams)
+ddc_target_warnings(make_hostile_streams)
 ddc_add_gtest(NAME codec_hostile_header_tests SOURCES hostile_header_test.cc)
+target_link_libraries(codec_hostile_header_tests PRIVATE codec_hostile_streams)
 target_link_options(codec_hostile_header_tests PRIVATE
   -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
@@ -31,6 +32,7 @@
 #include "ddcodec/encoder.h"
 #include "ddcodec/inspect.h"
 #include "ddcodec/procedural.h"
+#include "tests/codec/hostile_streams.h"
 
 // ---- Allocation accounting -------------------------------------------------------------
 namespace {
@@ -394,6 +396,84 @@ TEST(HostileStreamTest, EncoderRefusesFrameNamesItsDecoderWouldRefuse) {
   }
   animation.value().frame_names = {"f1", "f2", "f10"};  // natural order
   EXPECT_TRUE(Encode(animation.value(), options).ok());
+}
+
+TEST(HostileStreamTest, EveryCorruptStreamIsCorruptDataFromEveryDecodingEntryPoint) {
+  for (const test::HostileStream& h : test::CorruptHostileStreams()) {
+    const std::vector<uint8_t>& b = h.bytes;
+    const Status decode = Decode(b.data(), b.size()).status();
+    EXPECT_EQ(decode.code(), StatusCode::kCorruptData) << h.name << ": " << decode.ToString();
+    EXPECT_TRUE(Mentions(decode, h.message)) << h.name << ": " << decode.ToString();
+    const Status frames = DecodeFrames(b.data(), b.size(), 0, 1).status();
+    EXPECT_EQ(frames.code(), StatusCode::kCorruptData) << h.name << ": " << frames.ToString();
+    // A FrameDecoder may open a stream whose frames overflow; it must not hand one out.
+    Result<FrameDecoder> decoder = FrameDecoder::Open(b.data(), b.size());
+    if (decoder.ok()) {
+      std::vector<float> positions(size_t{decoder.value().num_vertices()} * 3);
+      const Status frame = decoder.value().DecodeFrames(0, 1, positions.data());
+      EXPECT_EQ(frame.code(), StatusCode::kCorruptData) << h.name << ": " << frame.ToString();
+    } else {
+      EXPECT_EQ(decoder.status().code(), StatusCode::kCorruptData) << h.name << ": " << decoder.status().ToString();
+    }
+  }
+}
+
+TEST(HostileStreamTest, HostileStreamsAreSmallVariationsOfAValidOne) {
+  // The crafted streams differ from a decodable one only in what they test.
+  const std::vector<uint8_t> valid = test::SmallStreamParts().Bytes();
+  EXPECT_TRUE(Decode(valid.data(), valid.size()).ok());
+  EXPECT_GE(test::CorruptHostileStreams().size(), 15u);
+}
+
+TEST(HostileStreamTest, ParameterBoundsAreTheDocumentedPowersOfTwo) {
+  struct Case {
+    const char* what;
+    double codec::StreamParameters::*field;
+    int lo, hi;
+  };
+  const Case cases[] = {
+      {"mean step", &codec::StreamParameters::mean_step, codec::kMinStepExponent, codec::kMaxMeanStepExponent},
+      {"delta step", &codec::StreamParameters::delta_step, codec::kMinStepExponent, codec::kMaxDeltaStepExponent},
+      {"anchor weight", &codec::StreamParameters::anchor_weight, -codec::kMaxAnchorWeightExponent,
+       codec::kMaxAnchorWeightExponent},
+  };
+  EXPECT_EQ(codec::kMinStepExponent, -126);
+  EXPECT_EQ(codec::kMaxMeanStepExponent, 99);
+  EXPECT_EQ(codec::kMaxDeltaStepExponent, 97);
+  EXPECT_EQ(codec::kMaxAnchorWeightExponent, 32);
+  for (const Case& c : cases) {
+    const test::StreamParts original = test::SmallStreamParts();
+    const auto parse = [&](double value) {
+      test::StreamParts s = original;
+      codec::StreamParameters p = s.Parameters();
+      p.*c.field = value;
+      s.SetParameters(p);
+      const std::vector<uint8_t> payload = s.Find(codec::ChunkId::kParameters)->payload;
+      return codec::ParseStreamParameters(payload.data(), payload.size(), LaplacianKind::kTutte, s.header.num_vertices,
+                                          s.header.format_version)
+          .status();
+    };
+    EXPECT_TRUE(parse(std::ldexp(1.0, c.lo)).ok()) << c.what << " 2^" << c.lo;
+    EXPECT_TRUE(parse(std::ldexp(1.0, c.hi)).ok()) << c.what << " 2^" << c.hi;
+    for (double bad : {std::ldexp(1.0, c.lo - 1), std::ldexp(1.0, c.hi + 1), 1e300}) {
+      const Status status = parse(bad);
+      EXPECT_EQ(status.code(), StatusCode::kCorruptData) << c.what << " " << bad;
+      EXPECT_TRUE(Mentions(status, c.what)) << status.ToString();
+    }
+  }
+}
+
+TEST(HostileStreamTest, ManyFramesInAFewHundredBytesAreRefusedCheaplyByAFrameLimit) {
+  const std::vector<uint8_t> bytes = test::ManyFrameStream();
+  EXPECT_LT(bytes.size(), 1024u) << "the amplification example of docs/FORMAT.md";
+  DecoderLimits limits;
+  limits.max_frames = 1u << 16;  // the tools' default --max-frames
+  ExpectRejectedCheaply(bytes, limits, StatusCode::kLimitExceeded, 64 << 10, "2^20 frames", true);
+  // The same stream is valid: with 2^12 frames it decodes, every frame all zeros.
+  const std::vector<uint8_t> small = test::ManyFrameStream(1u << 12);
+  Result<AnimatedMesh> decoded = Decode(small.data(), small.size());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+  EXPECT_EQ(decoded.value().num_frames, 1u << 12);
 }
 
 }  // namespace

@@ -55,9 +55,11 @@ DDC_EXPORT Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMe
 // Frames [first_frame, first_frame + frame_count) only are materialized when frame_count is
 // not ~0u (kInvalidArgument when the range exceeds the stream); the rest are never
 // computed.
-// Errors: kTruncated, kCorruptData, kUnsupportedVersion, kLimitExceeded (header exceeds
-// `limits`), kNumericalFailure (the normal equations could not be factored),
-// kResourceExhausted.
+// Errors: kTruncated, kCorruptData (also for content that checksums cannot catch: a repeated
+// chunk, a known chunk with the wrong required flag, parameters outside docs/FORMAT.md's bounds,
+// a decoded coordinate that is not a finite float, zero frames, frame names the folder writer
+// would refuse), kUnsupportedVersion, kLimitExceeded (header exceeds `limits`),
+// kNumericalFailure (the normal equations could not be factored), kResourceExhausted.
 // Safe on untrusted input: malformed data yields an error, never a crash, abort or exception.
 // Thread-safe: calls share no state.
 DDC_EXPORT Result<AnimatedMesh> Decode(const uint8_t* data, size_t size,
@@ -85,7 +87,9 @@ class DDC_EXPORT FrameDecoder {
 
   // Writes frames [first_frame, first_frame + frame_count) to `positions`, frame-major,
   // frame_count x V x 3 floats (the AnimatedMesh::positions layout).
-  // Errors: kInvalidArgument for an empty or out-of-range frame range or a null `positions`.
+  // Errors: kInvalidArgument for an empty or out-of-range frame range or a null `positions`;
+  // kCorruptData when a coordinate is not a finite float (the stream's model overflows it;
+  // `positions` then holds garbage).
   Status DecodeFrames(uint32_t first_frame, uint32_t frame_count, float* positions) const;
 
   // The same frames as an AnimatedMesh, with the triangles and the frames' names.

@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "tests/codec/hostile_streams.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "bitstream/byte_io.h"
+#include "bitstream/container_reader.h"
+#include "bitstream/container_writer.h"
+#include "bitstream/metadata_encoder.h"
+#include "codec/anchors_encoder.h"
+#include "codec/integer_columns_encoder.h"
+#include "codec/integer_columns_shared.h"
+#include "ddcodec/encoder.h"
+#include "ddcodec/procedural.h"
+#include "pca/basis_encoder.h"
+#include "pca/basis_shared.h"
+
+namespace ddc::test {
+namespace {
+
+// These helpers run outside GoogleTest too (the generator): fail loudly.
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::runtime_error("hostile stream setup: " + what);
+}
+
+std::vector<StreamChunk>::iterator FindIt(std::vector<StreamChunk>& chunks, codec::ChunkId id) {
+  for (auto it = chunks.begin(); it != chunks.end(); ++it) {
+    if (it->id == static_cast<uint32_t>(id)) return it;
+  }
+  return chunks.end();
+}
+
+HostileStream WithParameters(const std::string& name, const std::string& message,
+                             void (*patch)(codec::StreamParameters*)) {
+  StreamParts s = SmallStreamParts();
+  codec::StreamParameters p = s.Parameters();
+  patch(&p);
+  s.SetParameters(p);
+  return {name, s.Bytes(), message};
+}
+
+HostileStream WithFrameNames(const std::string& name, const std::string& message,
+                             const std::vector<std::string>& names) {
+  StreamParts s = SmallStreamParts();
+  s.SetFrameNames(names);
+  return {name, s.Bytes(), message};
+}
+
+// Parameters at their bounds' edge (mean step 2^99, δ step 2^97) with the mean, the basis,
+// every δ and the one anchor at their largest integers: every field is valid, the values
+// dequantize to finite numbers (2^127), but mean + C·Bᵀ is about 3 · 2^127 > FLT_MAX.
+HostileStream OverflowingFrames() {
+  StreamParts s = SmallStreamParts();
+  codec::StreamParameters p = s.Parameters();
+  p.mean_step = std::ldexp(1.0, codec::kMaxMeanStepExponent);
+  p.delta_step = std::ldexp(1.0, codec::kMaxDeltaStepExponent);
+  p.num_anchors = 1;  // vertex 0: the tube is one connected component
+  s.SetParameters(p);
+  const Eigen::Index vertices = s.header.num_vertices, columns = s.header.basis_size;
+  bitstream::ByteWriter deltas;
+  codec::EncodeIntegerColumns(Eigen::MatrixXi::Constant(vertices, columns, codec::kMaxQuantizedMagnitude),
+                              codec::ColumnContexts::kPreviousColumn, &deltas);
+  s.Find(codec::ChunkId::kDeltas)->payload = deltas.Take();
+  s.Find(codec::ChunkId::kAnchors)->payload =
+      codec::EncodeAnchors({0}, Eigen::MatrixXi::Constant(1, columns, codec::kMaxQuantizedMagnitude));
+  const uint32_t F = s.header.num_frames, r = s.header.basis_size;
+  pca::QuantizedBasis q;
+  q.layout = {F, r, p.basis_bits, p.mean_step, p.mean_origin};
+  q.mean.assign(3 * size_t{F}, pca::kMaxMeanMagnitude);
+  q.basis.assign(size_t{r} * 3 * F, pca::BasisScale(p.basis_bits));
+  bitstream::ByteWriter basis;
+  Require(pca::EncodeBasis(q, {}, &basis).ok(), "basis");
+  s.Find(codec::ChunkId::kBasis)->payload = basis.Take();
+  return {"overflowing-frames", s.Bytes(), "decoded coordinate is infinite"};
+}
+
+}  // namespace
+
+std::vector<uint8_t> StreamParts::Bytes() const {
+  bitstream::ContainerWriter writer(header);
+  for (const StreamChunk& c : chunks) Require(writer.AddChunk(c.id, c.flags, c.payload).ok(), "chunk");
+  return writer.Finish();
+}
+
+StreamChunk* StreamParts::Find(codec::ChunkId id) {
+  const auto it = FindIt(chunks, id);
+  return it == chunks.end() ? nullptr : &*it;
+}
+
+codec::StreamParameters StreamParts::Parameters() const {
+  for (const StreamChunk& c : chunks) {
+    if (c.id != static_cast<uint32_t>(codec::ChunkId::kParameters)) continue;
+    Result<codec::StreamParameters> p =
+        codec::ParseStreamParameters(c.payload.data(), c.payload.size(), LaplacianKind::kTutte, header.num_vertices,
+                                      header.format_version);
+    Require(p.ok(), "parameters: " + p.status().ToString());
+    return p.value();
+  }
+  Require(false, "no parameters chunk");
+  return {};
+}
+
+void StreamParts::SetParameters(const codec::StreamParameters& parameters) {
+  Find(codec::ChunkId::kParameters)->payload = codec::SerializeStreamParameters(parameters);
+}
+
+void StreamParts::SetFrameNames(const std::vector<std::string>& names) {
+  std::string joined;
+  for (size_t f = 0; f < names.size(); ++f) joined += (f > 0 ? "\n" : "") + names[f];
+  Find(codec::ChunkId::kMetadata)->payload = bitstream::EncodeMetadata({{"frame_names", joined}});
+}
+
+StreamParts SmallStreamParts(uint32_t frames) {
+  ProceduralOptions options;
+  options.frames = frames;
+  options.resolution = 3;
+  Result<AnimatedMesh> animation = MakeProceduralAnimation(ProceduralKind::kTube, options);
+  Require(animation.ok(), "animation");
+  EncoderOptions encoder;
+  encoder.laplacian = LaplacianKind::kTutte;
+  encoder.basis_size = 2;
+  encoder.threads = 1;
+  Result<EncodedStream> encoded = Encode(animation.value(), encoder);
+  Require(encoded.ok(), "encode: " + encoded.status().ToString());
+  const std::vector<uint8_t>& bytes = encoded.value().bytes;
+  Result<bitstream::ContainerView> view =
+      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
+  Require(view.ok(), "container");
+  StreamParts s;
+  s.header = view.value().header;
+  for (const bitstream::ChunkView& c : view.value().chunks) {
+    s.chunks.push_back({c.id, c.flags, std::vector<uint8_t>(c.data, c.data + c.size)});
+  }
+  return s;
+}
+
+std::vector<HostileStream> CorruptHostileStreams() {
+  std::vector<HostileStream> out;
+  {
+    StreamParts s = SmallStreamParts();
+    const auto basis = FindIt(s.chunks, codec::ChunkId::kBasis);
+    s.chunks.insert(basis + 1, *basis);  // what a careless concatenation would do
+    out.push_back({"duplicate-basis", s.Bytes(), "repeats chunk"});
+  }
+  {
+    StreamParts s = SmallStreamParts();
+    s.Find(codec::ChunkId::kDeltas)->flags = 0;
+    out.push_back({"deltas-not-required", s.Bytes(), "required flag clear"});
+  }
+  {
+    StreamParts s = SmallStreamParts();
+    s.Find(codec::ChunkId::kMetadata)->flags = bitstream::kChunkRequired;
+    out.push_back({"metadata-required", s.Bytes(), "required flag set"});
+  }
+  out.push_back(WithParameters("mean-step-1e35", "mean step", [](codec::StreamParameters* p) { p->mean_step = 1e35; }));
+  out.push_back(WithParameters("delta-step-1e200", "delta step", [](codec::StreamParameters* p) { p->delta_step = 1e200; }));
+  out.push_back(WithParameters("delta-step-1e-300", "delta step", [](codec::StreamParameters* p) { p->delta_step = 1e-300; }));
+  out.push_back(WithParameters("anchor-weight-1e200", "anchor weight",
+                               [](codec::StreamParameters* p) { p->anchor_weight = 1e200; }));
+  out.push_back(OverflowingFrames());
+  {
+    StreamParts s = SmallStreamParts();
+    s.header.num_frames = 0;
+    out.push_back({"zero-frames", s.Bytes(), "zero"});
+  }
+  out.push_back(WithFrameNames("name-dotdot", "starts with '.'", {"a", "b", "c", "../x"}));
+  out.push_back(WithFrameNames("name-hidden", "starts with '.'", {".a", "b", "c", "d"}));
+  out.push_back(WithFrameNames("name-slash", "holds '/'", {"a", "b", "c/d", "e"}));
+  out.push_back(WithFrameNames("name-empty", "empty name", {"a", "", "c", "d"}));
+  out.push_back(WithFrameNames("name-escape", "\\x1b]0;", {"a", "b", "c", "d\x1b]0;owned\x07"}));
+  out.push_back(WithFrameNames("name-order", "natural order", {"a", "c", "b", "d"}));
+  return out;
+}
+
+std::vector<uint8_t> ManyFrameStream(uint32_t frames) {
+  StreamParts s = SmallStreamParts();
+  const codec::StreamParameters p = s.Parameters();
+  s.header.num_frames = frames;
+  pca::QuantizedBasis q;
+  q.layout = {frames, s.header.basis_size, p.basis_bits, p.mean_step, p.mean_origin};
+  q.mean.assign(3 * size_t{frames}, 0);
+  q.basis.assign(size_t{s.header.basis_size} * 3 * frames, 0);
+  bitstream::ByteWriter basis;
+  Require(pca::EncodeBasis(q, {}, &basis).ok(), "basis");
+  s.Find(codec::ChunkId::kBasis)->payload = basis.Take();
+  s.chunks.erase(FindIt(s.chunks, codec::ChunkId::kMetadata));  // it names 4 frames
+  return s.Bytes();
+}
+
+std::vector<uint8_t> HostileMetadataStream() {
+  StreamParts s = SmallStreamParts();
+  const std::string nul("key\0with NUL", 12);
+  s.Find(codec::ChunkId::kMetadata)->payload = bitstream::EncodeMetadata({
+      {"encoder", "ddcodec \x1b]0;owned\x07\x1b[2J"},
+      {nul, std::string("value\0after NUL", 15)},
+      {"latin1", "caf\xe9 \xff\xfe"},
+      {"c1", "csi \xc2\x9b" "31m"},
+      {"utf8", "na\xc3\xafve \xe2\x82\xac"},
+      {"frame_names", "f0\nf1\nf2\nf3"},
+  });
+  return s.Bytes();
+}
+
+}  // namespace ddc::test
