@@ -581,6 +581,69 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+namespace {
+
+// Length of the well-formed UTF-8 sequence starting at s[i] (1 to 4; its value in
+// *code_point), or 0 when none starts there.
+size_t Utf8SequenceLength(const std::string& s, size_t i, uint32_t* code_point) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) {
+    *code_point = lead;
+    return 1;
+  }
+  size_t length;
+  uint32_t value, min_value;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2, value = lead & 0x1Fu, min_value = 0x80;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3, value = lead & 0x0Fu, min_value = 0x800;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4, value = lead & 0x07u, min_value = 0x10000;
+  } else {
+    return 0;  // a continuation byte, an overlong lead (C0, C1) or beyond U+10FFFF (F5..FF)
+  }
+  if (s.size() - i < length) return 0;
+  for (size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0u) != 0x80u) return 0;
+    value = (value << 6) | (byte(i + k) & 0x3Fu);
+  }
+  // Overlong forms, UTF-16 surrogates and values past U+10FFFF are not UTF-8 (RFC 3629).
+  if (value < min_value || (value >= 0xD800 && value <= 0xDFFF) || value > 0x10FFFF) return 0;
+  *code_point = value;
+  return length;
+}
+
+// C0, DEL and C1: what a terminal may obey rather than show.
+bool IsControlCodePoint(uint32_t c) { return c < 0x20 || (c >= 0x7F && c <= 0x9F); }
+
+}  // namespace
+
+std::string DisplayText(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    uint32_t code_point = 0;
+    const size_t length = Utf8SequenceLength(text, i, &code_point);
+    if (length == 0 || IsControlCodePoint(code_point)) {
+      // Every byte of the character: C1 controls are two bytes in UTF-8.
+      for (size_t k = 0; k < std::max<size_t>(length, 1); ++k) {
+        char buffer[8];
+        std::snprintf(buffer, sizeof buffer, "\\x%02x", static_cast<unsigned char>(text[i + k]));
+        out += buffer;
+      }
+      i += std::max<size_t>(length, 1);
+    } else if (text[i] == '\\') {
+      out += "\\\\";
+      ++i;
+    } else {
+      out.append(text, i, length);
+      i += length;
+    }
+  }
+  return out;
+}
+
 void Json::Prefix(const char* key) {
   if (!first_.empty()) {
     if (!first_.back()) out_ += ',';
@@ -592,19 +655,32 @@ void Json::Prefix(const char* key) {
   }
 }
 
+void Json::Prefix(const std::string& key) {
+  Prefix(static_cast<const char*>(nullptr));
+  Escape(key, &out_);
+  out_ += ':';
+}
+
 void Json::Escape(const std::string& s, std::string* out) {
   *out += '"';
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
+  for (size_t i = 0; i < s.size();) {
+    const auto u = static_cast<unsigned char>(s[i]);
+    uint32_t code_point = 0;
+    const size_t length = Utf8SequenceLength(s, i, &code_point);
+    if (length == 0) {
+      *out += "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER for a byte outside UTF-8
+      ++i;
+    } else if (u == '"' || u == '\\') {
       *out += '\\';
-      *out += c;
-    } else if (u < 0x20) {
+      *out += s[i++];
+    } else if (IsControlCodePoint(code_point)) {
       char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", u);
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(code_point));
       *out += buffer;
+      i += length;
     } else {
-      *out += c;
+      out->append(s, i, length);
+      i += length;
     }
   }
   *out += '"';
@@ -637,6 +713,12 @@ Json& Json::EndArray() {
 }
 
 Json& Json::String(const char* key, const std::string& value) {
+  Prefix(key);
+  Escape(value, &out_);
+  return *this;
+}
+
+Json& Json::String(const std::string& key, const std::string& value) {
   Prefix(key);
   Escape(value, &out_);
   return *this;

@@ -189,8 +189,15 @@ int RunMain(const char* tool, int (*body)(int, char**), int argc, char** argv);
 // Seconds since start.
 double SecondsSince(std::chrono::steady_clock::time_point start);
 
+// Text taken from a stream (metadata, frame names) made safe for a terminal or a log: control
+// characters (C0, DEL, C1), bytes that are not well-formed UTF-8, and '\\' are written as
+// \xNN / \\, so that ESC and OSC sequences are shown, never obeyed.
+std::string DisplayText(const std::string& text);
+
 // A minimal JSON writer: objects, arrays, strings (escaped), numbers (%.9g; non-finite as
-// null) and booleans. Commas are inserted automatically.
+// null) and booleans. Commas are inserted automatically. The output is always valid JSON and
+// plain to print: keys and values may hold any bytes (NUL included), control characters
+// (C0, DEL, C1) become \u00XX, bytes that are not well-formed UTF-8 become U+FFFD.
 class Json {
  public:
   Json& BeginObject(const char* key = nullptr);
@@ -198,6 +205,7 @@ class Json {
   Json& BeginArray(const char* key = nullptr);
   Json& EndArray();
   Json& String(const char* key, const std::string& value);
+  Json& String(const std::string& key, const std::string& value);  // key may hold NUL
   Json& Number(const char* key, double value);
   Json& Integer(const char* key, uint64_t value);
   Json& Bool(const char* key, bool value);
@@ -208,6 +216,7 @@ class Json {
 
  private:
   void Prefix(const char* key);
+  void Prefix(const std::string& key);
   static void Escape(const std::string& s, std::string* out);
   std::string out_;
   std::vector<bool> first_;  // per open container: no element written yet

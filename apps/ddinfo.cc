@@ -90,7 +90,7 @@ int Main(int argc, char** argv) {
     j.String("laplacian", ddc::LaplacianKindName(info.laplacian));
     j.Bool("vertex_order_kept", info.vertex_order_kept);
     j.BeginObject("metadata");
-    for (const auto& [key, value] : options) j.String(key.c_str(), value);
+    for (const auto& [key, value] : options) j.String(key, value);
     j.EndObject();
     j.BeginArray("frame_names");
     for (const std::string& n : frame_names) j.String(n);
@@ -123,10 +123,13 @@ int Main(int argc, char** argv) {
               ddc::LaplacianKindName(info.laplacian), info.vertex_order_kept ? "kept" : "not kept");
   if (!options.empty()) {
     std::printf("  stored metadata:\n");
-    for (const auto& [key, value] : options) std::printf("    %-26s %s\n", key.c_str(), value.c_str());
+    for (const auto& [key, value] : options) {
+      std::printf("    %-26s %s\n", ddc::cli::DisplayText(key).c_str(), ddc::cli::DisplayText(value).c_str());
+    }
   }
   if (!frame_names.empty()) {
-    std::printf("  frame names: %s ... %s\n", frame_names.front().c_str(), frame_names.back().c_str());
+    std::printf("  frame names: %s ... %s\n", ddc::cli::DisplayText(frame_names.front()).c_str(),
+                ddc::cli::DisplayText(frame_names.back()).c_str());
   } else {
     std::printf("  frame names: none stored\n");
   }

@@ -251,5 +251,32 @@ TEST(CliJsonTest, EscapesStringsAndWritesNonFiniteNumbersAsNull) {
                      "\"t\":true,\"v\":[2,\"s\"]}");
 }
 
+TEST(CliJsonTest, OutputIsValidUtf8WhateverTheBytes) {
+  // Keys and values from a stream's metadata: NUL inside a key and a value, ESC, DEL, a C1
+  // control (U+009B, CSI), Latin-1 bytes, a stray continuation byte, an overlong '/', a
+  // surrogate, a sequence cut short; valid multi-byte UTF-8 passes unchanged.
+  Json j;
+  j.BeginObject();
+  j.String(std::string("k\0ey", 4), std::string("v\0al", 4));
+  j.String("esc", "\x1b]0;t\x07\x7f");
+  j.String("c1", "\xc2\x9b" "1m");
+  j.String("bad", "\xe9\x80 \xc0\xaf \xed\xa0\x80 \xe2\x82");
+  j.String("good", "\xc3\xaf\xe2\x82\xac\xf0\x9f\x98\x80");
+  j.EndObject();
+  const std::string fffd = "\xEF\xBF\xBD";
+  EXPECT_EQ(j.str(), "{\"k\\u0000ey\":\"v\\u0000al\",\"esc\":\"\\u001b]0;t\\u0007\\u007f\",\"c1\":\"\\u009b1m\","
+                     "\"bad\":\"" + fffd + fffd + " " + fffd + fffd + " " + fffd + fffd + fffd + " " + fffd + fffd +
+                     "\",\"good\":\"\xc3\xaf\xe2\x82\xac\xf0\x9f\x98\x80\"}");
+}
+
+TEST(CliDisplayTextTest, ShowsControlCharactersAndNonUtf8BytesEscaped) {
+  EXPECT_EQ(DisplayText("plain na\xc3\xafve \xe2\x82\xac"), "plain na\xc3\xafve \xe2\x82\xac");
+  EXPECT_EQ(DisplayText("\x1b]0;owned\x07"), "\\x1b]0;owned\\x07");
+  EXPECT_EQ(DisplayText(std::string("a\0b\n\x7f", 5)), "a\\x00b\\x0a\\x7f");
+  EXPECT_EQ(DisplayText("\xc2\x9b" "31m"), "\\xc2\\x9b31m");  // C1 CSI, two bytes in UTF-8
+  EXPECT_EQ(DisplayText("caf\xe9 \xff"), "caf\\xe9 \\xff");
+  EXPECT_EQ(DisplayText("back\\slash"), "back\\\\slash");  // so that "\x1b" cannot be faked
+}
+
 }  // namespace
 }  // namespace ddc::cli
