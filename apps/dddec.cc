@@ -79,6 +79,8 @@ int Main(int argc, char** argv) {
   app.add_flag("-f,--force", force, "replace an existing non-empty output folder");
   app.add_flag("-q,--quiet", quiet, "no progress line and no summary");
   app.add_option("--threads", threads, "writer threads; 0 = all cores")->capture_default_str();
+  ddc::cli::DecodeLimitOptions limit_options;
+  ddc::cli::AddDecodeLimitOptions(&app, &limit_options);
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
 
   const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
@@ -95,6 +97,14 @@ int Main(int argc, char** argv) {
   const std::vector<uint8_t>& data = bytes.value();
   const ddc::Result<ddc::StreamInfo> info = ddc::PeekStreamInfo(data.data(), data.size());
   if (!info.ok()) return ddc::cli::Fail(kTool, info.status(), Phase::kReadStream);
+  // A stream without frames is corrupt (exit 3), whatever --frames asks for.
+  if (info.value().num_frames == 0) {
+    return ddc::cli::Fail(kTool, ddc::Status(ddc::StatusCode::kCorruptData, "header: zero frames"),
+                          Phase::kReadStream);
+  }
+  if (const ddc::Status s = ddc::cli::CheckModelMemory(info.value(), limit_options); !s.ok()) {
+    return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(s), Phase::kReadStream);
+  }
   uint32_t first = 0, count = info.value().num_frames;
   if (!frames.empty()) {
     std::string error;
@@ -106,9 +116,9 @@ int Main(int argc, char** argv) {
   // by the writer threads, so the whole animation is never held in memory.
   std::optional<ddc::Result<ddc::FrameDecoder>> decoded;
   ddc::cli::RunWithProgress(&progress, "decoding", nullptr, [&] {
-    decoded.emplace(ddc::FrameDecoder::Open(data.data(), data.size()));
+    decoded.emplace(ddc::FrameDecoder::Open(data.data(), data.size(), ddc::cli::ToDecoderLimits(limit_options)));
   });
-  if (!decoded->ok()) return ddc::cli::Fail(kTool, decoded->status(), Phase::kReadStream);
+  if (!decoded->ok()) return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded->status()), Phase::kReadStream);
   const ddc::FrameDecoder& decoder = decoded->value();
   const double decode_seconds = ddc::cli::SecondsSince(start);
   progress.Done("decoding", std::to_string(count) + " frames in " +

@@ -2,6 +2,7 @@
 // ddinfo: what a .ddm stream holds: its header, the encoder options stored in it, and the
 // bytes and bits per frame and vertex of every chunk. Verifies the container (framing and
 // every checksum) without decoding the payloads; --verify also decodes.
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <string>
@@ -21,6 +22,28 @@ using ddc::cli::Phase;
 
 // The metadata key holding the frame names joined by '\n' (docs/FORMAT.md, codec metadata).
 constexpr const char* kFrameNamesKey = "frame_names";
+
+// Decodes every frame, a block at a time, so that verifying needs the model but never the
+// whole animation; DecodeFrames also checks that every coordinate is finite.
+ddc::Status VerifyDecodes(const std::vector<uint8_t>& data, const ddc::cli::DecodeLimitOptions& limit_options) {
+  const ddc::Result<ddc::StreamInfo> info = ddc::PeekStreamInfo(data.data(), data.size());
+  if (!info.ok()) return info.status();
+  if (ddc::Status s = ddc::cli::CheckModelMemory(info.value(), limit_options); !s.ok()) return s;
+  const ddc::Result<ddc::FrameDecoder> decoder =
+      ddc::FrameDecoder::Open(data.data(), data.size(), ddc::cli::ToDecoderLimits(limit_options));
+  if (!decoder.ok()) return decoder.status();
+  const ddc::FrameDecoder& d = decoder.value();
+  const size_t frame_floats = size_t{d.num_vertices()} * 3;
+  constexpr size_t kBlockFloats = size_t{1} << 21;  // 8 MiB of positions at a time
+  const uint32_t per_block =
+      static_cast<uint32_t>(std::max<size_t>(1, std::min<size_t>(d.num_frames(), kBlockFloats / frame_floats)));
+  std::vector<float> block(per_block * frame_floats);
+  for (uint32_t first = 0; first < d.num_frames(); first += per_block) {
+    const uint32_t count = std::min(per_block, d.num_frames() - first);
+    if (ddc::Status s = d.DecodeFrames(first, count, block.data()); !s.ok()) return s;
+  }
+  return ddc::OkStatus();
+}
 
 std::vector<std::string> SplitLines(const std::string& s) {
   std::vector<std::string> out;
@@ -49,6 +72,8 @@ int Main(int argc, char** argv) {
   app.add_option("IN", input, ".ddm stream")->required();
   app.add_flag("--json", json, "print one JSON object");
   app.add_flag("--verify", verify, "also decode the whole stream (slower; proves it decodes)");
+  ddc::cli::DecodeLimitOptions limit_options;  // --verify only: inspecting sizes nothing
+  ddc::cli::AddDecodeLimitOptions(&app, &limit_options);
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
 
   const ddc::Result<std::vector<uint8_t>> bytes = ddc::cli::ReadFileBytes(input);
@@ -61,8 +86,8 @@ int Main(int argc, char** argv) {
   double decode_seconds = 0;
   if (verify) {
     const auto start = std::chrono::steady_clock::now();
-    const auto decoded = ddc::Decode(data.data(), data.size());
-    if (!decoded.ok()) return ddc::cli::Fail(kTool, decoded.status(), Phase::kReadStream);
+    const ddc::Status decoded = VerifyDecodes(data, limit_options);
+    if (!decoded.ok()) return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded), Phase::kReadStream);
     decode_seconds = ddc::cli::SecondsSince(start);
   }
 
