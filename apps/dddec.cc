@@ -17,9 +17,11 @@ using ddc::cli::ExitCode;
 using ddc::cli::Phase;
 
 // "A:B" (frames A .. B-1), "A:" (A to the end), ":B", or "A" (frame A only); 0-based.
-// Returns false on a malformed range.
+// An end B past the stream is clamped to it, with a note in *note (a range taken from another,
+// longer take still decodes what exists). Returns false on a malformed range or one that
+// selects no frame of the stream.
 bool ParseFrameRange(const std::string& text, uint32_t num_frames, uint32_t* first,
-                     uint32_t* count, std::string* error) {
+                     uint32_t* count, std::string* error, std::string* note) {
   auto parse = [](const std::string& s, uint64_t* out) {
     if (s.empty() || s.size() > 10) return false;
     uint64_t v = 0;
@@ -44,10 +46,15 @@ bool ParseFrameRange(const std::string& text, uint32_t num_frames, uint32_t* fir
     *error = "malformed --frames '" + text + "' (use A:B, A:, :B or A)";
     return false;
   }
-  if (a >= b || b > num_frames) {
-    *error = "--frames " + text + " selects no frames of the stream's " +
-             std::to_string(num_frames) + " (0-based, end exclusive)";
+  if (a >= b || a >= num_frames) {
+    *error = "--frames " + text + " selects no frames of the stream's " + std::to_string(num_frames) +
+             " (valid: A:B with 0 <= A < B <= " + std::to_string(num_frames) + ", 0-based, end exclusive)";
     return false;
+  }
+  if (b > num_frames) {
+    *note = "--frames " + text + " clamped to " + std::to_string(a) + ":" + std::to_string(num_frames) +
+            " (the stream has " + std::to_string(num_frames) + " frames)";
+    b = num_frames;
   }
   *first = static_cast<uint32_t>(a);
   *count = static_cast<uint32_t>(b - a);
@@ -107,10 +114,11 @@ int Main(int argc, char** argv) {
   }
   uint32_t first = 0, count = info.value().num_frames;
   if (!frames.empty()) {
-    std::string error;
-    if (!ParseFrameRange(frames, info.value().num_frames, &first, &count, &error)) {
+    std::string error, note;
+    if (!ParseFrameRange(frames, info.value().num_frames, &first, &count, &error, &note)) {
       return ddc::cli::Fail(kTool, ExitCode::kUsage, error);
     }
+    if (!note.empty()) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());
   }
   // Decoding proper (parse, solve) happens once here; frames are synthesized one at a time
   // by the writer threads, so the whole animation is never held in memory.
