@@ -25,6 +25,13 @@ if(TARGET ddenc AND TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
   ddc_add_gtest(NAME cli_common_tests SOURCES cli_common_test.cc LABELS cli unit)
   target_link_libraries(cli_common_tests PRIVATE ddc_cli_common)
 endif()
+if(TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
+  # Hostile streams (issue 16): the streams are written by make_hostile_streams (tests/codec/).
+  add_test(NAME hostile_streams_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_streams_test.sh
+      $<TARGET_FILE_DIR:dddec> $<TARGET_FILE:make_hostile_streams> ${CMAKE_CURRENT_BINARY_DIR}/hostile_streams_work)
+  set_tests_properties(hostile_streams_cli PROPERTIES LABELS cli TIMEOUT 300)
+endif()
 if(TARGET ddgen AND TARGET ddenc AND TARGET dddec AND TARGET ddmeshinfo AND TARGET ddmesh)
   # No data loss: --force, read-only folder, injected write failure, signals mid-write.
   add_test(NAME no_data_loss_cli
