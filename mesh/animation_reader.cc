@@ -98,10 +98,12 @@ Status ListFrameFiles(const std::string& dir, std::vector<FrameFile>* files, Fil
 
 Status ParseBuffer(FileKind kind, const FileBuffer& buffer, const std::string& path,
                    std::vector<float>* positions, FaceSink* faces, ParsedFileInfo* info) {
+  const char* text = buffer.text();  // past a byte-order mark
+  const size_t size = buffer.text_size();
   switch (kind) {
-    case FileKind::kObj: return ParseObj(buffer.data(), buffer.size(), path, positions, faces, info);
-    case FileKind::kPly: return ParsePly(buffer.data(), buffer.size(), path, positions, faces, info);
-    case FileKind::kOff: return ParseOff(buffer.data(), buffer.size(), path, positions, faces, info);
+    case FileKind::kObj: return ParseObj(text, size, path, positions, faces, info);
+    case FileKind::kPly: return ParsePly(text, size, path, positions, faces, info);
+    case FileKind::kOff: return ParseOff(text, size, path, positions, faces, info);
   }
   return Status(StatusCode::kInternal, "unknown file kind");
 }

@@ -33,10 +33,16 @@ class Fd {
   int fd_;
 };
 
+bool HasUtf8Bom(const char* data, size_t size) {
+  return size >= 3 && static_cast<unsigned char>(data[0]) == 0xEF &&
+         static_cast<unsigned char>(data[1]) == 0xBB && static_cast<unsigned char>(data[2]) == 0xBF;
+}
+
 }  // namespace
 
 Status FileBuffer::Read(const std::string& path) {
   size_ = 0;
+  text_offset_ = 0;
   // O_NONBLOCK: a FIFO named like a frame must not block us; regular files ignore it.
   Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
   if (fd.get() < 0) return IoError("cannot open", path, errno);
@@ -67,6 +73,7 @@ Status FileBuffer::Read(const std::string& path) {
   }
   data_[done] = '\0';
   size_ = done;
+  text_offset_ = HasUtf8Bom(data_.get(), done) ? 3 : 0;
   return OkStatus();
 }
 

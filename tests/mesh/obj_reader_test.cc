@@ -161,5 +161,45 @@ TEST(ObjReaderTest, ReportsDegenerateAndUnreferencedVertices) {
   EXPECT_EQ(r.num_components, 1u);
 }
 
+// Windows exporters start files with a UTF-8 byte-order mark. Before the fix the mark glued
+// onto the first "v" made the line an unknown statement: one vertex silently fewer, every
+// face shifted (or an index out of range).
+TEST(ObjReaderTest, SkipsAUtf8ByteOrderMark) {
+  TempDir dir;
+  const auto read = ReadText(dir, "bom.obj",
+                             "\xEF\xBB\xBFv 7 8 9\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 2 3 4\n");
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  const AnimatedMesh& a = read.value().animation;
+  EXPECT_EQ(a.num_vertices, 4u);
+  EXPECT_EQ(a.triangles, (std::vector<uint32_t>{0, 1, 2, 1, 2, 3}));
+  ASSERT_EQ(a.positions.size(), 12u);
+  EXPECT_EQ(a.positions[0], 7.0f);
+  // A face on the first line names its line correctly: line 1 is the mark's line.
+  const auto bad = ReadText(dir, "bombad.obj", "\xEF\xBB\xBF""f 1 2\nv 0 0 0\n");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("bombad.obj:1: face has 2 vertices"), std::string::npos)
+      << bad.status().message();
+}
+
+TEST(ObjReaderTest, SkipsAByteOrderMarkInAnyFrame) {
+  TempDir dir;
+  const std::string body = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  WriteFile(dir.Sub("f0.obj"), body);
+  WriteFile(dir.Sub("f1.obj"), "\xEF\xBB\xBF" + body);
+  WriteFile(dir.Sub("f2.obj"), "\xEF\xBB\xBF# exported\n" + body);
+  const auto read = ReadAnimationFolder(dir.path());
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_EQ(read.value().animation.num_frames, 3u);
+  EXPECT_EQ(read.value().animation.num_vertices, 3u);
+}
+
+// Only a mark at the very start is one: elsewhere the bytes are text like any other.
+TEST(ObjReaderTest, RefusesAByteOrderMarkInsideTheFile) {
+  TempDir dir;
+  const auto read = ReadText(dir, "mid.obj", "v 0 0 0\nv 1 0 0\nv 0 1 \xEF\xBB\xBF""0\nf 1 2 3\n");
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.status().message().find("mid.obj:3:"), std::string::npos) << read.status().message();
+}
+
 }  // namespace
 }  // namespace ddc

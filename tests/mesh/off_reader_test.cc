@@ -60,5 +60,19 @@ TEST(OffReaderTest, RefusesOtherDimensionsAndBinary) {
   EXPECT_NE(binary.status().message().find("binary OFF"), std::string::npos);
 }
 
+// A UTF-8 byte-order mark before "OFF" or before the counts (Windows exporters) is skipped.
+TEST(OffReaderTest, SkipsAUtf8ByteOrderMark) {
+  TempDir dir;
+  const std::string body = "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  WriteFile(dir.Sub("h.off"), "\xEF\xBB\xBFOFF\n" + body);
+  WriteFile(dir.Sub("n.off"), "\xEF\xBB\xBF" + body);
+  for (const char* name : {"h.off", "n.off"}) {
+    const auto read = ReadMeshFile(dir.Sub(name));
+    ASSERT_TRUE(read.ok()) << name << ": " << read.status().ToString();
+    EXPECT_EQ(read.value().animation.positions, (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
+    EXPECT_EQ(read.value().animation.triangles, (std::vector<uint32_t>{0, 1, 2}));
+  }
+}
+
 }  // namespace
 }  // namespace ddc

@@ -117,6 +117,21 @@ TEST(PlyReaderTest, ReadsAscii) {
   ExpectSquare(ReadMeshFile(dir.Sub("a.ply")), MeshFormat::kPlyAscii);
 }
 
+// A UTF-8 byte-order mark before "ply" (Windows exporters) is skipped, in every encoding.
+TEST(PlyReaderTest, SkipsAUtf8ByteOrderMark) {
+  TempDir dir;
+  WriteFile(dir.Sub("a.ply"),
+            "\xEF\xBB\xBFply\nformat ascii 1.0\n"
+            "element vertex 4\n"
+            "property float x\nproperty double y\nproperty float z\nproperty uchar red\n"
+            "element face 2\nproperty list uchar int vertex_index\nend_header\n"
+            "0.1 -2.5 3e-7 255\n1 0 0 0\n1 1 0.75 1\n-0 1 1e20 2\n"
+            "4 0 1 2 3\n3 3 2 1\n");
+  ExpectSquare(ReadMeshFile(dir.Sub("a.ply")), MeshFormat::kPlyAscii);
+  WriteFile(dir.Sub("le.ply"), "\xEF\xBB\xBF" + BinaryPly(false));
+  ExpectSquare(ReadMeshFile(dir.Sub("le.ply")), MeshFormat::kPlyBinaryLittleEndian);
+}
+
 TEST(PlyReaderTest, FramesMayMixPlyEncodings) {
   TempDir dir;
   WriteFile(dir.Sub("f0.ply"), BinaryPly(false));
