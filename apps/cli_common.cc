@@ -541,6 +541,10 @@ void RunWithProgress(Progress* progress, const std::string& label, const SharedT
 }
 
 void InstallSignalHandling() {
+  // A file-size limit (ulimit -f) would otherwise end the process by SIGXFSZ in the middle of
+  // a write, leaving the temporary behind. Ignored, the write fails with EFBIG instead and
+  // takes the ordinary error path: the temporary is removed and the tool exits with 4.
+  std::signal(SIGXFSZ, SIG_IGN);
   sigemptyset(&g_watched_signals);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
     struct sigaction current;

@@ -172,7 +172,9 @@ void RunWithProgress(Progress* progress, const std::string& label, const SharedT
 // removing the temporary file or folder WriteFileAtomically or WriteFolderAtomically may be
 // writing; inside one the signal waits
 // until the section ends, runs the section's on_interrupt (e.g. removing a folder just
-// written) and then ends the process. Signals ignored at start stay ignored.
+// written) and then ends the process. Signals ignored at start stay ignored. SIGXFSZ is
+// ignored, so that a file-size limit makes the write fail (EFBIG, exit 4) instead of killing
+// the process.
 void InstallSignalHandling();
 
 class CriticalSection {

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -535,6 +536,9 @@ int RunLsMesh(const LsMeshArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit must fail the write (EFBIG: an error, the temporary removed), not end
+  // the process by SIGXFSZ with the temporary left behind (as the ddtools, cli_common.cc).
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "Laplacian mesh processing with the thesis's Laplacians (kirchhoff, tutte, cotan, "
       "cotan-area, sym-cotan, mean-value, dd, dd-asym).\n"

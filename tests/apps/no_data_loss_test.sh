@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # No data loss (issue 11): every tool that writes refuses an existing output without --force and
-# replaces it whole with it; a read-only output folder, an injected write failure (RLIMIT_FSIZE:
+# replaces it whole with it; a read-only output folder, an injected write failure (RLIMIT_FSIZE
+# with SIGXFSZ at its default action, issue 16:
 # write(2) fails with EFBIG) and SIGTERM / SIGINT / SIGHUP mid-write leave nothing partial and
 # no temporary behind, and an old output intact; after SIGKILL mid-write the output path still
 # holds the old output (only a hidden temporary may remain). Plus the tools' byte determinism
@@ -90,9 +91,11 @@ else
 fi
 chmod 755 "$work/ro"
 
-# --- Injected write failure: RLIMIT_FSIZE of 1 KiB with SIGXFSZ ignored, so write(2) fails
-# with EFBIG once a file reaches 1 KiB. Exit 4 naming the output; nothing new, old intact.
-limited() { ( ulimit -f 1; trap '' XFSZ; exec "$@" ); }
+# --- Injected write failure: RLIMIT_FSIZE of 1 KiB. The tools are started with SIGXFSZ at
+# its default action (which kills the process, as under a user's `ulimit -f`): they must ignore
+# it themselves, so that write(2) fails with EFBIG once a file reaches 1 KiB. Exit 4 naming the
+# output; nothing new (no temporary either), old intact.
+limited() { ( ulimit -f 1; exec env --default-signal=XFSZ "$@" ); }
 expect 4 "cannot write $work/w.ddm: File too large" limited "$ddenc" "$work/orig" -o "$work/w.ddm" -q
 [ ! -e "$work/w.ddm" ] || fail "a failed ddenc left $work/w.ddm"
 cp "$work/a.ddm" "$work/w-old.ddm"
@@ -108,6 +111,11 @@ expect 4 "File too large" limited "$ddgen" "$work/w-gen" --frames 3
 [ ! -e "$work/w-gen" ] || fail "a failed ddgen left $work/w-gen"
 expect 4 "File too large" limited "$ddmeshinfo" "$work/orig" --write "$work/w-info"
 [ ! -e "$work/w-info" ] || fail "a failed ddmeshinfo left $work/w-info"
+# ddmesh (exit 1 on any error) writes through ddc::WriteMeshFile / WriteAnimationFolder.
+expect 1 "File too large" limited "$ddmesh" smooth "$work/f-mesh-in.obj" -o "$work/w-mesh.obj"
+expect 1 "File too large" limited "$ddmesh" smooth "$work/orig" -o "$work/w-mesh" --format obj
+[ ! -e "$work/w-mesh.obj" ] && [ ! -e "$work/w-mesh" ] || fail "a failed ddmesh left its output"
+[ -z "$(find "$work" -maxdepth 1 -name '*.tmp-*')" ] || fail "a failed write left $(find "$work" -maxdepth 1 -name '*.tmp-*')"
 no_temporaries "$work"
 
 # --- Signals mid-write. wait_for PATTERN: waits (up to 60 s) until a path matching the glob
