@@ -99,22 +99,47 @@ std::vector<uint32_t> FacesOf(const draco::Mesh& mesh) {
   return faces;
 }
 
+// Draco's corner table takes time quadratic in the faces around one point: for each corner,
+// CornerTable::ComputeOppositeCorners scans the half-edges its point still holds unmatched
+// (duplicate faces never match), and BreakNonManifoldEdges compares every pair of edges around
+// a point (a fan). 30000 copies of one triangle took 5 s, a fan of 10^5 triangles minutes. So no
+// point is given more faces than this: the faces of a busier vertex go to several points,
+// which come back as copies of the vertex (the format carries copies anyway: Draco splits
+// non-manifold vertices itself). Draco's work is then O(faces x kMaxFacesPerPoint). Meshes
+// with no vertex in more faces are given to Draco as before, so their streams are unchanged.
+constexpr uint32_t kMaxFacesPerPoint = 256;
+
+// The Draco points: the referenced vertices compacted in first-appearance order (unreferenced
+// ones cost Draco nothing; the probe maps back to input indices anyway), a vertex getting a
+// further point each time its current one reaches kMaxFacesPerPoint faces.
+struct CompactMesh {
+  std::vector<uint32_t> faces;             // 3 point ids per triangle
+  std::vector<uint32_t> point_to_input;
+};
+CompactMesh CompactPoints(uint32_t num_vertices, const std::vector<uint32_t>& triangles) {
+  constexpr uint32_t kUnset = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> current_point(num_vertices, kUnset);
+  std::vector<uint32_t> faces_on_point(num_vertices, 0);  // of the vertex's current point
+  CompactMesh mesh;
+  mesh.faces.resize(triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    const uint32_t v = triangles[i];  // a face never holds v twice (no degenerate face here)
+    if (current_point[v] == kUnset || faces_on_point[v] == kMaxFacesPerPoint) {
+      current_point[v] = static_cast<uint32_t>(mesh.point_to_input.size());
+      faces_on_point[v] = 0;
+      mesh.point_to_input.push_back(v);
+    }
+    ++faces_on_point[v];
+    mesh.faces[i] = current_point[v];
+  }
+  return mesh;
+}
+
 Result<DracoConnectivity> EncodeImpl(uint32_t num_vertices,
                                      const std::vector<uint32_t>& triangles) {
-  // Compact the referenced vertices (first-appearance order) so unreferenced ones cost Draco
-  // nothing; the probe maps back to input indices anyway.
-  constexpr uint32_t kUnset = std::numeric_limits<uint32_t>::max();
-  std::vector<uint32_t> input_to_compact(num_vertices, kUnset);
-  std::vector<uint32_t> compact_to_input;
-  std::vector<uint32_t> compact_faces(triangles.size());
-  for (size_t i = 0; i < triangles.size(); ++i) {
-    uint32_t& id = input_to_compact[triangles[i]];
-    if (id == kUnset) {
-      id = static_cast<uint32_t>(compact_to_input.size());
-      compact_to_input.push_back(triangles[i]);
-    }
-    compact_faces[i] = id;
-  }
+  const CompactMesh compact = CompactPoints(num_vertices, triangles);
+  const std::vector<uint32_t>& compact_faces = compact.faces;
+  const std::vector<uint32_t>& compact_to_input = compact.point_to_input;
 
   const auto shipped = BuildMesh(compact_faces, compact_to_input, PositionContent::kZeroByte);
   Result<std::vector<uint8_t>> valence =
