@@ -125,16 +125,53 @@ bool MatchDracoFaces(const std::vector<uint32_t>& triangles,
   return true;
 }
 
+// Copies of one face (same corners in the same cyclic order) beyond the first kMaxDracoCopies
+// are side faces. Draco makes every copy a component of its own (three points, coded as copies
+// of their vertices): 10^6 copies of one triangle took 10 s and 3.9 MB that way, against 4.8
+// bits a copy as a side face of a 3-vertex mesh. Meshes with fewer copies are unchanged.
+constexpr uint32_t kMaxDracoCopies = 256;
+
+// Per face: 1 when it is such an excess copy. Only faces whose three vertices are each in more
+// than kMaxDracoCopies triangles can be one, so ordinary meshes sort nothing.
+std::vector<uint8_t> ExcessCopies(uint32_t num_vertices, const std::vector<uint32_t>& triangles) {
+  const uint32_t num_faces = static_cast<uint32_t>(triangles.size() / 3);
+  std::vector<uint8_t> excess(num_faces, 0);
+  std::vector<uint32_t> corners(num_vertices, 0);
+  for (const uint32_t v : triangles) ++corners[v];
+  std::vector<std::array<uint32_t, 4>> keys;  // canonical rotation, then the face
+  for (uint32_t f = 0; f < num_faces; ++f) {
+    const uint32_t* c = &triangles[3 * size_t{f}];
+    if (corners[c[0]] <= kMaxDracoCopies || corners[c[1]] <= kMaxDracoCopies ||
+        corners[c[2]] <= kMaxDracoCopies) {
+      continue;
+    }
+    const std::array<uint32_t, 3> key = CanonicalRotation(c[0], c[1], c[2]);
+    keys.push_back({key[0], key[1], key[2], f});
+  }
+  std::sort(keys.begin(), keys.end());
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i;
+    while (j < keys.size() && std::equal(keys[j].begin(), keys[j].begin() + 3, keys[i].begin())) {
+      if (j - i >= kMaxDracoCopies) excess[keys[j][3]] = 1;  // in face order within the run
+      ++j;
+    }
+    i = j;
+  }
+  return excess;
+}
+
 Result<Plan> MakePlan(uint32_t num_vertices, const std::vector<uint32_t>& triangles) {
   Plan plan;
   plan.num_vertices = num_vertices;
   plan.num_faces = static_cast<uint32_t>(triangles.size() / 3);
-  // Faces with a repeated index are degenerate for Draco (it drops them): side faces.
+  // Faces with a repeated index are degenerate for Draco (it drops them): side faces; so are
+  // excess copies.
+  const std::vector<uint8_t> excess = ExcessCopies(num_vertices, triangles);
   std::vector<uint32_t> candidates;
   std::vector<uint32_t> candidate_triangles;
   for (uint32_t f = 0; f < plan.num_faces; ++f) {
     const uint32_t* c = &triangles[3 * size_t{f}];
-    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) continue;
+    if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0] || excess[f]) continue;
     candidates.push_back(f);
     candidate_triangles.insert(candidate_triangles.end(), c, c + 3);
   }
