@@ -32,6 +32,14 @@ if(TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
       $<TARGET_FILE_DIR:dddec> $<TARGET_FILE:make_hostile_streams> ${CMAKE_CURRENT_BINARY_DIR}/hostile_streams_work)
   set_tests_properties(hostile_streams_cli PROPERTIES LABELS cli TIMEOUT 300)
 endif()
+if(TARGET ddenc AND TARGET dddec)
+  # Busy vertices (issue 16): 10^6 duplicate faces encoded exactly, a 10^5-corner polygon refused.
+  # Not timed; the TIMEOUT is the guard (about 10 s here; the duplicates never finished before).
+  add_test(NAME busy_mesh_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/busy_mesh_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/busy_mesh_work)
+  set_tests_properties(busy_mesh_cli PROPERTIES LABELS cli TIMEOUT 300)
+endif()
 if(TARGET ddgen AND TARGET ddenc AND TARGET dddec AND TARGET ddmeshinfo AND TARGET ddmesh)
   # No data loss: --force, read-only folder, injected write failure, signals mid-write.
   add_test(NAME no_data_loss_cli

@@ -228,5 +228,49 @@ TEST(CodecTest, AutomaticWeightBitsAreTheEconomicalOnesOnOrdinaryMeshes) {
 }
 
 
+// Two frames of a regular n-gon fan-triangulated around corner 0, rippling in z.
+AnimatedMesh FannedPolygon(uint32_t corners) {
+  AnimatedMesh a;
+  a.num_vertices = corners;
+  a.num_frames = 2;
+  a.frame_names = {"a", "b"};
+  for (uint32_t f = 0; f < 2; ++f) {
+    for (uint32_t i = 0; i < corners; ++i) {
+      const double t = 2 * 3.141592653589793 * i / corners;
+      a.positions.insert(a.positions.end(), {static_cast<float>(std::cos(t)),
+                                             static_cast<float>(std::sin(t)),
+                                             static_cast<float>(0.1 * f * std::cos(3 * t))});
+    }
+  }
+  for (uint32_t i = 1; i + 1 < corners; ++i) a.triangles.insert(a.triangles.end(), {0, i, i + 1});
+  return a;
+}
+
+// The decoder's normal equations hold a dense k x k block for a vertex with k neighbours
+// (O(k^3) time): a polygon of 10^4 corners took 6 minutes, 10^6 never ended. Refused at once.
+TEST(CodecTest, RefusesAVertexWithMoreNeighboursThanTheSolveTakes) {
+  const Result<EncodedStream> refused = Encode(FannedPolygon(5000), EncoderOptions());
+  ASSERT_EQ(refused.status().code(), StatusCode::kInvalidArgument) << refused.status().ToString();
+  const std::string& message = refused.status().message();
+  EXPECT_NE(message.find("vertex 0 (0-based) has 4999 neighbours, more than the 4096"),
+            std::string::npos)
+      << message;
+  EXPECT_TRUE(Encode(FannedPolygon(500), EncoderOptions()).ok());  // a busy vertex, well below
+}
+
+// Many copies of one face (and no other) are no neighbours: 10^5 copies encode and decode
+// exactly (they took minutes through Draco's corner table before the connectivity coder
+// split busy vertices and sent excess copies as side faces).
+TEST(CodecTest, EncodesManyCopiesOfOneTriangleExactly) {
+  AnimatedMesh a = FannedPolygon(3);
+  for (int i = 0; i < 100000; ++i) a.triangles.insert(a.triangles.end(), {0, 1, 2});
+  const Result<EncodedStream> stream = Encode(a, EncoderOptions());
+  ASSERT_TRUE(stream.ok()) << stream.status().ToString();
+  const std::vector<uint8_t>& bytes = stream.value().bytes;
+  const Result<AnimatedMesh> decoded = Decode(bytes.data(), bytes.size());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+  EXPECT_TRUE(decoded.value().triangles == a.triangles);
+}
+
 }  // namespace
 }  // namespace ddc
