@@ -147,6 +147,12 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
   DDC_FAIL_IF(connectivity.order_preserved != ((header.flags & kHeaderFlagVertexOrderKept) != 0),
               kCorruptData, "connectivity chunk disagrees with the header's vertex-order flag");
   model.triangles = std::move(connectivity.triangles);
+  // No encoder writes such a vertex; its solve would take minutes and gigabytes.
+  const BusyVertex busy = FindVertexWithTooManyNeighbours(V, model.triangles);
+  DDC_FAIL_IF(busy.neighbours > 0, kCorruptData,
+              "connectivity chunk: vertex " + std::to_string(busy.vertex) + " has " +
+                  std::to_string(busy.neighbours) + " neighbours, more than the " +
+                  std::to_string(kMaxVertexNeighbours) + " a stream may hold");
 
   DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* basis_chunk, RequireChunk(view, ChunkId::kBasis));
   pca::BasisLayout layout;

@@ -150,44 +150,17 @@ double PcaKgTargetOfReferencedRows(const pca::TrajectoryRows& trajectories, cons
   return target_kg * std::sqrt(energies.kept / energies.total);
 }
 
-// The decoder factors normal equations (L^T L plus the anchors) whose pattern holds a dense
-// k x k block for a vertex with k neighbours, so its time grows with k^3 and its memory with
-// k^2: a polygon of 3000 corners, fan-triangulated, took 12 s, one of 10^4 corners 6 min and
-// 3 GB, one of 10^6 would never end. Such meshes are refused before any work, with the vertex
-// named. (Faces around one vertex are not limited: 10^6 copies of one triangle are fine.)
-constexpr uint32_t kMaxVertexNeighbours = 4096;
-
+// Meshes whose decode would take minutes (a vertex with more than kMaxVertexNeighbours
+// neighbours, pipeline_shared.h) are refused before any work, with the vertex named. Faces
+// around one vertex are not limited: 10^6 copies of one triangle are fine.
 Status CheckVertexNeighbourhoods(const AnimatedMesh& input) {
-  // Only a vertex in more than kMaxVertexNeighbours / 2 triangles can have that many
-  // neighbours: corners are counted first (O(F)); the neighbours of such busy vertices only,
-  // as (vertex, neighbour) pairs sorted once (O(F log F) at worst).
-  std::vector<uint32_t> corners(input.num_vertices, 0);
-  for (const uint32_t v : input.triangles) ++corners[v];
-  std::vector<uint64_t> pairs;
-  for (size_t t = 0; t < input.triangles.size(); t += 3) {
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t v = input.triangles[t + k];
-      if (corners[v] <= kMaxVertexNeighbours / 2) continue;
-      for (int j = 1; j < 3; ++j) {
-        const uint32_t u = input.triangles[t + (k + j) % 3];
-        if (u != v) pairs.push_back(uint64_t{v} << 32 | u);
-      }
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  for (size_t i = 0; i < pairs.size();) {
-    const uint32_t v = static_cast<uint32_t>(pairs[i] >> 32);
-    size_t j = i;
-    while (j < pairs.size() && static_cast<uint32_t>(pairs[j] >> 32) == v) ++j;
-    DDC_FAIL_IF(j - i > kMaxVertexNeighbours, kInvalidArgument,
-                "vertex " + std::to_string(v) + " (0-based) has " + std::to_string(j - i) +
-                    " neighbours, more than the " + std::to_string(kMaxVertexNeighbours) +
-                    " the Laplacian solve can take (its cost grows with the cube of that "
-                    "number); a polygon of n corners, fan-triangulated, gives its first corner "
-                    "n - 1 neighbours: split such polygons");
-    i = j;
-  }
+  const BusyVertex busy = FindVertexWithTooManyNeighbours(input.num_vertices, input.triangles);
+  DDC_FAIL_IF(busy.neighbours > 0, kInvalidArgument,
+              "vertex " + std::to_string(busy.vertex) + " (0-based) has " + std::to_string(busy.neighbours) +
+                  " neighbours, more than the " + std::to_string(kMaxVertexNeighbours) +
+                  " the Laplacian solve can take (its cost grows with the cube of that "
+                  "number); a polygon of n corners, fan-triangulated, gives its first corner "
+                  "n - 1 neighbours: split such polygons");
   return OkStatus();
 }
 

@@ -1,11 +1,38 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "codec/pipeline_shared.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "laplacian/operators.h"
 
 namespace ddc::codec {
+
+BusyVertex FindVertexWithTooManyNeighbours(uint32_t num_vertices, const std::vector<uint32_t>& triangles) {
+  std::vector<uint32_t> corners(num_vertices, 0);
+  for (const uint32_t v : triangles) ++corners[v];
+  std::vector<uint64_t> pairs;  // (vertex, neighbour) of busy vertices
+  for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = triangles[t + k];
+      if (corners[v] <= kMaxVertexNeighbours / 2) continue;
+      for (int j = 1; j < 3; ++j) {
+        const uint32_t u = triangles[t + (k + j) % 3];
+        if (u != v) pairs.push_back(uint64_t{v} << 32 | u);
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (size_t i = 0; i < pairs.size();) {
+    const auto v = static_cast<uint32_t>(pairs[i] >> 32);
+    size_t j = i;
+    while (j < pairs.size() && static_cast<uint32_t>(pairs[j] >> 32) == v) ++j;
+    if (j - i > kMaxVertexNeighbours) return {v, j - i};
+    i = j;
+  }
+  return {};
+}
 namespace {
 
 std::vector<double> ToWeights(const std::vector<int32_t>& q, int32_t weight_bits) {

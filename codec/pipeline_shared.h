@@ -21,6 +21,23 @@ namespace ddc::codec {
 // scale (unit sums, or degree-sized for Kirchhoff, where the anchors are relatively weaker).
 inline constexpr double kAnchorWeight = 1.0;
 
+// Most distinct neighbours a vertex may have. The decoder factors normal equations (LᵀL plus
+// the anchors) whose pattern holds a dense k × k block for a vertex with k neighbours, so its
+// time grows with k³ and its memory with k²: a fan-triangulated polygon of 3000 corners took
+// 12 s, one of 10^4 corners 6 min and 3 GB. The encoder refuses such meshes before any work;
+// the decoder refuses such streams before building anything (docs/FORMAT.md, "Connectivity").
+inline constexpr uint32_t kMaxVertexNeighbours = 4096;
+
+// The first vertex (lowest index) with more than kMaxVertexNeighbours distinct neighbours in
+// `triangles` (indices < num_vertices), and that count; {kNone, 0} when there is none.
+// O(T) plus O(P log P) for the P corners of vertices in more than kMaxVertexNeighbours / 2
+// triangles (only those can have that many neighbours).
+struct BusyVertex {
+  uint32_t vertex = laplacian::MeshTopology::kNone;
+  size_t neighbours = 0;
+};
+BusyVertex FindVertexWithTooManyNeighbours(uint32_t num_vertices, const std::vector<uint32_t>& triangles);
+
 // The incident-edge graph of the weight coder, with edge ids and CSR slots exactly those of
 // `topology` (so slot weights line up with laplacian::AssembleAsymmetric).
 IncidentEdges IncidentEdgesOf(const laplacian::MeshTopology& topology);

@@ -12,6 +12,8 @@
 #include "codec/anchors_encoder.h"
 #include "codec/integer_columns_encoder.h"
 #include "codec/integer_columns_shared.h"
+#include "codec/pipeline_shared.h"
+#include "connectivity/connectivity_encoder.h"
 #include "ddcodec/encoder.h"
 #include "ddcodec/procedural.h"
 #include "pca/basis_encoder.h"
@@ -74,6 +76,49 @@ HostileStream OverflowingFrames() {
   Require(pca::EncodeBasis(q, {}, &basis).ok(), "basis");
   s.Find(codec::ChunkId::kBasis)->payload = basis.Take();
   return {"overflowing-frames", s.Bytes(), "decoded coordinate is infinite"};
+}
+
+// A vertex with more neighbours than a stream may hold (codec::kMaxVertexNeighbours), whose
+// solve would take minutes: a strip of V vertices is encoded (V - 2 triangles, every degree
+// at most 4), then its connectivity chunk is replaced by a fan around vertex 0 with as many
+// triangles, so every other chunk still fits.
+HostileStream BusyVertexStream() {
+  const uint32_t V = codec::kMaxVertexNeighbours + 3;  // vertex 0 gets V - 1 neighbours
+  AnimatedMesh strip;
+  strip.num_vertices = V;
+  strip.num_frames = 2;
+  for (uint32_t f = 0; f < 2; ++f) {
+    for (uint32_t v = 0; v < V; ++v) {
+      const float x = static_cast<float>(v / 2), y = static_cast<float>(v % 2) * (1.0f + 0.1f * f);
+      strip.positions.insert(strip.positions.end(), {x, y, 0.01f * static_cast<float>(f * (v % 3))});
+    }
+  }
+  std::vector<uint32_t> fan;
+  for (uint32_t i = 0; i + 2 < V; ++i) {
+    strip.triangles.insert(strip.triangles.end(), {i, i + 1, i + 2});
+    fan.insert(fan.end(), {0, i + 1, i + 2});
+  }
+  EncoderOptions encoder;
+  encoder.laplacian = LaplacianKind::kTutte;
+  encoder.basis_size = 1;
+  encoder.threads = 1;
+  Result<EncodedStream> encoded = Encode(strip, encoder);
+  Require(encoded.ok(), "encode strip: " + encoded.status().ToString());
+  const std::vector<uint8_t>& bytes = encoded.value().bytes;
+  Result<bitstream::ContainerView> view =
+      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
+  Require(view.ok(), "container");
+  StreamParts s;
+  s.header = view.value().header;
+  for (const bitstream::ChunkView& c : view.value().chunks) {
+    s.chunks.push_back({c.id, c.flags, std::vector<uint8_t>(c.data, c.data + c.size)});
+  }
+  connectivity::ConnectivityOptions options;
+  options.keep_order = true;
+  Result<connectivity::ConnectivityEncoding> connectivity = connectivity::EncodeConnectivity(V, fan, options);
+  Require(connectivity.ok(), "fan connectivity: " + connectivity.status().ToString());
+  s.Find(codec::ChunkId::kConnectivity)->payload = connectivity.value().payload;
+  return {"busy-vertex", s.Bytes(), "neighbours, more than the 4096 a stream may hold"};
 }
 
 }  // namespace
@@ -171,6 +216,7 @@ std::vector<HostileStream> CorruptHostileStreams() {
   out.push_back(WithFrameNames("name-empty", "empty name", {"a", "", "c", "d"}));
   out.push_back(WithFrameNames("name-escape", "\\x1b]0;", {"a", "b", "c", "d\x1b]0;owned\x07"}));
   out.push_back(WithFrameNames("name-order", "natural order", {"a", "c", "b", "d"}));
+  out.push_back(BusyVertexStream());
   return out;
 }
 

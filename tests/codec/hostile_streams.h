@@ -46,7 +46,8 @@ struct HostileStream {
 
 // Streams every decoder entry point must reject with kCorruptData (message containing
 // `message`): a repeated chunk, a known chunk with the wrong required flag, absurd parameters,
-// frames that overflow float32, zero frames, frame names the writer refuses.
+// frames that overflow float32, zero frames, frame names the writer refuses, a vertex with
+// more neighbours than a stream may hold.
 std::vector<HostileStream> CorruptHostileStreams();
 
 // A stream of a few hundred bytes declaring 2^20 frames of 23 vertices (100 MB of positions,
