@@ -78,6 +78,19 @@ HostileStream OverflowingFrames() {
   return {"overflowing-frames", s.Bytes(), "decoded coordinate is infinite"};
 }
 
+// A stream taken apart, every chunk copied.
+StreamParts PartsOf(const std::vector<uint8_t>& bytes) {
+  Result<bitstream::ContainerView> view =
+      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
+  Require(view.ok(), "container");
+  StreamParts s;
+  s.header = view.value().header;
+  for (const bitstream::ChunkView& c : view.value().chunks) {
+    s.chunks.push_back({c.id, c.flags, std::vector<uint8_t>(c.data, c.data + c.size)});
+  }
+  return s;
+}
+
 // A vertex with more neighbours than a stream may hold (codec::kMaxVertexNeighbours), whose
 // solve would take minutes: a strip of V vertices is encoded (V - 2 triangles, every degree
 // at most 4), then its connectivity chunk is replaced by a fan around vertex 0 with as many
@@ -104,15 +117,7 @@ HostileStream BusyVertexStream() {
   encoder.threads = 1;
   Result<EncodedStream> encoded = Encode(strip, encoder);
   Require(encoded.ok(), "encode strip: " + encoded.status().ToString());
-  const std::vector<uint8_t>& bytes = encoded.value().bytes;
-  Result<bitstream::ContainerView> view =
-      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
-  Require(view.ok(), "container");
-  StreamParts s;
-  s.header = view.value().header;
-  for (const bitstream::ChunkView& c : view.value().chunks) {
-    s.chunks.push_back({c.id, c.flags, std::vector<uint8_t>(c.data, c.data + c.size)});
-  }
+  StreamParts s = PartsOf(encoded.value().bytes);
   connectivity::ConnectivityOptions options;
   options.keep_order = true;
   Result<connectivity::ConnectivityEncoding> connectivity = connectivity::EncodeConnectivity(V, fan, options);
@@ -169,16 +174,7 @@ StreamParts SmallStreamParts(uint32_t frames) {
   encoder.threads = 1;
   Result<EncodedStream> encoded = Encode(animation.value(), encoder);
   Require(encoded.ok(), "encode: " + encoded.status().ToString());
-  const std::vector<uint8_t>& bytes = encoded.value().bytes;
-  Result<bitstream::ContainerView> view =
-      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
-  Require(view.ok(), "container");
-  StreamParts s;
-  s.header = view.value().header;
-  for (const bitstream::ChunkView& c : view.value().chunks) {
-    s.chunks.push_back({c.id, c.flags, std::vector<uint8_t>(c.data, c.data + c.size)});
-  }
-  return s;
+  return PartsOf(encoded.value().bytes);
 }
 
 std::vector<HostileStream> CorruptHostileStreams() {
