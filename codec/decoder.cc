@@ -35,18 +35,7 @@ namespace ddc {
 namespace codec {
 namespace {
 
-const char* ChunkName(ChunkId id) {
-  switch (id) {
-    case ChunkId::kParameters: return "parameters";
-    case ChunkId::kConnectivity: return "connectivity";
-    case ChunkId::kBasis: return "basis";
-    case ChunkId::kLaplacian: return "laplacian";
-    case ChunkId::kAnchors: return "anchors";
-    case ChunkId::kDeltas: return "deltas";
-    case ChunkId::kMetadata: return "metadata";
-  }
-  return "unknown";
-}
+const char* ChunkName(ChunkId id) { return KnownChunkName(static_cast<uint32_t>(id)); }
 
 Result<const bitstream::ChunkView*> RequireChunk(const bitstream::ContainerView& view, ChunkId id) {
   const bitstream::ChunkView* chunk = view.Find(static_cast<uint32_t>(id));
