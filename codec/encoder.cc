@@ -172,7 +172,6 @@ struct Model {
   std::vector<std::string> frame_names;
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
-  double first_frame_diagonal = 0.0;  // the unit of relative steps (reference_extent_encoder.h)
   std::vector<uint8_t> connectivity_payload;
   std::vector<uint8_t> basis_payload;
   uint64_t mean_bytes = 0;
@@ -198,7 +197,6 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   model.num_frames = input.num_frames;
   model.frame_names = input.frame_names;
   const ReferenceExtent extent = FirstFrameReferenceExtent(input);
-  model.first_frame_diagonal = extent.diagonal;
   model.stats.reference_diagonal = extent.diagonal;
   model.stats.unreferenced_vertices = extent.unreferenced_vertices;
 
@@ -236,7 +234,7 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   DDC_FAIL_IF(basis_size == 0, kInvalidArgument, "the animation has no motion to encode (PCA rank 0)");
   // The mean is coded around its own centroid (pca/basis_shared.h), so only its motion, not its
   // distance from the origin, must fit the integers at this step.
-  model.mean_step = pca::MeanStepForMotion(pca_result.mean, pca::MeanStepOfDiagonal(model.first_frame_diagonal));
+  model.mean_step = pca::MeanStepForMotion(pca_result.mean, pca::MeanStepOfDiagonal(model.stats.reference_diagonal));
   DDC_ASSIGN_OR_RETURN(const pca::QuantizedBasis quantized_basis,
                        pca::QuantizeBasis(pca_result.mean, pca_result.basis,
                                           static_cast<int>(options.basis_bits), model.mean_step));
@@ -330,7 +328,7 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   // space for every column, and equal steps balance the distortion among them.
   const double step = options.delta_step > 0
                           ? options.delta_step
-                          : model.first_frame_diagonal * std::ldexp(1.0, -static_cast<int>(options.delta_bits));
+                          : model.stats.reference_diagonal * std::ldexp(1.0, -static_cast<int>(options.delta_bits));
   DDC_FAIL_IF(!(step > 0) || !std::isfinite(step), kInvalidArgument,
               "the first frame has no extent: give an absolute delta_step");
   stats.delta_step = step;
