@@ -44,7 +44,7 @@ generate_export_header(ddcodec
 configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/ddcodec/version.h" @ONLY)
 target_include_directories(ddcodec
   PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/codec/include>
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE
@@ -55,7 +55,7 @@ ddc_link_dependencies(ddcodec)
 # Internal modules, lowest layer first. Dependencies point one way:
 # base <- bitstream <- {pca, connectivity}; base <- {mesh, laplacian, metrics};
 # codec joins them all; processing builds on laplacian; apps use only the public API.
-foreach(module IN ITEMS mesh bitstream pca laplacian connectivity metrics codec processing)
+foreach(module IN ITEMS base mesh bitstream pca laplacian connectivity metrics codec processing)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

@@ -1,4 +1,4 @@
-# Install the library, the public headers (codec/include/ddcodec only) and a package config
+# Install the library, the public headers (include/ddcodec only) and a package config
 # that re-finds the dependencies a static ddcodec needs at link time.
 include(CMakePackageConfigHelpers)
 
@@ -7,7 +7,7 @@ install(TARGETS ddcodec EXPORT ddcodecTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY "${PROJECT_SOURCE_DIR}/codec/include/ddcodec"
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/ddcodec"
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES "${PROJECT_BINARY_DIR}/include/ddcodec/export.h" "${PROJECT_BINARY_DIR}/include/ddcodec/version.h"
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ddcodec)

@@ -1,9 +1,8 @@
-# codec/: the public API (include/ddcodec/) and the encoder/decoder that join the modules.
+# codec/: the public API's implementation (headers in include/ddcodec/) and the encoder/decoder that join the modules.
 # *_encoder.* files are encoder-only, *_decoder.* decoder-only, *_shared.* both.
 target_sources(ddcodec PRIVATE
-  animation.cc
+  laplacian_kind.cc
   options.cc
-  status.cc
   # shared
   anchored_solver_shared.cc
   average_frame_shared.cc

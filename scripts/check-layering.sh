@@ -44,7 +44,7 @@ for module in "${!allowed[@]}"; do
 done
 
 # Public headers: only other public headers and standard headers.
-for file in codec/include/ddcodec/*.h; do
+for file in include/ddcodec/*.h; do
   while IFS= read -r inc; do
     [[ "$inc" == ddcodec/* ]] || report "public header $file includes \"$inc\""
   done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")

@@ -11,7 +11,7 @@
 
 #include "ddcodec/animation.h"
 #include "ddcodec/export.h"
-#include "ddcodec/options.h"
+#include "ddcodec/laplacian_kind.h"
 #include "ddcodec/status.h"
 
 namespace ddc {

@@ -1,0 +1,4 @@
+# base/: the ground types every layer uses (Status/Result, AnimatedMesh) and their helpers.
+target_sources(ddcodec PRIVATE
+  animation.cc
+  status.cc)
