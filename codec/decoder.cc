@@ -12,6 +12,7 @@
 #include <xxhash.h>
 #include <string>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/container_reader.h"
 #include "bitstream/metadata_decoder.h"
@@ -391,7 +392,7 @@ Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size, const 
     }
     return FrameDecoder(std::move(model));
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory while decoding");
+    return OutOfMemory("out of memory while decoding");
   }
 }
 
@@ -410,7 +411,7 @@ Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count, fl
     codec::SynthesizeFrames(model_->model, F, first_frame, frame_count, positions);
     DDC_RETURN_IF_ERROR(codec::CheckFramesFinite(positions, first_frame, frame_count, num_vertices()));
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory while synthesizing frames");
+    return OutOfMemory("out of memory while synthesizing frames");
   }
   return OkStatus();
 }
@@ -431,7 +432,7 @@ Result<AnimatedMesh> FrameDecoder::Frames(uint32_t first_frame, uint32_t frame_c
     }
     return out;
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory while decoding");
+    return OutOfMemory("out of memory while decoding");
   }
 }
 

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/container_writer.h"
 #include "bitstream/metadata_encoder.h"
@@ -435,7 +436,7 @@ Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions
     DDC_ASSIGN_OR_RETURN(codec::Model model, codec::BuildModel(animation, options));
     return codec::FinishWithWeightBits(&model, options);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory while encoding");
+    return OutOfMemory("out of memory while encoding");
   }
 }
 
@@ -446,7 +447,7 @@ Result<EncodedStream> Encode(AnimatedMesh&& animation, const EncoderOptions& opt
     std::vector<float>().swap(input.positions);  // the model holds all the later stages read
     return codec::FinishWithWeightBits(&model, options);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory while encoding");
+    return OutOfMemory("out of memory while encoding");
   }
 }
 

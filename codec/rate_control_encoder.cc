@@ -13,6 +13,7 @@
 #include <tuple>
 #include <utility>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "codec/reference_extent_encoder.h"
 #include "ddcodec/decoder.h"
@@ -546,23 +547,24 @@ RateControlResult Searcher::TakeResult() {
 }
 
 Status ValidateRateControlOptions(const RateControlOptions& rc, const EncoderOptions& base) {
-  auto invalid = [](const std::string& m) { return Status(StatusCode::kInvalidArgument, m); };
   if (rc.target != RateMeasure::kBpfv && rc.target != RateMeasure::kKg && rc.target != RateMeasure::kSted) {
-    return invalid("rate control: unknown target measure");
+    return InvalidArgument("rate control: unknown target measure");
   }
   if (!(rc.value > 0) || !std::isfinite(rc.value)) {
-    return invalid("rate control: the target value must be positive and finite");
+    return InvalidArgument("rate control: the target value must be positive and finite");
   }
-  if (!(rc.tolerance > 0 && rc.tolerance <= 0.5)) return invalid("rate control: tolerance must be in (0, 0.5]");
+  if (!(rc.tolerance > 0 && rc.tolerance <= 0.5)) {
+    return InvalidArgument("rate control: tolerance must be in (0, 0.5]");
+  }
   if (rc.minimize != RateMeasure::kKg && rc.minimize != RateMeasure::kSted) {
-    return invalid("rate control: minimize must be kg or sted");
+    return InvalidArgument("rate control: minimize must be kg or sted");
   }
-  if (rc.effort > 2) return invalid("rate control: effort must be 0, 1 or 2");
-  if (rc.max_trials < 4) return invalid("rate control: max_trials must be at least 4");
+  if (rc.effort > 2) return InvalidArgument("rate control: effort must be 0, 1 or 2");
+  if (rc.max_trials < 4) return InvalidArgument("rate control: max_trials must be at least 4");
   const bool sted = rc.target == RateMeasure::kSted ||
                     (rc.target == RateMeasure::kBpfv && rc.minimize == RateMeasure::kSted);
   if (sted && !base.keep_vertex_order) {
-    return invalid(
+    return InvalidArgument(
         "rate control: STED needs the vertex order kept (a reordered stream cannot be "
         "compared with the input)");
   }
@@ -591,7 +593,7 @@ Result<RateControlResult> EncodeToTarget(const AnimatedMesh& animation, const En
     DDC_RETURN_IF_ERROR(searcher.Run());
     return searcher.TakeResult();
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory during rate control");
+    return OutOfMemory("out of memory during rate control");
   }
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/byte_io.h"
 #include "bitstream/range_decoder.h"
@@ -349,7 +350,7 @@ Result<DecodedConnectivity> DecodeConnectivity(const uint8_t* data, size_t size,
   try {
     return DecodeImpl(data, size, limits);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory decoding connectivity");
+    return OutOfMemory("out of memory decoding connectivity");
   }
 }
 

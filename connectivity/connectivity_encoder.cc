@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/byte_io.h"
 #include "bitstream/range_encoder.h"
@@ -452,7 +453,7 @@ Result<ConnectivityEncoding> EncodeConnectivity(uint32_t num_vertices,
   try {
     return EncodeImpl(num_vertices, triangles, opts);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory encoding connectivity");
+    return OutOfMemory("out of memory encoding connectivity");
   }
 }
 

@@ -10,6 +10,7 @@
 #include <new>
 #include <utility>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 
 namespace ddc::connectivity {
@@ -130,7 +131,7 @@ Result<DracoFaces> DecodeDracoConnectivity(const uint8_t* data, size_t size,
   try {
     return DecodeImpl(data, size, expected_points, expected_faces);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in Draco decoding");
+    return OutOfMemory("out of memory in Draco decoding");
   }
 }
 

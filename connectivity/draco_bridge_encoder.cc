@@ -15,6 +15,7 @@
 #include <string>
 #include <utility>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 
 namespace ddc::connectivity {
@@ -201,7 +202,7 @@ Result<DracoConnectivity> EncodeDracoConnectivity(uint32_t num_vertices,
   try {
     return EncodeImpl(num_vertices, triangles);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in Draco encoding");
+    return OutOfMemory("out of memory in Draco encoding");
   }
 }
 

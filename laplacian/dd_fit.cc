@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "laplacian/dd_constraints.h"
 #include "laplacian/dd_projected_cg.h"
@@ -22,29 +23,26 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 using Triplet = Eigen::Triplet<double>;
 
-Status Invalid(std::string message) {
-  return Status(StatusCode::kInvalidArgument, std::move(message));
-}
-
 Status ValidateInputs(const MeshTopology& topology, const Eigen::MatrixXd& data,
                       const DdFitOptions& options) {
   if (data.rows() != topology.num_vertices() || data.cols() < 1) {
-    return Invalid("data is " + std::to_string(data.rows()) + "x" + std::to_string(data.cols()) +
-                   ", expected " + std::to_string(topology.num_vertices()) + "xk with k >= 1");
+    return InvalidArgument("data is " + std::to_string(data.rows()) + "x" +
+                           std::to_string(data.cols()) + ", expected " +
+                           std::to_string(topology.num_vertices()) + "xk with k >= 1");
   }
-  if (!data.allFinite()) return Invalid("data contain a non-finite value");
+  if (!data.allFinite()) return InvalidArgument("data contain a non-finite value");
   if (!(options.ridge >= 0.0) || !std::isfinite(options.ridge)) {
-    return Invalid("ridge must be finite and >= 0");
+    return InvalidArgument("ridge must be finite and >= 0");
   }
   if (!(options.lambda >= 0.0) || !std::isfinite(options.lambda)) {
-    return Invalid("lambda must be finite and >= 0");
+    return InvalidArgument("lambda must be finite and >= 0");
   }
   if (options.lambda > 0.0 && options.reference != nullptr &&
       (options.reference->rows() != topology.num_vertices() ||
        options.reference->cols() != topology.num_vertices())) {
-    return Invalid("reference operator is not V x V");
+    return InvalidArgument("reference operator is not V x V");
   }
-  if (!(options.tolerance > 0.0)) return Invalid("tolerance must be > 0");
+  if (!(options.tolerance > 0.0)) return InvalidArgument("tolerance must be > 0");
   // Eigen's int storage index bounds the Hessian's non-zeros.
   if (internal::DataHessianLowerEntries(topology) > static_cast<size_t>(std::numeric_limits<int>::max() / 2)) {
     return Status(StatusCode::kResourceExhausted, "mesh too large for the DD fit's index type");
@@ -349,7 +347,7 @@ Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd
         prep.centered_norm2 > 0.0 ? std::sqrt(fit.residual / prep.centered_norm2) : 0.0;
     return fit;
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in the DD fit");
+    return OutOfMemory("out of memory in the DD fit");
   }
 }
 
@@ -431,7 +429,7 @@ Result<DdAsymmetricFit> FitAsymmetricDd(const MeshTopology& topology, const Eige
         prep.centered_norm2 > 0.0 ? std::sqrt(fit.residual / prep.centered_norm2) : 0.0;
     return fit;
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in the DD fit");
+    return OutOfMemory("out of memory in the DD fit");
   }
 }
 

@@ -7,14 +7,13 @@
 #include <utility>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 
 namespace ddc::laplacian::internal {
 namespace {
 
 using SpMat = Eigen::SparseMatrix<double>;
-
-Status Failure(std::string message) { return Status(StatusCode::kNumericalFailure, std::move(message)); }
 
 // The D-metric projection onto null(G) and the feasibility restoration, both through one
 // factorization of M = G D^-1 G^T.
@@ -85,7 +84,8 @@ Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology, const
   for (Eigen::Index e = 0; e < E; ++e) {
     SpMat::InnerIterator it(hessian_lower, e);
     const double diagonal = (it && it.row() == e ? it.value() : 0.0) + shift;
-    if (!(diagonal > 0.0) || !std::isfinite(diagonal)) return Failure("DD fit: Hessian diagonal not positive");
+    if (!(diagonal > 0.0) || !std::isfinite(diagonal))
+      return NumericalFailure("DD fit: Hessian diagonal not positive");
     inverse_diagonal[e] = 1.0 / diagonal;
   }
   DDC_ASSIGN_OR_RETURN(const ConstraintProjector projector,
@@ -111,14 +111,15 @@ Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology, const
   while (!converged && out.iterations < options.max_iterations) {
     multiply(p, &hp);
     const double curvature = p.dot(hp);
-    if (!(curvature > 0.0)) return Failure("DD fit: projected CG met non-positive curvature");
+    if (!(curvature > 0.0))
+      return NumericalFailure("DD fit: projected CG met non-positive curvature");
     const double alpha = rz / curvature;
     w.noalias() += alpha * p;
     r.noalias() += alpha * hp;
     DDC_RETURN_IF_ERROR(projector.ProjectResidual(&r, &z));
     ++out.iterations;
     const double rz_next = r.dot(z);
-    if (!std::isfinite(rz_next)) return Failure("DD fit: projected CG diverged");
+    if (!std::isfinite(rz_next)) return NumericalFailure("DD fit: projected CG diverged");
     if (rz_next <= stop) {
       converged = true;
       break;
@@ -127,16 +128,17 @@ Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology, const
     rz = rz_next;
   }
   if (!converged) {
-    return Failure("DD fit: projected CG did not converge in " + std::to_string(options.max_iterations) +
-                   " iterations");
+    return NumericalFailure("DD fit: projected CG did not converge in " +
+                            std::to_string(options.max_iterations) + " iterations");
   }
   // Rounding drifts the iterate off the constraint set by a few ulps per step; put it back.
   for (int pass = 0; pass < 3 && MaxUnitSumError(topology, c, w) > options.unit_sum_tolerance; ++pass) {
     DDC_RETURN_IF_ERROR(projector.RestoreFeasibility(&w));
   }
-  if (!w.allFinite()) return Failure("DD fit produced non-finite weights");
+  if (!w.allFinite()) return NumericalFailure("DD fit produced non-finite weights");
   const double err = MaxUnitSumError(topology, c, w);
-  if (!(err <= options.unit_sum_tolerance)) return Failure("DD fit: unit sums reached only " + std::to_string(err));
+  if (!(err <= options.unit_sum_tolerance))
+    return NumericalFailure("DD fit: unit sums reached only " + std::to_string(err));
   out.w = std::move(w);
   return out;
 }

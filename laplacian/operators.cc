@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 
 namespace ddc::laplacian {
@@ -12,10 +13,6 @@ namespace {
 
 using SpMat = Eigen::SparseMatrix<double>;
 using Triplet = Eigen::Triplet<double>;
-
-Status Invalid(std::string message) {
-  return Status(StatusCode::kInvalidArgument, std::move(message));
-}
 
 // Angle quantities at corner p of triangle (p, q, r), with the clamping of operators.h.
 struct Corner {
@@ -52,11 +49,11 @@ Corner CornerAt(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen:
 
 Status CheckPositions(const MeshTopology& topology, const Eigen::MatrixXd& positions) {
   if (positions.rows() != topology.num_vertices() || positions.cols() != 3) {
-    return Invalid("positions are " + std::to_string(positions.rows()) + "x" +
-                   std::to_string(positions.cols()) + ", expected " +
-                   std::to_string(topology.num_vertices()) + "x3");
+    return InvalidArgument("positions are " + std::to_string(positions.rows()) + "x" +
+                           std::to_string(positions.cols()) + ", expected " +
+                           std::to_string(topology.num_vertices()) + "x3");
   }
-  if (!positions.allFinite()) return Invalid("positions contain a non-finite coordinate");
+  if (!positions.allFinite()) return InvalidArgument("positions contain a non-finite coordinate");
   return OkStatus();
 }
 
@@ -223,7 +220,8 @@ Result<SpMat> BuildCombinatorialLaplacian(LaplacianKind kind, const MeshTopology
       for (uint32_t s = off[v]; s < off[v + 1]; ++s) w[s] = 1.0 / topology.degree(v);
     }
   } else {
-    return Invalid(std::string(LaplacianKindName(kind)) + " is not a combinatorial Laplacian");
+    return InvalidArgument(std::string(LaplacianKindName(kind)) +
+                           " is not a combinatorial Laplacian");
   }
   return AssembleSlots(topology, w);
 }
@@ -234,7 +232,7 @@ Result<SpMat> BuildLaplacian(LaplacianKind kind, const MeshTopology& topology,
   if (stats == nullptr) stats = &local_stats;
   *stats = OperatorStats();
   if (kind == LaplacianKind::kDdSymmetric || kind == LaplacianKind::kDdAsymmetric) {
-    return Invalid("Data Dependent Laplacians come from FitSymmetricDd / FitAsymmetricDd");
+    return InvalidArgument("Data Dependent Laplacians come from FitSymmetricDd / FitAsymmetricDd");
   }
   DDC_RETURN_IF_ERROR(CheckPositions(topology, positions));
   if (kind == LaplacianKind::kKirchhoff || kind == LaplacianKind::kTutte) {
@@ -302,11 +300,11 @@ Result<SpMat> BuildLaplacian(LaplacianKind kind, const MeshTopology& topology,
 Result<SpMat> AssembleSymmetric(const MeshTopology& topology,
                                 const std::vector<double>& edge_weights) {
   if (edge_weights.size() != topology.num_edges()) {
-    return Invalid(std::to_string(edge_weights.size()) + " edge weights for " +
-                   std::to_string(topology.num_edges()) + " edges");
+    return InvalidArgument(std::to_string(edge_weights.size()) + " edge weights for " +
+                           std::to_string(topology.num_edges()) + " edges");
   }
   for (double w : edge_weights) {
-    if (!std::isfinite(w)) return Invalid("non-finite edge weight");
+    if (!std::isfinite(w)) return InvalidArgument("non-finite edge weight");
   }
   return AssembleSlots(topology, EdgeToSlots(topology, edge_weights));
 }
@@ -314,18 +312,18 @@ Result<SpMat> AssembleSymmetric(const MeshTopology& topology,
 Result<SpMat> AssembleAsymmetric(const MeshTopology& topology,
                                  const std::vector<double>& slot_weights) {
   if (slot_weights.size() != topology.ring_neighbors().size()) {
-    return Invalid(std::to_string(slot_weights.size()) + " slot weights for " +
-                   std::to_string(topology.ring_neighbors().size()) + " ring slots");
+    return InvalidArgument(std::to_string(slot_weights.size()) + " slot weights for " +
+                           std::to_string(topology.ring_neighbors().size()) + " ring slots");
   }
   for (double w : slot_weights) {
-    if (!std::isfinite(w)) return Invalid("non-finite slot weight");
+    if (!std::isfinite(w)) return InvalidArgument("non-finite slot weight");
   }
   return AssembleSlots(topology, slot_weights);
 }
 
 Result<std::vector<double>> SlotWeights(const MeshTopology& topology, const SpMat& L) {
   const uint32_t V = topology.num_vertices();
-  if (L.rows() != V || L.cols() != V) return Invalid("operator is not V x V");
+  if (L.rows() != V || L.cols() != V) return InvalidArgument("operator is not V x V");
   std::vector<double> w(topology.ring_neighbors().size(), 0.0);
   const auto& off = topology.ring_offsets();
   const auto& nbr = topology.ring_neighbors();
@@ -338,16 +336,16 @@ Result<std::vector<double>> SlotWeights(const MeshTopology& topology, const SpMa
 
 Result<SpMat> NormalMatrix(const SpMat& L, const std::vector<uint32_t>& anchors,
                            double anchor_weight) {
-  if (L.rows() != L.cols()) return Invalid("operator is not square");
+  if (L.rows() != L.cols()) return InvalidArgument("operator is not square");
   if (!(anchor_weight > 0.0) || !std::isfinite(anchor_weight)) {
-    return Invalid("anchor weight must be finite and positive");
+    return InvalidArgument("anchor weight must be finite and positive");
   }
   const Eigen::Index V = L.rows();
   SpMat anchor_part(V, V);
   std::vector<Triplet> triplets;
   triplets.reserve(anchors.size());
   for (uint32_t a : anchors) {
-    if (a >= V) return Invalid("anchor " + std::to_string(a) + " out of range");
+    if (a >= V) return InvalidArgument("anchor " + std::to_string(a) + " out of range");
     triplets.emplace_back(a, a, anchor_weight * anchor_weight);
   }
   anchor_part.setFromTriplets(triplets.begin(), triplets.end());

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 
 namespace ddc::laplacian {
@@ -218,7 +219,7 @@ Result<ConditionEstimate> EstimateCondition(const SpMat& spd, SolverBackend back
       return Status(StatusCode::kNumericalFailure, "Lanczos did not converge");
     }
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in Lanczos");
+    return OutOfMemory("out of memory in Lanczos");
   } catch (const std::exception& e) {
     return Status(StatusCode::kNumericalFailure, std::string("Lanczos failed: ") + e.what());
   }

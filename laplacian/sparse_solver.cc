@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 
 #ifdef DDC_WITH_CHOLMOD
@@ -205,7 +206,7 @@ Result<SparseSpdSolver> SparseSpdSolver::Factor(const Eigen::SparseMatrix<double
     return Status(StatusCode::kInternal, "unreachable: CHOLMOD backend without CHOLMOD");
 #endif
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory factoring a sparse matrix");
+    return OutOfMemory("out of memory factoring a sparse matrix");
   }
 }
 
@@ -255,7 +256,7 @@ Status SparseSpdSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) co
     return Status(StatusCode::kInternal, "unreachable: CHOLMOD backend without CHOLMOD");
 #endif
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in a sparse solve");
+    return OutOfMemory("out of memory in a sparse solve");
   }
 }
 

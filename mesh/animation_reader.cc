@@ -12,6 +12,7 @@
 #include <system_error>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/file_buffer.h"
 #include "mesh/mesh_parsers.h"
@@ -234,9 +235,8 @@ Result<AnimationReadResult> ReadFolder(const std::string& dir, const ReadOptions
   try {
     animation.positions.resize(frame_floats * num_frames);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted,
-                  "cannot allocate " + std::to_string(num_frames) + " frames of " +
-                      std::to_string(num_vertices) + " vertices for " + dir);
+    return OutOfMemory("cannot allocate " + std::to_string(num_frames) + " frames of " +
+                       std::to_string(num_vertices) + " vertices for " + dir);
   }
   std::copy(reference.positions.begin(), reference.positions.end(), animation.positions.begin());
   animation.frame_names.reserve(num_frames);
@@ -319,7 +319,7 @@ Result<AnimationReadResult> ReadAnimationFolder(const std::string& dir, const Re
   try {
     return mesh::ReadFolder(dir, options);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory reading " + dir);
+    return OutOfMemory("out of memory reading " + dir);
   }
 }
 
@@ -327,7 +327,7 @@ Result<AnimationReadResult> ReadMeshFile(const std::string& path) {
   try {
     return mesh::ReadFile(path);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory reading " + path);
+    return OutOfMemory("out of memory reading " + path);
   }
 }
 
@@ -341,7 +341,7 @@ Result<MeshReport> AnalyzeAnimation(const AnimatedMesh& animation) {
     mesh::AnalyzeTopology(animation.num_vertices, animation.triangles.data(),
                           animation.num_triangles(), animation.positions.data(), &report);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory analyzing an animation");
+    return OutOfMemory("out of memory analyzing an animation");
   }
   return report;
 }

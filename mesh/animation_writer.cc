@@ -17,6 +17,7 @@
 #include <system_error>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/frame_names.h"
 #include "mesh/parallel.h"
@@ -32,8 +33,6 @@ constexpr bool kHostLittleEndian =
 #else
     true;
 #endif
-
-Status IoError(const std::string& message) { return Status(StatusCode::kIoError, message); }
 
 // The system's text for an errno value (thread-safe, unlike std::strerror).
 std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
@@ -406,27 +405,28 @@ Status WriteOneFile(const AnimatedMesh& animation, uint32_t frame, const std::st
                     const std::string& scalar_name) {
   const Status valid = ValidateAnimation(animation);
   if (!valid.ok()) return valid;
-  auto invalid = [](const std::string& m) { return Status(StatusCode::kInvalidArgument, m); };
   if (frame >= animation.num_frames) {
-    return invalid("frame " + std::to_string(frame) + " out of range (" +
-                   std::to_string(animation.num_frames) + " frames)");
+    return InvalidArgument("frame " + std::to_string(frame) + " out of range (" +
+                           std::to_string(animation.num_frames) + " frames)");
   }
   const bool ply = format == MeshFormat::kPlyAscii || format == MeshFormat::kPlyBinaryLittleEndian ||
                    format == MeshFormat::kPlyBinaryBigEndian;
   if (!scalars.empty()) {
-    if (!ply) return invalid("per-vertex scalars can only be written to PLY");
+    if (!ply) return InvalidArgument("per-vertex scalars can only be written to PLY");
     if (scalars.size() != animation.num_vertices) {
-      return invalid(std::to_string(scalars.size()) + " vertex scalars for " +
-                     std::to_string(animation.num_vertices) + " vertices");
+      return InvalidArgument(std::to_string(scalars.size()) + " vertex scalars for " +
+                             std::to_string(animation.num_vertices) + " vertices");
     }
     for (float x : scalars) {
-      if (!std::isfinite(x)) return invalid("a vertex scalar is not finite");
+      if (!std::isfinite(x)) return InvalidArgument("a vertex scalar is not finite");
     }
-    if (scalar_name.empty()) return invalid("empty PLY scalar property name");
+    if (scalar_name.empty()) return InvalidArgument("empty PLY scalar property name");
     for (char c : scalar_name) {
       const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                       c == '_';
-      if (!ok) return invalid("PLY scalar property name \"" + scalar_name + "\" has a bad character");
+      if (!ok)
+        return InvalidArgument("PLY scalar property name \"" + scalar_name +
+                               "\" has a bad character");
     }
   }
   std::error_code ec;
@@ -466,7 +466,7 @@ Status WriteMeshFile(const AnimatedMesh& animation, uint32_t frame, const std::s
     return mesh::WriteOneFile(animation, frame, path, format, overwrite, vertex_scalars,
                               scalar_name);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory writing " + path);
+    return OutOfMemory("out of memory writing " + path);
   }
 }
 
@@ -496,7 +496,7 @@ Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,
     frames.produce = &produce;
     return mesh::WriteFolder(frames, dir, format, options);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory writing " + dir);
+    return OutOfMemory("out of memory writing " + dir);
   }
 }
 

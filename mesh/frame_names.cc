@@ -3,14 +3,13 @@
 
 #include <cstdio>
 
+#include "base/status_builders.h"
 #include "mesh/natural_sort.h"
 
 namespace ddc::mesh {
 namespace {
 
 bool IsControl(unsigned char c) { return c < 0x20 || c == 0x7F; }
-
-Status Invalid(std::string message) { return Status(StatusCode::kInvalidArgument, std::move(message)); }
 
 // Why `name` cannot be a frame name, or empty when it can (the order is checked apart).
 std::string Defect(const std::string& name) {
@@ -49,13 +48,15 @@ Status CheckFrameNames(const std::vector<std::string>& names) {
     const std::string& name = names[f];
     if (const std::string defect = Defect(name); !defect.empty()) {
       // An empty name has nothing to quote; its wording is the one tests and users know.
-      if (name.empty()) return Invalid("frame " + std::to_string(f) + " has an empty name");
-      return Invalid("frame " + std::to_string(f) + " name " + QuotedName(name.substr(0, 64)) + " " + defect);
+      if (name.empty()) return InvalidArgument("frame " + std::to_string(f) + " has an empty name");
+      return InvalidArgument("frame " + std::to_string(f) + " name " +
+                             QuotedName(name.substr(0, 64)) + " " + defect);
     }
     if (f > 0 && NaturalCompare(names[f - 1], name) >= 0) {
-      return Invalid("frame names " + QuotedName(names[f - 1]) + " (frame " + std::to_string(f - 1) + ") and " +
-                     QuotedName(name) + " (frame " + std::to_string(f) +
-                     ") are not in increasing natural order: the files would read back in another order");
+      return InvalidArgument(
+          "frame names " + QuotedName(names[f - 1]) + " (frame " + std::to_string(f - 1) +
+          ") and " + QuotedName(name) + " (frame " + std::to_string(f) +
+          ") are not in increasing natural order: the files would read back in another order");
     }
   }
   return OkStatus();

@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <mutex>
 #include <new>
-#include <exception>
 #include <thread>
 #include <vector>
+
+#include "base/status_builders.h"
 
 namespace ddc::mesh {
 
@@ -34,7 +36,7 @@ Status ParallelFor(size_t num_items, unsigned threads,
       try {
         status = fn(item, worker);
       } catch (const std::bad_alloc&) {
-        status = Status(StatusCode::kResourceExhausted, "out of memory");
+        status = OutOfMemory("out of memory");
       }
       if (!status.ok()) {
         std::lock_guard<std::mutex> lock(failure_mutex);

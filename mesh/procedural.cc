@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "ddcodec/procedural.h"
 
 namespace ddc::mesh {
@@ -453,7 +454,7 @@ Result<AnimatedMesh> MakeProceduralAnimation(ProceduralKind kind, const Procedur
       case ProceduralKind::kSphere: return mesh::MakeSphere(resolution, options.frames, &rng);
     }
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory building a procedural animation");
+    return OutOfMemory("out of memory building a procedural animation");
   }
   return Status(StatusCode::kInternal, "unhandled procedural kind");
 }

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "ddcodec/metrics.h"
 #include "metrics/diameter.h"
@@ -22,10 +23,6 @@ namespace {
 
 constexpr unsigned kMaxThreads = 256;
 
-Status Invalid(std::string message) {
-  return Status(StatusCode::kInvalidArgument, std::move(message));
-}
-
 std::string Triple(const std::vector<uint32_t>& triangles, size_t t) {
   return "(" + std::to_string(triangles[3 * t]) + ", " + std::to_string(triangles[3 * t + 1]) +
          ", " + std::to_string(triangles[3 * t + 2]) + ")";
@@ -34,50 +31,53 @@ std::string Triple(const std::vector<uint32_t>& triangles, size_t t) {
 Status CheckOptions(const MetricOptions& options) {
   const StedOptions& sted = options.sted;
   if (sted.spatial_width > StedOptions::kMaxSpatialWidth) {
-    return Invalid("STED spatial width " + std::to_string(sted.spatial_width) +
-                   " exceeds the maximum " + std::to_string(StedOptions::kMaxSpatialWidth));
+    return InvalidArgument("STED spatial width " + std::to_string(sted.spatial_width) +
+                           " exceeds the maximum " + std::to_string(StedOptions::kMaxSpatialWidth));
   }
-  if (sted.temporal_window < 1) return Invalid("STED temporal window must be at least 1");
+  if (sted.temporal_window < 1) return InvalidArgument("STED temporal window must be at least 1");
   if (!(std::isfinite(sted.dt) && sted.dt > 0.0)) {
-    return Invalid("STED dt must be finite and > 0, got " + std::to_string(sted.dt));
+    return InvalidArgument("STED dt must be finite and > 0, got " + std::to_string(sted.dt));
   }
   if (!(std::isfinite(sted.c) && sted.c >= 0.0)) {
-    return Invalid("STED c must be finite and >= 0, got " + std::to_string(sted.c));
+    return InvalidArgument("STED c must be finite and >= 0, got " + std::to_string(sted.c));
   }
   if (!(std::isfinite(sted.diameter) && sted.diameter >= 0.0)) {
-    return Invalid("STED diameter must be finite and >= 0 (0 = compute), got " +
-                   std::to_string(sted.diameter));
+    return InvalidArgument("STED diameter must be finite and >= 0 (0 = compute), got " +
+                           std::to_string(sted.diameter));
   }
   if (!(sted.diameter_tolerance > 0.0 && sted.diameter_tolerance <= 0.1)) {
-    return Invalid("STED diameter tolerance must be in (0, 0.1], got " +
-                   std::to_string(sted.diameter_tolerance));
+    return InvalidArgument("STED diameter tolerance must be in (0, 0.1], got " +
+                           std::to_string(sted.diameter_tolerance));
   }
   return OkStatus();
 }
 
 Status CheckPair(const AnimatedMesh& original, const AnimatedMesh& distorted) {
-  if (Status s = ValidateAnimation(original); !s.ok()) return Invalid("original: " + s.message());
+  if (Status s = ValidateAnimation(original); !s.ok())
+    return InvalidArgument("original: " + s.message());
   if (Status s = ValidateAnimation(distorted); !s.ok()) {
-    return Invalid("distorted: " + s.message());
+    return InvalidArgument("distorted: " + s.message());
   }
   if (original.num_vertices != distorted.num_vertices) {
-    return Invalid("vertex counts differ: original " + std::to_string(original.num_vertices) +
-                   ", distorted " + std::to_string(distorted.num_vertices));
+    return InvalidArgument("vertex counts differ: original " +
+                           std::to_string(original.num_vertices) + ", distorted " +
+                           std::to_string(distorted.num_vertices));
   }
   if (original.num_frames != distorted.num_frames) {
-    return Invalid("frame counts differ: original " + std::to_string(original.num_frames) +
-                   ", distorted " + std::to_string(distorted.num_frames));
+    return InvalidArgument("frame counts differ: original " + std::to_string(original.num_frames) +
+                           ", distorted " + std::to_string(distorted.num_frames));
   }
   if (original.num_triangles() != distorted.num_triangles()) {
-    return Invalid("triangle counts differ: original " + std::to_string(original.num_triangles()) +
-                   ", distorted " + std::to_string(distorted.num_triangles()));
+    return InvalidArgument("triangle counts differ: original " +
+                           std::to_string(original.num_triangles()) + ", distorted " +
+                           std::to_string(distorted.num_triangles()));
   }
   for (size_t t = 0; t < original.num_triangles(); ++t) {
     if (!std::equal(original.triangles.begin() + 3 * t, original.triangles.begin() + 3 * t + 3,
                     distorted.triangles.begin() + 3 * t)) {
-      return Invalid("triangle " + std::to_string(t) + " differs: original " +
-                     Triple(original.triangles, t) + ", distorted " +
-                     Triple(distorted.triangles, t));
+      return InvalidArgument("triangle " + std::to_string(t) + " differs: original " +
+                             Triple(original.triangles, t) + ", distorted " +
+                             Triple(distorted.triangles, t));
     }
   }
   return OkStatus();
@@ -148,7 +148,7 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
   QualityReport report;
   report.bbox_diagonal = BoundingBoxDiagonal(original.frame(0), num_vertices);
   if (!(report.bbox_diagonal > 0.0)) {
-    return Invalid(
+    return InvalidArgument(
         "original: all vertices of the first frame are at one point, so errors "
         "relative to its size are undefined");
   }
@@ -248,7 +248,7 @@ Result<QualityReport> CompareAnimations(const AnimatedMesh& original, const Anim
   try {
     return Compare(original, distorted, options);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory while comparing animations");
+    return OutOfMemory("out of memory while comparing animations");
   }
 }
 

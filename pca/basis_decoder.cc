@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/range_decoder.h"
 
@@ -68,7 +69,7 @@ Result<QuantizedBasis> DecodeBasis(bitstream::ByteReader* in, const BasisLayout&
   try {
     return DecodeBasisImpl(in, layout);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "cannot allocate the decoded basis");
+    return OutOfMemory("cannot allocate the decoded basis");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/range_encoder.h"
 #include "pca/trajectory_layout.h"
@@ -14,22 +15,21 @@ namespace {
 
 constexpr double kRelativeMeanStep = 1.0 / 65536.0;
 
-Status Invalid(const std::string& message) { return Status(StatusCode::kInvalidArgument, message); }
-
 Status CheckQuantized(const QuantizedBasis& q) {
   DDC_RETURN_IF_ERROR(ValidateBasisLayout(q.layout));
   const size_t width = 3 * size_t{q.layout.num_frames};
   if (q.mean.size() != width || q.basis.size() != width * q.layout.rank) {
-    return Invalid("quantized basis: " + std::to_string(q.mean.size()) + " mean and " +
-                   std::to_string(q.basis.size()) + " basis values for 3F = " +
-                   std::to_string(width) + ", r = " + std::to_string(q.layout.rank));
+    return InvalidArgument("quantized basis: " + std::to_string(q.mean.size()) + " mean and " +
+                           std::to_string(q.basis.size()) + " basis values for 3F = " +
+                           std::to_string(width) + ", r = " + std::to_string(q.layout.rank));
   }
   for (int32_t v : q.mean) {
-    if (v < -kMaxMeanMagnitude || v > kMaxMeanMagnitude) return Invalid("mean value out of range");
+    if (v < -kMaxMeanMagnitude || v > kMaxMeanMagnitude)
+      return InvalidArgument("mean value out of range");
   }
   const int32_t scale = BasisScale(q.layout.basis_bits);
   for (int32_t v : q.basis) {
-    if (v < -scale || v > scale) return Invalid("basis value out of range");
+    if (v < -scale || v > scale) return InvalidArgument("basis value out of range");
   }
   return OkStatus();
 }
@@ -85,12 +85,12 @@ double SymbolBits(const bitstream::AdaptiveFrequencyModel& model, uint32_t symbo
 Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis,
                                      int basis_bits, double mean_step) {
   if (mean.size() == 0 || mean.size() % 3 != 0) {
-    return Invalid("mean trajectory has " + std::to_string(mean.size()) +
-                   " entries, not a positive multiple of 3");
+    return InvalidArgument("mean trajectory has " + std::to_string(mean.size()) +
+                           " entries, not a positive multiple of 3");
   }
   if (basis.rows() != mean.size()) {
-    return Invalid("basis has " + std::to_string(basis.rows()) + " rows, mean " +
-                   std::to_string(mean.size()));
+    return InvalidArgument("basis has " + std::to_string(basis.rows()) + " rows, mean " +
+                           std::to_string(mean.size()));
   }
   QuantizedBasis q;
   q.layout.num_frames = static_cast<uint32_t>(mean.size() / 3);
@@ -98,7 +98,8 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
   q.layout.basis_bits = basis_bits;
   q.layout.mean_step = mean_step;
   DDC_RETURN_IF_ERROR(ValidateBasisLayout(q.layout));
-  if (!mean.allFinite() || !basis.allFinite()) return Invalid("mean or basis is not finite");
+  if (!mean.allFinite() || !basis.allFinite())
+    return InvalidArgument("mean or basis is not finite");
 
   const Eigen::Index third = mean.size() / 3;
   q.mean.resize(static_cast<size_t>(mean.size()));
@@ -106,17 +107,19 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
     const auto values = mean.segment(k * third, third);
     const double origin = std::round(values.mean() / mean_step);
     if (!(std::abs(origin) <= double(kMaxMeanOrigin))) {
-      return Invalid("mean step " + std::to_string(mean_step) + " too small for a mean centred at " +
-                     std::to_string(values.mean()) + " (more than 2^52 steps from the origin)");
+      return InvalidArgument("mean step " + std::to_string(mean_step) +
+                             " too small for a mean centred at " + std::to_string(values.mean()) +
+                             " (more than 2^52 steps from the origin)");
     }
     q.layout.mean_origin[k] = static_cast<int64_t>(origin);
     for (Eigen::Index f = 0; f < third; ++f) {
       // Both terms are integers below 2^53: the difference is exact.
       const double scaled = std::round(values[f] / mean_step) - origin;
       if (std::abs(scaled) > kMaxMeanMagnitude) {
-        return Invalid("mean step " + std::to_string(mean_step) + " too small for the mean's motion: " +
-                       std::to_string(values[f]) + " lies more than 2^28 steps from its centre " +
-                       std::to_string(values.mean()) + " (use MeanStepForMotion)");
+        return InvalidArgument("mean step " + std::to_string(mean_step) +
+                               " too small for the mean's motion: " + std::to_string(values[f]) +
+                               " lies more than 2^28 steps from its centre " +
+                               std::to_string(values.mean()) + " (use MeanStepForMotion)");
       }
       q.mean[static_cast<size_t>(k * third + f)] = static_cast<int32_t>(scaled);
     }
@@ -127,7 +130,8 @@ Result<QuantizedBasis> QuantizeBasis(const Eigen::VectorXd& mean, const Eigen::M
     for (Eigen::Index i = 0; i < basis.rows(); ++i) {
       const double b = basis(i, j);
       if (std::abs(b) > 1.0 + 1e-9) {
-        return Invalid("basis entry " + std::to_string(b) + " outside [-1, 1]: not orthonormal");
+        return InvalidArgument("basis entry " + std::to_string(b) +
+                               " outside [-1, 1]: not orthonormal");
       }
       const double scaled = std::clamp(std::round(b * scale), -double(scale), double(scale));
       q.basis[static_cast<size_t>(j * basis.rows() + i)] = static_cast<int32_t>(scaled);

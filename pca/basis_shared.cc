@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "base/status_builders.h"
+
 namespace ddc::pca {
 namespace {
 
@@ -25,28 +27,28 @@ inline int64_t Predict(const int32_t* third, uint32_t f, TemporalPrediction orde
 }  // namespace
 
 Status ValidateBasisLayout(const BasisLayout& layout) {
-  auto invalid = [](const std::string& m) { return Status(StatusCode::kInvalidArgument, m); };
-  if (layout.num_frames == 0) return invalid("basis layout: no frames");
+  if (layout.num_frames == 0) return InvalidArgument("basis layout: no frames");
   if (layout.basis_bits < kMinBasisBits || layout.basis_bits > kMaxBasisBits) {
-    return invalid("basis layout: basis_bits " + std::to_string(layout.basis_bits) + " outside [" +
-                   std::to_string(kMinBasisBits) + ", " + std::to_string(kMaxBasisBits) + "]");
+    return InvalidArgument("basis layout: basis_bits " + std::to_string(layout.basis_bits) +
+                           " outside [" + std::to_string(kMinBasisBits) + ", " +
+                           std::to_string(kMaxBasisBits) + "]");
   }
   if (!(layout.mean_step > 0.0) || !std::isfinite(layout.mean_step)) {
-    return invalid("basis layout: mean step must be finite and > 0");
+    return InvalidArgument("basis layout: mean step must be finite and > 0");
   }
   for (int k = 0; k < 3; ++k) {
     if (layout.mean_origin[k] < -kMaxMeanOrigin || layout.mean_origin[k] > kMaxMeanOrigin) {
-      return invalid("basis layout: mean origin " + std::to_string(layout.mean_origin[k]) +
-                     " of axis " + std::to_string(k) + " beyond 2^52 steps");
+      return InvalidArgument("basis layout: mean origin " + std::to_string(layout.mean_origin[k]) +
+                             " of axis " + std::to_string(k) + " beyond 2^52 steps");
     }
   }
   const uint64_t width = 3 * uint64_t{layout.num_frames};
   if (layout.rank > width) {
-    return invalid("basis layout: rank " + std::to_string(layout.rank) + " exceeds 3F = " +
-                   std::to_string(width));
+    return InvalidArgument("basis layout: rank " + std::to_string(layout.rank) +
+                           " exceeds 3F = " + std::to_string(width));
   }
   if (width * (uint64_t{layout.rank} + 1) > (uint64_t{1} << 31)) {
-    return invalid("basis layout: 3F x (r + 1) values exceed 2^31");
+    return InvalidArgument("basis layout: 3F x (r + 1) values exceed 2^31");
   }
   return OkStatus();
 }

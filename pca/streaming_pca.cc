@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "pca/parallel.h"
 #include "pca/pca_internal.h"
@@ -28,8 +29,6 @@ Status AnimatedMeshFrameSource::ReadFrame(uint32_t f, float* out) {
 namespace {
 
 using internal::RunTwo;
-
-Status Invalid(const std::string& message) { return Status(StatusCode::kInvalidArgument, message); }
 
 // SplitMix64 (Steele, Lea & Flood 2014): an integer generator, identical on every platform.
 uint64_t SplitMix64(uint64_t* state) {
@@ -92,8 +91,8 @@ class BlockPass {
           for (uint32_t v = 0; v < num_vertices_; ++v) {
             const float value = frame_[size_t{v} * 3 + k];
             if (!std::isfinite(value)) {
-              return Invalid("frame " + std::to_string(f) + ", vertex " + std::to_string(v) +
-                             ": coordinate is not finite");
+              return InvalidArgument("frame " + std::to_string(f) + ", vertex " +
+                                     std::to_string(v) + ": coordinate is not finite");
             }
             column[v] = value;
             sum += value;
@@ -183,11 +182,12 @@ Result<PcaResult> StreamingPcaImpl(FrameSource& source, const StreamingPcaOption
                                    StreamingPcaStats* stats) {
   const uint32_t num_vertices = source.num_vertices();
   const uint32_t num_frames = source.num_frames();
-  if (num_vertices == 0 || num_frames == 0) return Invalid("frame source has no vertices or frames");
+  if (num_vertices == 0 || num_frames == 0)
+    return InvalidArgument("frame source has no vertices or frames");
   const Eigen::Index width = 3 * Eigen::Index{num_frames};
   const Eigen::Index max_rank = std::min<Eigen::Index>(num_vertices, width);
   if (options.oversampling < 0 || options.power_iterations < 0) {
-    return Invalid("oversampling and power iterations must be >= 0");
+    return InvalidArgument("oversampling and power iterations must be >= 0");
   }
   int sketch_rank = 0;  // the r the sketch is built for
   const RankChoice& choice = options.rank;
@@ -197,23 +197,23 @@ Result<PcaResult> StreamingPcaImpl(FrameSource& source, const StreamingPcaOption
       break;
     case RankChoice::Rule::kEnergyFraction:
       if (!(choice.energy_fraction >= 0.0 && choice.energy_fraction <= 1.0)) {
-        return Invalid("energy fraction outside [0, 1]");
+        return InvalidArgument("energy fraction outside [0, 1]");
       }
       sketch_rank = choice.max_rank;
       break;
     case RankChoice::Rule::kTargetKg:
       if (!(choice.target_kg >= 0.0) || !std::isfinite(choice.target_kg)) {
-        return Invalid("target KG is not >= 0");
+        return InvalidArgument("target KG is not >= 0");
       }
       sketch_rank = choice.max_rank;
       break;
   }
   if (choice.rule != RankChoice::Rule::kExplicit && sketch_rank <= 0) {
-    return Invalid("the streaming path needs rank.max_rank > 0 for a searched rank");
+    return InvalidArgument("the streaming path needs rank.max_rank > 0 for a searched rank");
   }
   if (sketch_rank < 0 || sketch_rank > max_rank) {
-    return Invalid("rank " + std::to_string(sketch_rank) + " outside [0, " +
-                   std::to_string(max_rank) + "]");
+    return InvalidArgument("rank " + std::to_string(sketch_rank) + " outside [0, " +
+                           std::to_string(max_rank) + "]");
   }
   const Eigen::Index sketch =
       std::min<Eigen::Index>(Eigen::Index{sketch_rank} + options.oversampling, max_rank);
@@ -284,7 +284,7 @@ Result<PcaResult> ComputeStreamingPca(FrameSource& source, const StreamingPcaOpt
   try {
     return StreamingPcaImpl(source, options, stats);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in streaming PCA");
+    return OutOfMemory("out of memory in streaming PCA");
   }
 }
 
@@ -294,9 +294,9 @@ Result<Eigen::MatrixXd> ProjectOnBasis(FrameSource& source, const Eigen::VectorX
   const uint32_t num_frames = source.num_frames();
   const Eigen::Index width = 3 * Eigen::Index{num_frames};
   if (num_vertices == 0 || num_frames == 0 || mean.size() != width || basis.rows() != width) {
-    return Invalid("ProjectOnBasis: source of " + std::to_string(num_frames) +
-                   " frames, mean of " + std::to_string(mean.size()) + " entries, basis of " +
-                   std::to_string(basis.rows()) + " rows");
+    return InvalidArgument("ProjectOnBasis: source of " + std::to_string(num_frames) +
+                           " frames, mean of " + std::to_string(mean.size()) +
+                           " entries, basis of " + std::to_string(basis.rows()) + " rows");
   }
   try {
     const uint32_t frames_per_block =
@@ -309,7 +309,7 @@ Result<Eigen::MatrixXd> ProjectOnBasis(FrameSource& source, const Eigen::VectorX
         MultiplyRight(pass, false, basis, 0, &given_mean, &unused_energy, &product));
     return internal::SolveAgainstGram(basis, std::move(product));
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in ProjectOnBasis");
+    return OutOfMemory("out of memory in ProjectOnBasis");
   }
 }
 

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "pca/trajectory_layout.h"
 
-#include "pca/trajectory_rows.h"
-
 #include <algorithm>
-
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <new>
 #include <string>
+
+#include "base/status_builders.h"
+#include "pca/trajectory_rows.h"
 
 namespace ddc::pca {
 
@@ -38,7 +38,7 @@ Result<std::vector<float>> TrajectoriesToPositions(const Eigen::MatrixXd& trajec
     }
     return positions;
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "cannot allocate the frame positions");
+    return OutOfMemory("cannot allocate the frame positions");
   }
 }
 

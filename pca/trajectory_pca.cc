@@ -11,6 +11,7 @@
 #include <new>
 #include <string>
 
+#include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "pca/parallel.h"
 #include "pca/pca_internal.h"
@@ -71,29 +72,27 @@ namespace {
 
 using internal::RunTwo;
 
-Status Invalid(const std::string& message) { return Status(StatusCode::kInvalidArgument, message); }
-
 Status CheckRankChoice(const RankChoice& choice, Eigen::Index max_rank) {
   switch (choice.rule) {
     case RankChoice::Rule::kExplicit:
       if (choice.rank < 0 || choice.rank > max_rank) {
-        return Invalid("rank " + std::to_string(choice.rank) + " outside [0, " +
-                       std::to_string(max_rank) + "]");
+        return InvalidArgument("rank " + std::to_string(choice.rank) + " outside [0, " +
+                               std::to_string(max_rank) + "]");
       }
       return OkStatus();
     case RankChoice::Rule::kEnergyFraction:
       if (!(choice.energy_fraction >= 0.0 && choice.energy_fraction <= 1.0)) {
-        return Invalid("energy fraction " + std::to_string(choice.energy_fraction) +
-                       " outside [0, 1]");
+        return InvalidArgument("energy fraction " + std::to_string(choice.energy_fraction) +
+                               " outside [0, 1]");
       }
       return OkStatus();
     case RankChoice::Rule::kTargetKg:
       if (!(choice.target_kg >= 0.0) || !std::isfinite(choice.target_kg)) {
-        return Invalid("target KG " + std::to_string(choice.target_kg) + " is not >= 0");
+        return InvalidArgument("target KG " + std::to_string(choice.target_kg) + " is not >= 0");
       }
       return OkStatus();
   }
-  return Invalid("unknown rank rule");
+  return InvalidArgument("unknown rank rule");
 }
 
 // Lower triangle of A = XᵀX (3F × 3F) and ‖X‖_F², X = T − 1·μᵀ, without a centred copy of T: each
@@ -154,7 +153,7 @@ Status SymmetricEigen(const Eigen::MatrixXd& lower, Eigen::VectorXd* values,
 Result<PcaResult> ComputePcaImpl(const TrajectoryRows& trajectories, const PcaOptions& options) {
   const Eigen::Index num_vertices = trajectories.rows();
   const Eigen::Index width = trajectories.cols();
-  if (num_vertices == 0 || width == 0) return Invalid("empty trajectory matrix");
+  if (num_vertices == 0 || width == 0) return InvalidArgument("empty trajectory matrix");
   const Eigen::Index max_rank = std::min(num_vertices, width);
   DDC_RETURN_IF_ERROR(CheckRankChoice(options.rank, max_rank));
 
@@ -165,7 +164,7 @@ Result<PcaResult> ComputePcaImpl(const TrajectoryRows& trajectories, const PcaOp
   }
   bool all_finite = true;
   result.mean = MeanTrajectory(trajectories, &all_finite);
-  if (!all_finite) return Invalid("trajectory matrix holds a non-finite value");
+  if (!all_finite) return InvalidArgument("trajectory matrix holds a non-finite value");
 
   Eigen::MatrixXd centred;  // X, only for the routes that need it whole
   Eigen::MatrixXd vectors;  // route-specific eigenvectors
@@ -234,7 +233,7 @@ Result<PcaResult> ComputePca(const TrajectoryRows& trajectories, const PcaOption
   try {
     return ComputePcaImpl(trajectories, options);
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in trajectory PCA");
+    return OutOfMemory("out of memory in trajectory PCA");
   }
 }
 
@@ -352,17 +351,17 @@ Result<Eigen::MatrixXd> ProjectOnBasis(const Eigen::MatrixXd& trajectories,
 Result<Eigen::MatrixXd> ProjectOnBasis(const TrajectoryRows& trajectories,
                                        const Eigen::VectorXd& mean, const Eigen::MatrixXd& basis) {
   if (trajectories.cols() != mean.size() || basis.rows() != mean.size()) {
-    return Invalid("ProjectOnBasis: trajectories are " + std::to_string(trajectories.rows()) +
-                   " x " + std::to_string(trajectories.cols()) + ", mean has " +
-                   std::to_string(mean.size()) + " entries, basis " +
-                   std::to_string(basis.rows()) + " rows");
+    return InvalidArgument(
+        "ProjectOnBasis: trajectories are " + std::to_string(trajectories.rows()) + " x " +
+        std::to_string(trajectories.cols()) + ", mean has " + std::to_string(mean.size()) +
+        " entries, basis " + std::to_string(basis.rows()) + " rows");
   }
   try {
     Eigen::MatrixXd product =
         internal::CentredTimesBasis(trajectories, mean, basis, /*num_threads=*/0);
     return internal::SolveAgainstGram(basis, std::move(product));
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, "out of memory in ProjectOnBasis");
+    return OutOfMemory("out of memory in ProjectOnBasis");
   }
 }
 

@@ -8,6 +8,7 @@
 #include <new>
 #include <string>
 
+#include "base/status_builders.h"
 #include "pca/trajectory_layout.h"
 
 namespace ddc::pca {
@@ -103,9 +104,8 @@ Result<Eigen::MatrixXd> TrajectoryRows::Materialize() const {
     Gather(0, rows_, &whole);
     return whole;
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted,
-                  "cannot allocate the " + std::to_string(rows_) + " x " + std::to_string(cols_) +
-                      " trajectory matrix");
+    return OutOfMemory("cannot allocate the " + std::to_string(rows_) + " x " +
+                       std::to_string(cols_) + " trajectory matrix");
   }
 }
 

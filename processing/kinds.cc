@@ -3,15 +3,12 @@
 #include <cmath>
 #include <string>
 
+#include "base/status_builders.h"
 #include "ddcodec/processing.h"
 #include "laplacian/mesh_topology.h"
 
 namespace ddc {
 namespace {
-
-Status Invalid(std::string message) {
-  return Status(StatusCode::kInvalidArgument, std::move(message));
-}
 
 constexpr const char* kKindNames[] = {"kirchhoff", "tutte",      "cotan", "cotan-area",
                                       "sym-cotan", "mean-value", "dd",    "dd-asym"};
@@ -31,8 +28,9 @@ Result<OperatorKind> ParseOperatorKind(const std::string& name) {
   }
   if (name == "dd-symmetric") return OperatorKind::kDd;
   if (name == "dd-asymmetric") return OperatorKind::kDdAsymmetric;
-  return Invalid("unknown Laplacian kind \"" + name +
-                 "\" (kirchhoff, tutte, cotan, cotan-area, sym-cotan, mean-value, dd, dd-asym)");
+  return InvalidArgument(
+      "unknown Laplacian kind \"" + name +
+      "\" (kirchhoff, tutte, cotan, cotan-area, sym-cotan, mean-value, dd, dd-asym)");
 }
 
 bool IsSymmetricLaplacian(OperatorKind kind) {
@@ -49,7 +47,7 @@ Result<SmoothingMethod> ParseSmoothingMethod(const std::string& name) {
   for (int i = 0; i < 3; ++i) {
     if (name == kMethodNames[i]) return static_cast<SmoothingMethod>(i);
   }
-  return Invalid("unknown smoothing method \"" + name + "\" (iterative, taubin, implicit)");
+  return InvalidArgument("unknown smoothing method \"" + name + "\" (iterative, taubin, implicit)");
 }
 
 const char* DeltaInterpolationName(DeltaInterpolation interpolation) {
@@ -61,38 +59,39 @@ Result<DeltaInterpolation> ParseDeltaInterpolation(const std::string& name) {
   for (int i = 0; i < 2; ++i) {
     if (name == kInterpolationNames[i]) return static_cast<DeltaInterpolation>(i);
   }
-  return Invalid("unknown delta interpolation \"" + name + "\" (linear, rotation)");
+  return InvalidArgument("unknown delta interpolation \"" + name + "\" (linear, rotation)");
 }
 
 Status ValidateMesh(const TriangleMesh& mesh) {
   if (mesh.num_vertices < 3) {
-    return Invalid("mesh has " + std::to_string(mesh.num_vertices) + " vertices (at least 3)");
+    return InvalidArgument("mesh has " + std::to_string(mesh.num_vertices) +
+                           " vertices (at least 3)");
   }
   if (mesh.num_vertices > laplacian::MeshTopology::kMaxVertices) {
-    return Invalid("mesh has more than 2^28 vertices");
+    return InvalidArgument("mesh has more than 2^28 vertices");
   }
-  if (mesh.triangles.empty()) return Invalid("mesh has no triangles");
+  if (mesh.triangles.empty()) return InvalidArgument("mesh has no triangles");
   if (mesh.triangles.size() % 3 != 0) {
-    return Invalid("triangle index count " + std::to_string(mesh.triangles.size()) +
-                   " is not a multiple of 3");
+    return InvalidArgument("triangle index count " + std::to_string(mesh.triangles.size()) +
+                           " is not a multiple of 3");
   }
   if (mesh.triangles.size() / 3 > laplacian::MeshTopology::kMaxFaces) {
-    return Invalid("mesh has more than 2^28 triangles");
+    return InvalidArgument("mesh has more than 2^28 triangles");
   }
   if (mesh.positions.size() != size_t{mesh.num_vertices} * 3) {
-    return Invalid("positions hold " + std::to_string(mesh.positions.size()) +
-                   " values, expected 3 x " + std::to_string(mesh.num_vertices));
+    return InvalidArgument("positions hold " + std::to_string(mesh.positions.size()) +
+                           " values, expected 3 x " + std::to_string(mesh.num_vertices));
   }
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     if (mesh.triangles[t] >= mesh.num_vertices) {
-      return Invalid("triangle " + std::to_string(t / 3) + ": vertex index " +
-                     std::to_string(mesh.triangles[t]) + " out of range (" +
-                     std::to_string(mesh.num_vertices) + " vertices)");
+      return InvalidArgument("triangle " + std::to_string(t / 3) + ": vertex index " +
+                             std::to_string(mesh.triangles[t]) + " out of range (" +
+                             std::to_string(mesh.num_vertices) + " vertices)");
     }
   }
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     if (!std::isfinite(mesh.positions[i])) {
-      return Invalid("vertex " + std::to_string(i / 3) + ": coordinate is not finite");
+      return InvalidArgument("vertex " + std::to_string(i / 3) + ": coordinate is not finite");
     }
   }
   return OkStatus();

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "base/status_builders.h"
 #include "ddcodec/processing.h"
 #include "ddcodec/status.h"
 #include "laplacian/mesh_topology.h"
@@ -48,7 +49,7 @@ auto GuardAlloc(const char* what, F&& body) -> decltype(body()) {
   try {
     return body();
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::kResourceExhausted, std::string("out of memory in ") + what);
+    return OutOfMemory(std::string("out of memory in ") + what);
   }
 }
 
