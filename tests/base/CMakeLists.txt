@@ -1,1 +1,3 @@
-ddc_add_gtest(NAME base_tests SOURCES status_macros_test.cc)
+ddc_add_gtest(NAME base_tests SOURCES
+  status_builders_test.cc
+  status_macros_test.cc)
