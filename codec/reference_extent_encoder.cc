@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "codec/reference_extent_encoder.h"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 #include <vector>
+
+#include "base/bounding_box.h"
 
 namespace ddc::codec {
 
@@ -14,25 +13,9 @@ ReferenceExtent FirstFrameReferenceExtent(const AnimatedMesh& animation) {
   for (const uint32_t v : animation.triangles) {
     if (v < V) referenced[v] = 1;
   }
-  double lo[3], hi[3];
-  std::fill(lo, lo + 3, std::numeric_limits<double>::infinity());
-  std::fill(hi, hi + 3, -std::numeric_limits<double>::infinity());
   ReferenceExtent extent;
-  const float* frame = animation.frame(0);
-  for (uint32_t v = 0; v < V; ++v) {
-    if (!referenced[v]) {
-      ++extent.unreferenced_vertices;
-      continue;
-    }
-    for (int k = 0; k < 3; ++k) {
-      const double x = frame[size_t{v} * 3 + k];
-      lo[k] = std::min(lo[k], x);
-      hi[k] = std::max(hi[k], x);
-    }
-  }
-  if (extent.unreferenced_vertices == V) return extent;  // no vertex: no extent
-  extent.diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                              (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  for (const uint8_t r : referenced) extent.unreferenced_vertices += r ? 0 : 1;
+  extent.diagonal = BoundingBoxDiagonal(animation.frame(0), V, referenced.data());
   return extent;
 }
 

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "base/bounding_box.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "ddcodec/metrics.h"
@@ -81,20 +82,6 @@ Status CheckPair(const AnimatedMesh& original, const AnimatedMesh& distorted) {
     }
   }
   return OkStatus();
-}
-
-double BoundingBoxDiagonal(const float* xyz, uint32_t num_vertices) {
-  double lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = xyz[k];
-  for (size_t v = 1; v < num_vertices; ++v) {
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min<double>(lo[k], xyz[3 * v + k]);
-      hi[k] = std::max<double>(hi[k], xyz[3 * v + k]);
-    }
-  }
-  double s = 0.0;
-  for (int k = 0; k < 3; ++k) s += (hi[k] - lo[k]) * (hi[k] - lo[k]);
-  return std::sqrt(s);
 }
 
 struct FrameStats {

@@ -1,3 +1,4 @@
 ddc_add_gtest(NAME base_tests SOURCES
+  bounding_box_test.cc
   status_builders_test.cc
   status_macros_test.cc)
