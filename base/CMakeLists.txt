@@ -2,4 +2,5 @@
 target_sources(ddcodec PRIVATE
   animation.cc
   bounding_box.cc
+  parallel.cc
   status.cc)

@@ -228,7 +228,7 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
                          ? pca::RankChoice::Explicit(static_cast<int>(options.basis_size))
                          : pca::RankChoice::TargetKg(PcaKgTargetOfReferencedRows(
                                trajectories, triangles, extent, options.target_pca_kg));
-  pca_options.num_threads = static_cast<int>(options.threads);
+  pca_options.threads = options.threads;
   pca_options.compute_coefficients = false;  // projected below, on the dequantized basis
   DDC_ASSIGN_OR_RETURN(const pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
   const auto basis_size = static_cast<uint32_t>(pca_result.rank());

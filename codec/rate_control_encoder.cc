@@ -460,7 +460,7 @@ Status Searcher::Run() {
     DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories, pca::TrajectoryRows::OfAnimation(animation_));
     pca::PcaOptions pca_options;
     pca_options.rank = pca::RankChoice::Explicit(0);
-    pca_options.num_threads = static_cast<int>(base_.threads);
+    pca_options.threads = base_.threads;
     DDC_ASSIGN_OR_RETURN(const pca::PcaResult pca, pca::ComputePca(trajectories, pca_options));
     pca_kg_ = pca::PcaKgErrorPerRank(pca.spectrum, pca.total_energy);
     // Usable rank: eigenvalues above round-off (relative to the largest).

@@ -9,7 +9,6 @@ target_sources(ddcodec PRIVATE
   natural_sort.cc
   obj_parser.cc
   off_parser.cc
-  parallel.cc
   ply_parser.cc
   procedural.cc
   topology_report.cc)

@@ -12,12 +12,12 @@
 #include <system_error>
 #include <vector>
 
+#include "base/parallel.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/file_buffer.h"
 #include "mesh/mesh_parsers.h"
 #include "mesh/natural_sort.h"
-#include "mesh/parallel.h"
 #include "mesh/topology_report.h"
 
 namespace ddc::mesh {

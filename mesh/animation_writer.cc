@@ -17,10 +17,10 @@
 #include <system_error>
 #include <vector>
 
+#include "base/parallel.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/frame_names.h"
-#include "mesh/parallel.h"
 
 namespace ddc::mesh {
 namespace {

@@ -7,22 +7,22 @@
 #include <limits>
 #include <new>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "base/bounding_box.h"
+#include "base/parallel.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "ddcodec/metrics.h"
 #include "metrics/diameter.h"
 #include "metrics/edge_graph.h"
-#include "metrics/parallel.h"
 #include "metrics/sted.h"
 
 namespace ddc {
 namespace {
 
 constexpr unsigned kMaxThreads = 256;
+constexpr char kOutOfMemory[] = "out of memory while comparing animations";
 
 std::string Triple(const std::vector<uint32_t>& triangles, size_t t) {
   return "(" + std::to_string(triangles[3 * t]) + ", " + std::to_string(triangles[3 * t + 1]) +
@@ -152,9 +152,8 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
     report.diameter_exact = bounds.exact;
   }
 
-  unsigned num_workers = options.num_threads;
-  if (num_workers == 0) num_workers = std::max(1u, std::thread::hardware_concurrency());
-  num_workers = std::min({num_workers, kMaxThreads, std::max(1u, num_frames)});
+  const unsigned num_workers =
+      std::min({ResolveThreadCount(options.num_threads), kMaxThreads, std::max(1u, num_frames)});
 
   const metrics::EdgeGraph graph =
       metrics::BuildEdgeGraph(num_vertices, original.triangles, sted.spatial_width);
@@ -162,11 +161,14 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
   // Pass 1, per frame.
   std::vector<FrameStats> frames(num_frames);
   std::vector<std::vector<double>> scratch(num_workers);
-  metrics::ParallelFor(num_frames, num_workers, [&](size_t f, unsigned worker) {
+  // The passes' bodies cannot fail: a pass fails only when a worker ran out of memory.
+  const Status frame_pass = ParallelFor(num_frames, num_workers, [&](size_t f, unsigned worker) {
     const uint32_t frame = static_cast<uint32_t>(f);
     frames[f] = ComputeFrameStats(graph, original.frame(frame), distorted.frame(frame),
                                   num_vertices, &scratch[worker]);
+    return OkStatus();
   });
+  if (!frame_pass.ok()) return OutOfMemory(kOutOfMemory);
 
   // Pass 2, per chunk of vertices: the chunk size depends on V only (determinism), and
   // at most kMaxChunks chunks bound the per-chunk sums to kMaxChunks x F doubles.
@@ -181,13 +183,15 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
   temporal.diameter = report.diameter;
   temporal.dt = sted.dt;
   temporal.window = sted.temporal_window;
-  metrics::ParallelFor(num_chunks, num_workers, [&](size_t i, unsigned worker) {
+  const Status chunk_pass = ParallelFor(num_chunks, num_workers, [&](size_t i, unsigned worker) {
     const uint64_t begin = i * chunk;
     const uint64_t end = std::min<uint64_t>(num_vertices, begin + chunk);
     metrics::AddTemporalTerms(temporal, original.positions.data(), distorted.positions.data(),
                               static_cast<uint32_t>(begin), static_cast<uint32_t>(end),
                               chunk_sums.data() + i * num_frames, &scratch[worker]);
+    return OkStatus();
   });
+  if (!chunk_pass.ok()) return OutOfMemory(kOutOfMemory);
 
   // Combine in index order.
   const double diag = report.bbox_diagonal;
@@ -235,7 +239,7 @@ Result<QualityReport> CompareAnimations(const AnimatedMesh& original, const Anim
   try {
     return Compare(original, distorted, options);
   } catch (const std::bad_alloc&) {
-    return OutOfMemory("out of memory while comparing animations");
+    return OutOfMemory(kOutOfMemory);
   }
 }
 

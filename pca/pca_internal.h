@@ -21,7 +21,7 @@ Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& m);
 
 // (T − 1·meanᵀ)·basis (V × r), in row blocks, the two halves of the rows on two threads.
 Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
-                                  const Eigen::MatrixXd& basis, int num_threads);
+                                  const Eigen::MatrixXd& basis, unsigned threads);
 
 // C = product·(basisᵀ·basis)⁻¹ (least-squares coefficients from product = X·basis).
 // kNumericalFailure when basisᵀ·basis is not positive definite.

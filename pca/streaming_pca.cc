@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "base/parallel.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
-#include "pca/parallel.h"
 #include "pca/pca_internal.h"
 
 namespace ddc::pca {
@@ -27,8 +27,6 @@ Status AnimatedMeshFrameSource::ReadFrame(uint32_t f, float* out) {
 }
 
 namespace {
-
-using internal::RunTwo;
 
 // SplitMix64 (Steele, Lea & Flood 2014): an integer generator, identical on every platform.
 uint64_t SplitMix64(uint64_t* state) {
@@ -142,7 +140,7 @@ class BlockPass {
 };
 
 // Y = X·W (V × c) for W (3F × c), one pass.
-Status MultiplyRight(BlockPass& pass, bool first_pass, const Eigen::MatrixXd& w, int num_threads,
+Status MultiplyRight(BlockPass& pass, bool first_pass, const Eigen::MatrixXd& w, unsigned threads,
                      Eigen::VectorXd* mean, double* total_energy, Eigen::MatrixXd* y) {
   y->setZero();
   const Eigen::Index half = y->rows() / 2;
@@ -151,7 +149,7 @@ Status MultiplyRight(BlockPass& pass, bool first_pass, const Eigen::MatrixXd& w,
                   [&](uint32_t first, uint32_t n, const Eigen::MatrixXd& block) {
                     const Eigen::MatrixXd wb = pass.GatherRows(w, first, n);
                     RunTwo(
-                        num_threads,
+                        threads,
                         [&] { y->topRows(half).noalias() += block.topRows(half) * wb; },
                         [&] { y->bottomRows(rest).noalias() += block.bottomRows(rest) * wb; });
                   });
@@ -159,7 +157,7 @@ Status MultiplyRight(BlockPass& pass, bool first_pass, const Eigen::MatrixXd& w,
 
 // Z = Xᵀ·Q (3F × c) for Q (V × c), one pass. The two row halves' partial products are summed in
 // a fixed order.
-Status MultiplyLeft(BlockPass& pass, const Eigen::MatrixXd& q, int num_threads,
+Status MultiplyLeft(BlockPass& pass, const Eigen::MatrixXd& q, unsigned threads,
                     Eigen::VectorXd* mean, double* total_energy, Eigen::MatrixXd* z) {
   const Eigen::Index half = q.rows() / 2;
   const Eigen::Index rest = q.rows() - half;
@@ -168,7 +166,7 @@ Status MultiplyLeft(BlockPass& pass, const Eigen::MatrixXd& q, int num_threads,
                     Eigen::MatrixXd top(block.cols(), q.cols());
                     Eigen::MatrixXd bottom(block.cols(), q.cols());
                     RunTwo(
-                        num_threads,
+                        threads,
                         [&] { top.noalias() = block.topRows(half).transpose() * q.topRows(half); },
                         [&] {
                           bottom.noalias() = block.bottomRows(rest).transpose() * q.bottomRows(rest);
@@ -226,7 +224,7 @@ Result<PcaResult> StreamingPcaImpl(FrameSource& source, const StreamingPcaOption
   result.route = PcaRoute::kAuto;
   BlockPass pass(source, frames_per_block);
   int passes = 0;
-  const int threads = options.num_threads;
+  const unsigned threads = options.threads;
 
   Eigen::MatrixXd y(num_vertices, sketch);  // V × ℓ
   Eigen::MatrixXd z(width, sketch);         // 3F × ℓ

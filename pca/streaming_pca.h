@@ -77,7 +77,7 @@ struct StreamingPcaOptions {
   uint64_t seed = 0x5EEDu;   // for Ω (integer generator: same Ω on every platform)
   int frames_per_block = 0;  // b; 0 = ceil(ℓ / 3)
   bool compute_coefficients = true;  // one more pass for C = X·B
-  int num_threads = 0;               // as PcaOptions::num_threads (fixed two-way split)
+  unsigned threads = 0;              // as PcaOptions::threads (fixed two-way split)
 };
 
 // Statistics of a streaming run, for benchmarks.

@@ -11,9 +11,9 @@
 #include <new>
 #include <string>
 
+#include "base/parallel.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
-#include "pca/parallel.h"
 #include "pca/pca_internal.h"
 #include "pca/trajectory_rows.h"
 
@@ -48,7 +48,7 @@ Eigen::MatrixXd OrthonormalColumns(const Eigen::MatrixXd& m) {
 }
 
 Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
-                                  const Eigen::MatrixXd& basis, int num_threads) {
+                                  const Eigen::MatrixXd& basis, unsigned threads) {
   const Eigen::Index num_vertices = trajectories.rows();
   Eigen::MatrixXd product(num_vertices, basis.cols());
   // Rank 0 (a motionless animation): nothing to compute, and the blocks below would offset a
@@ -62,15 +62,13 @@ Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eige
     });
   };
   RunTwo(
-      num_threads, [&] { rows(0, half); }, [&] { rows(half, num_vertices); });
+      threads, [&] { rows(0, half); }, [&] { rows(half, num_vertices); });
   return product;
 }
 
 }  // namespace internal
 
 namespace {
-
-using internal::RunTwo;
 
 Status CheckRankChoice(const RankChoice& choice, Eigen::Index max_rank) {
   switch (choice.rule) {
@@ -100,7 +98,7 @@ Status CheckRankChoice(const RankChoice& choice, Eigen::Index max_rank) {
 // rank update; the halves' sums are added in a fixed order, so the result does not depend on
 // the thread count.
 Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
-                                int num_threads, double* total_energy) {
+                                unsigned threads, double* total_energy) {
   const Eigen::Index n = trajectories.cols();
   const Eigen::Index num_vertices = trajectories.rows();
   const Eigen::Index half = num_vertices / 2;
@@ -114,7 +112,7 @@ Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen:
     });
   };
   RunTwo(
-      num_threads, [&] { rows(0, half, &first, &first_energy); },
+      threads, [&] { rows(0, half, &first, &first_energy); },
       [&] { rows(half, num_vertices, &second, &second_energy); });
   first.triangularView<Eigen::Lower>() += second;
   *total_energy = first_energy + second_energy;
@@ -122,13 +120,13 @@ Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen:
 }
 
 // Lower triangle of G = X·Xᵀ (V × V) for a centred X: columns split in two halves.
-Eigen::MatrixXd Gram(const Eigen::MatrixXd& centred, int num_threads) {
+Eigen::MatrixXd Gram(const Eigen::MatrixXd& centred, unsigned threads) {
   const Eigen::Index n = centred.rows();
   const Eigen::Index half = centred.cols() / 2;
   Eigen::MatrixXd first = Eigen::MatrixXd::Zero(n, n);
   Eigen::MatrixXd second = Eigen::MatrixXd::Zero(n, n);
   RunTwo(
-      num_threads,
+      threads,
       [&] { first.selfadjointView<Eigen::Lower>().rankUpdate(centred.leftCols(half)); },
       [&] {
         second.selfadjointView<Eigen::Lower>().rankUpdate(centred.rightCols(centred.cols() - half));
@@ -171,7 +169,7 @@ Result<PcaResult> ComputePcaImpl(const TrajectoryRows& trajectories, const PcaOp
   switch (result.route) {
     case PcaRoute::kAutocorrelation: {
       const Eigen::MatrixXd a =
-          Autocorrelation(trajectories, result.mean, options.num_threads, &result.total_energy);
+          Autocorrelation(trajectories, result.mean, options.threads, &result.total_energy);
       DDC_RETURN_IF_ERROR(SymmetricEigen(a, &result.spectrum, &vectors));
       break;
     }
@@ -179,7 +177,7 @@ Result<PcaResult> ComputePcaImpl(const TrajectoryRows& trajectories, const PcaOp
       DDC_ASSIGN_OR_RETURN(centred, trajectories.Materialize());
       centred.rowwise() -= result.mean.transpose();
       result.total_energy = centred.squaredNorm();
-      const Eigen::MatrixXd g = Gram(centred, options.num_threads);
+      const Eigen::MatrixXd g = Gram(centred, options.threads);
       DDC_RETURN_IF_ERROR(SymmetricEigen(g, &result.spectrum, &vectors));
       break;
     }
@@ -217,8 +215,8 @@ Result<PcaResult> ComputePcaImpl(const TrajectoryRows& trajectories, const PcaOp
   internal::NormalizeSigns(&result.basis);
   centred.resize(0, 0);  // free before the product (C is computed from T in row blocks)
   if (options.compute_coefficients) {
-    result.coefficients = internal::CentredTimesBasis(trajectories, result.mean, result.basis,
-                                                      options.num_threads);
+    result.coefficients =
+        internal::CentredTimesBasis(trajectories, result.mean, result.basis, options.threads);
   }
   return result;
 }
@@ -357,8 +355,7 @@ Result<Eigen::MatrixXd> ProjectOnBasis(const TrajectoryRows& trajectories,
         " entries, basis " + std::to_string(basis.rows()) + " rows");
   }
   try {
-    Eigen::MatrixXd product =
-        internal::CentredTimesBasis(trajectories, mean, basis, /*num_threads=*/0);
+    Eigen::MatrixXd product = internal::CentredTimesBasis(trajectories, mean, basis, /*threads=*/0);
     return internal::SolveAgainstGram(basis, std::move(product));
   } catch (const std::bad_alloc&) {
     return OutOfMemory("out of memory in ProjectOnBasis");

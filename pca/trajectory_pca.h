@@ -69,10 +69,11 @@ struct RankChoice {
 struct PcaOptions {
   PcaRoute route = PcaRoute::kAuto;
   RankChoice rank;
-  // Threads for the big symmetric product and for C = X·B: 0 = min(2, hardware threads). The
-  // work is always split into the same two halves (summed in a fixed order), so the result is
-  // bit-identical for every thread count.
-  int num_threads = 0;
+  // Threads for the big symmetric product and for C = X·B, counted as everywhere
+  // (base/parallel.h: 0 = hardware concurrency). The work is always split into the same two
+  // halves, summed in a fixed order (RunTwo), so the result is bit-identical for every thread
+  // count; for the same reason no more than two threads are ever busy.
+  unsigned threads = 0;
   // One more pass for C = X·B (as StreamingPcaOptions). Off for callers that project on
   // another basis anyway, e.g. the encoder's dequantized one.
   bool compute_coefficients = true;

@@ -43,7 +43,7 @@ void BM_ExactPcaSamba(benchmark::State& state) {
   if (s == nullptr) return state.SkipWithError("samba not found under DDC_DATA_DIR");
   PcaOptions options;
   options.rank = RankChoice::Explicit(55);
-  options.num_threads = static_cast<int>(state.range(0));
+  options.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {
     Result<PcaResult> pca = ComputePca(s->trajectories, options);
     benchmark::DoNotOptimize(pca);
@@ -66,7 +66,7 @@ void BM_ExactPcaJumpSized(benchmark::State& state) {
   static const Eigen::MatrixXd t = bench::SyntheticTrajectories(15830, 222, 7);
   PcaOptions options;
   options.rank = RankChoice::Explicit(55);
-  options.num_threads = static_cast<int>(state.range(0));
+  options.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(ComputePca(t, options));
   state.SetLabel("synthetic V=15830 F=222 r=55, threads=" + std::to_string(state.range(0)));
 }

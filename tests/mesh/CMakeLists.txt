@@ -1,7 +1,6 @@
 ddc_add_gtest(NAME mesh_tests SOURCES
   mesh_test_util.cc
   natural_sort_test.cc
-  parallel_test.cc
   obj_reader_test.cc
   ply_reader_test.cc
   off_reader_test.cc

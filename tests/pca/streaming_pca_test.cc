@@ -115,10 +115,10 @@ TEST(StreamingPcaTest, IsDeterministicAndBitIdenticalWithOneAndTwoThreads) {
   const AnimatedMesh a = MakeWavingGrid(12, 12, 20, 3);
   StreamingPcaOptions options;
   options.rank = RankChoice::Explicit(8);
-  options.num_threads = 1;
+  options.threads = 1;
   AnimatedMeshFrameSource s1(a), s2(a), s3(a);
   const PcaResult one = ComputeStreamingPca(s1, options).value();
-  options.num_threads = 2;
+  options.threads = 2;
   const PcaResult two = ComputeStreamingPca(s2, options).value();
   EXPECT_TRUE(one.basis == two.basis);
   EXPECT_TRUE(one.coefficients == two.coefficients);

@@ -27,11 +27,12 @@ const char* RouteName(PcaRoute route) {
   return "?";
 }
 
-PcaResult PcaOrDie(const Eigen::MatrixXd& t, PcaRoute route, RankChoice rank, int threads = 0) {
+PcaResult PcaOrDie(const Eigen::MatrixXd& t, PcaRoute route, RankChoice rank,
+                   unsigned threads = 0) {
   PcaOptions options;
   options.route = route;
   options.rank = rank;
-  options.num_threads = threads;
+  options.threads = threads;
   Result<PcaResult> result = ComputePca(t, options);
   EXPECT_TRUE(result.ok()) << result.status().ToString();
   return std::move(result).value();

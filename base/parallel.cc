@@ -1,22 +1,24 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "mesh/parallel.h"
+#include "base/parallel.h"
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
 #include <mutex>
 #include <new>
-#include <thread>
 #include <vector>
 
 #include "base/status_builders.h"
 
-namespace ddc::mesh {
+namespace ddc {
+
+unsigned ResolveThreadCount(unsigned requested) {
+  const unsigned threads = requested != 0 ? requested : std::thread::hardware_concurrency();
+  return std::max(threads, 1u);
+}
 
 unsigned EffectiveThreads(unsigned requested, size_t num_items) {
-  unsigned threads = requested != 0 ? requested : std::thread::hardware_concurrency();
-  if (threads == 0) threads = 1;
-  if (num_items < threads) threads = static_cast<unsigned>(std::max<size_t>(num_items, 1));
+  const unsigned threads = ResolveThreadCount(requested);
+  if (num_items < threads) return static_cast<unsigned>(std::max<size_t>(num_items, 1));
   return threads;
 }
 
@@ -61,4 +63,4 @@ Status ParallelFor(size_t num_items, unsigned threads,
   return first_failure.load() < num_items ? failure : OkStatus();
 }
 
-}  // namespace ddc::mesh
+}  // namespace ddc

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "mesh/parallel.h"
+#include "base/parallel.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <new>
 #include <string>
+#include <thread>
 #include <vector>
 
-namespace ddc::mesh {
+namespace ddc {
 namespace {
 
 TEST(ParallelForTest, VisitsEveryItemOnce) {
@@ -44,6 +45,30 @@ TEST(ParallelForTest, MapsBadAllocToResourceExhausted) {
   EXPECT_EQ(status.code(), StatusCode::kResourceExhausted);
 }
 
+TEST(ParallelTest, ZeroThreadsMeansTheHardwareAndNeverLessThanOne) {
+  const unsigned hardware = std::thread::hardware_concurrency();
+  EXPECT_EQ(ResolveThreadCount(0), hardware != 0 ? hardware : 1u);
+  EXPECT_EQ(ResolveThreadCount(1), 1u);
+  EXPECT_EQ(ResolveThreadCount(7), 7u);
+}
+
+TEST(ParallelTest, RunTwoRunsBothTasksWhateverTheThreadCount) {
+  for (unsigned threads : {0u, 1u, 2u, 8u}) {
+    int first = 0, second = 0;
+    RunTwo(
+        threads, [&] { first = 1; }, [&] { second = 2; });
+    EXPECT_EQ(first + second, 3) << threads << " threads";
+  }
+}
+
+TEST(ParallelTest, RunTwoRethrowsAfterBothTasksEnded) {
+  bool second_ran = false;
+  EXPECT_THROW(RunTwo(
+                   2, [] { throw std::bad_alloc(); }, [&] { second_ran = true; }),
+               std::bad_alloc);
+  EXPECT_TRUE(second_ran);
+}
+
 TEST(ParallelForTest, EffectiveThreadsIsBoundedByItems) {
   EXPECT_EQ(EffectiveThreads(8, 3), 3u);
   EXPECT_EQ(EffectiveThreads(2, 0), 1u);
@@ -52,4 +77,4 @@ TEST(ParallelForTest, EffectiveThreadsIsBoundedByItems) {
 }
 
 }  // namespace
-}  // namespace ddc::mesh
+}  // namespace ddc
