@@ -17,6 +17,7 @@ option(DDC_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 option(DDC_WITH_CHOLMOD "Use SuiteSparse CHOLMOD (GPL-2.0+ Supernodal module) for sparse Cholesky" ON)
 option(DDC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DDC_INSTALL "Generate install and export rules" ${DDC_TOP_LEVEL})
+option(DDC_CHECK_LAYERS "Link one executable per layer to prove it uses only the layers below it" ${DDC_TOP_LEVEL})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -32,33 +33,42 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(DdcCompileOptions)
 include(DdcDependencies)
 
-# The one library. Module folders add their sources to it with target_sources();
-# their internal headers are included through the source root ("bitstream/...").
-add_library(ddcodec)
+include(DdcLayers)
+
+# The layers, lowest first (each module's CMakeLists.txt defines its own with ddc_add_layer,
+# naming what it depends on): base <- bitstream <- {pca, connectivity}; base <- {laplacian,
+# mesh, metrics}; codec_dec joins what a decoder needs, codec_enc adds the encoder;
+# processing builds on laplacian; apps use only the public API. The *_enc layers (and
+# laplacian_fit) hold what only encoding needs.
+foreach(module IN ITEMS base bitstream laplacian pca connectivity metrics mesh codec processing)
+  add_subdirectory(${module})
+endforeach()
+
+# The library applications link: every layer's objects, one archive (or shared library).
+ddc_layer_objects(DDC_ALL_OBJECTS codec_enc mesh metrics processing)
+add_library(ddcodec ${DDC_ALL_OBJECTS})
 add_library(ddcodec::ddcodec ALIAS ddcodec)
 set_target_properties(ddcodec PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# The decoder-only library: what decoding a stream needs and nothing of the encoder (no
+# encoder, Draco-encoder or rate-control symbol); for players and the WebAssembly build.
+# Always a static archive, libddcodec_decoder.a.
+ddc_layer_objects(DDC_DECODER_OBJECTS codec_dec)
+add_library(ddcodec_decoder STATIC ${DDC_DECODER_OBJECTS})
+add_library(ddcodec::decoder ALIAS ddcodec_decoder)
+set_target_properties(ddcodec_decoder PROPERTIES EXPORT_NAME decoder)
+
 include(GenerateExportHeader)
 generate_export_header(ddcodec
   BASE_NAME DDC
   EXPORT_FILE_NAME "${PROJECT_BINARY_DIR}/include/ddcodec/export.h")
 configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/ddcodec/version.h" @ONLY)
-target_include_directories(ddcodec
-  PUBLIC
+foreach(library IN ITEMS ddcodec ddcodec_decoder)
+  target_include_directories(${library} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-ddc_target_warnings(ddcodec)
-ddc_link_dependencies(ddcodec)
-
-# Internal modules, lowest layer first. Dependencies point one way:
-# base <- bitstream <- {pca, connectivity}; base <- {mesh, laplacian, metrics};
-# codec joins them all; processing builds on laplacian; apps use only the public API.
-foreach(module IN ITEMS base mesh bitstream pca laplacian connectivity metrics codec processing)
-  if(EXISTS "${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt")
-    add_subdirectory(${module})
-  endif()
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  ddc_link_dependencies(${library})
 endforeach()
 
 # Tests and internal tools see the internals: the source root plus every dependency.

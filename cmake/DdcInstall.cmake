@@ -2,7 +2,7 @@
 # that re-finds the dependencies a static ddcodec needs at link time.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS ddcodec EXPORT ddcodecTargets
+install(TARGETS ddcodec ddcodec_decoder EXPORT ddcodecTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -1,8 +1,8 @@
-# codec/: the public API's implementation (headers in include/ddcodec/) and the encoder/decoder that join the modules.
-# *_encoder.* files are encoder-only, *_decoder.* decoder-only, *_shared.* both.
-target_sources(ddcodec PRIVATE
+# codec/: the public API's implementation (headers in include/ddcodec/) and the encoder and
+# decoder that join the modules. *_encoder.* files are encoder-only, *_decoder.* decoder-only,
+# *_shared.* both: codec_dec holds the shared and decoder files, codec_enc the encoder's.
+ddc_add_layer(NAME codec_dec DEPENDS base bitstream pca laplacian connectivity SOURCES
   laplacian_kind.cc
-  options.cc
   # shared
   anchored_solver_shared.cc
   average_frame_shared.cc
@@ -10,7 +10,17 @@ target_sources(ddcodec PRIVATE
   pipeline_shared.cc
   stream_metadata_shared.cc
   stream_parameters_shared.cc
-  # encoder
+  # decoder
+  anchors_decoder.cc
+  average_frame_decoder.cc
+  chunk_table_decoder.cc
+  dd_weight_decoder.cc
+  decoder.cc
+  integer_columns_decoder.cc
+  stream_inspect_decoder.cc)
+ddc_add_layer(NAME codec_enc
+  DEPENDS codec_dec bitstream_enc pca_enc laplacian_fit connectivity_enc metrics SOURCES
+  options.cc
   anchor_selection_encoder.cc
   anchors_encoder.cc
   average_frame_encoder.cc
@@ -20,11 +30,4 @@ target_sources(ddcodec PRIVATE
   integer_columns_encoder.cc
   rate_control_encoder.cc
   reference_extent_encoder.cc
-  # decoder
-  anchors_decoder.cc
-  average_frame_decoder.cc
-  chunk_table_decoder.cc
-  dd_weight_decoder.cc
-  decoder.cc
-  integer_columns_decoder.cc
-  stream_inspect_decoder.cc)
+  stream_metadata_encoder.cc)

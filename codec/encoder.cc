@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/frame_names.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/container_writer.h"
@@ -28,12 +29,11 @@
 #include "codec/reference_extent_encoder.h"
 #include "codec/stream_parameters_shared.h"
 #include "codec/stream_decoder.h"
-#include "codec/stream_metadata_shared.h"
+#include "codec/stream_metadata_encoder.h"
 #include "connectivity/connectivity_decoder.h"
 #include "connectivity/connectivity_encoder.h"
 #include "laplacian/dd_fit.h"
 #include "laplacian/mesh_topology.h"
-#include "mesh/frame_names.h"
 #include "pca/basis_encoder.h"
 #include "pca/basis_shared.h"
 #include "pca/trajectory_layout.h"
@@ -189,7 +189,7 @@ struct Model {
 Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& options) {
   DDC_RETURN_IF_ERROR(ValidateAnimation(input));
   // Names the decoder would refuse (they become file names): refused here, not in the self-check.
-  DDC_RETURN_IF_ERROR(mesh::CheckFrameNames(input.frame_names));
+  DDC_RETURN_IF_ERROR(base::CheckFrameNames(input.frame_names));
   DDC_RETURN_IF_ERROR(ValidateEncoderOptions(options));
   DDC_RETURN_IF_ERROR(CheckVertexNeighbourhoods(input));
   Model model;

@@ -12,12 +12,12 @@
 #include <system_error>
 #include <vector>
 
+#include "base/natural_sort.h"
 #include "base/parallel.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/file_buffer.h"
 #include "mesh/mesh_parsers.h"
-#include "mesh/natural_sort.h"
 #include "mesh/topology_report.h"
 
 namespace ddc::mesh {
@@ -90,9 +90,9 @@ Status ListFrameFiles(const std::string& dir, std::vector<FrameFile>* files, Fil
   }
   // Natural order of the frame names; the extension only breaks ties ("a.obj" / "a.OBJ").
   std::sort(files->begin(), files->end(), [](const FrameFile& a, const FrameFile& b) {
-    const int by_stem = NaturalCompare(a.stem, b.stem);
+    const int by_stem = base::NaturalCompare(a.stem, b.stem);
     if (by_stem != 0) return by_stem < 0;
-    return NaturalCompare(a.file_name, b.file_name) < 0;
+    return base::NaturalCompare(a.file_name, b.file_name) < 0;
   });
   return OkStatus();
 }

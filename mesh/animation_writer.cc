@@ -20,7 +20,7 @@
 #include "base/parallel.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
-#include "mesh/frame_names.h"
+#include "base/frame_names.h"
 
 namespace ddc::mesh {
 namespace {
@@ -269,7 +269,7 @@ Status CheckFolderFrames(const FolderFrames& frames) {
   probe.positions.assign(size_t{frames.num_vertices} * 3, 0.0f);
   Status status = ValidateAnimation(probe);
   if (!status.ok()) return status;
-  return CheckFrameNames(*frames.frame_names);
+  return base::CheckFrameNames(*frames.frame_names);
 }
 
 Status WriteFolder(const FolderFrames& frames, const std::string& dir, MeshFormat format,

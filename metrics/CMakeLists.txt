@@ -1,5 +1,5 @@
 # metrics/: KG, STED, RMSE and maximum error between two animations (ddcodec/metrics.h).
-target_sources(ddcodec PRIVATE
+ddc_add_layer(NAME metrics DEPENDS base SOURCES
   compare_animations.cc
   diameter.cc
   edge_graph.cc

@@ -1,8 +1,10 @@
 # pca/: trajectory PCA (CODDYAC), exact and streaming, and the coding of its basis.
-target_sources(ddcodec PRIVATE
+# pca: what decoding a basis needs; pca_enc: computing and coding one.
+ddc_add_layer(NAME pca DEPENDS base bitstream SOURCES
   basis_decoder.cc
+  basis_shared.cc)
+ddc_add_layer(NAME pca_enc DEPENDS pca bitstream_enc SOURCES
   basis_encoder.cc
-  basis_shared.cc
   streaming_pca.cc
   trajectory_layout.cc
   trajectory_pca.cc

@@ -1,6 +1,6 @@
 # processing/: Laplacian mesh processing (curvature, smoothing, parameterization, editing,
 # morphing, least-squares meshes) behind ddcodec/processing.h.
-target_sources(ddcodec PRIVATE
+ddc_add_layer(NAME processing DEPENDS base laplacian laplacian_fit SOURCES
   curvature.cc
   editing.cc
   kinds.cc

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "mesh/natural_sort.h"
+#include "base/natural_sort.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,8 @@
 
 namespace ddc::mesh {
 namespace {
+
+using base::NaturalCompare;
 
 TEST(NaturalSortTest, ComparesDigitRunsByValue) {
   EXPECT_LT(NaturalCompare("2", "10"), 0);

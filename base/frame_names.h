@@ -3,15 +3,15 @@
 // stored in streams (docs/FORMAT.md, "Metadata keys"), so one rule serves the writer, the
 // encoder (which refuses what its decoder would) and the decoder (which refuses streams whose
 // names the writer would refuse, or that would escape the output folder).
-#ifndef DDC_MESH_FRAME_NAMES_H_
-#define DDC_MESH_FRAME_NAMES_H_
+#ifndef DDC_BASE_FRAME_NAMES_H_
+#define DDC_BASE_FRAME_NAMES_H_
 
 #include <string>
 #include <vector>
 
 #include "ddcodec/status.h"
 
-namespace ddc::mesh {
+namespace ddc::base {
 
 // Longest frame name, in bytes (with an extension it still fits NAME_MAX = 255).
 inline constexpr size_t kMaxFrameNameBytes = 240;
@@ -27,6 +27,6 @@ Status CheckFrameNames(const std::vector<std::string>& names);
 // so that a name taken from a stream cannot drive a terminal.
 std::string QuotedName(const std::string& name);
 
-}  // namespace ddc::mesh
+}  // namespace ddc::base
 
-#endif  // DDC_MESH_FRAME_NAMES_H_
+#endif  // DDC_BASE_FRAME_NAMES_H_

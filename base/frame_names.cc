@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "mesh/frame_names.h"
+#include "base/frame_names.h"
 
 #include <cstdio>
 
+#include "base/natural_sort.h"
 #include "base/status_builders.h"
-#include "mesh/natural_sort.h"
 
-namespace ddc::mesh {
+namespace ddc::base {
 namespace {
 
 bool IsControl(unsigned char c) { return c < 0x20 || c == 0x7F; }
@@ -62,4 +62,4 @@ Status CheckFrameNames(const std::vector<std::string>& names) {
   return OkStatus();
 }
 
-}  // namespace ddc::mesh
+}  // namespace ddc::base

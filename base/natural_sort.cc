@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "mesh/natural_sort.h"
+#include "base/natural_sort.h"
 
 #include <cstddef>
 #include <string>
 
 #include "ddcodec/animation_io.h"
 
-namespace ddc::mesh {
+namespace ddc::base {
 namespace {
 
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
@@ -51,10 +51,10 @@ int NaturalCompare(std::string_view a, std::string_view b) {
   return bytes < 0 ? -1 : (bytes > 0 ? 1 : 0);
 }
 
-}  // namespace ddc::mesh
+}  // namespace ddc::base
 
 namespace ddc {
 
-bool NaturalLess(const std::string& a, const std::string& b) { return mesh::NaturalCompare(a, b) < 0; }
+bool NaturalLess(const std::string& a, const std::string& b) { return base::NaturalCompare(a, b) < 0; }
 
 }  // namespace ddc
