@@ -27,3 +27,8 @@ execute_process(COMMAND "${WORK_DIR}/build/consumer" RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the find_package consumer failed (${rc})")
 endif()
+execute_process(COMMAND "${WORK_DIR}/build/decoder_consumer" "${SOURCE_DIR}/tests/golden/v3/tube_dd.ddm"
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the find_package decoder-only consumer failed (${rc})")
+endif()
