@@ -43,6 +43,39 @@ for module in "${!allowed[@]}"; do
   done < <(find "$module" -name '*.h' -o -name '*.cc' | sort)
 done
 
+# The decoder's layers (what libddcodec_decoder.a is made of, CMakeLists.txt) never include a
+# header of the encoder's layers: every layer's sources are read from the ddc_add_layer()
+# calls in the module CMakeLists.txt files, so decoder.cc or container_reader.cc count as
+# decoder code although their names carry no _decoder suffix.
+decoder_layers=" base bitstream pca laplacian connectivity codec_dec "
+declare -A layer_of=()
+for cmake in */CMakeLists.txt; do
+  module="${cmake%/CMakeLists.txt}"
+  layer=""
+  while IFS= read -r line; do
+    if [[ "$line" =~ ddc_add_layer\(NAME[[:space:]]+([a-z_]+) ]]; then layer="${BASH_REMATCH[1]}"; fi
+    for word in $line; do
+      word="${word%)}"
+      [[ -n "$layer" && "$word" == *.cc ]] && layer_of["$module/$word"]="$layer"
+    done
+  done < "$cmake"
+done
+for source in "${!layer_of[@]}"; do
+  [[ "$decoder_layers" == *" ${layer_of[$source]} "* ]] || continue
+  header="${source%.cc}.h"
+  for file in "$source" "$header"; do
+    [ -f "$file" ] || continue
+    while IFS= read -r inc; do
+      included_source="${inc%.h}.cc"
+      included_layer="${layer_of[$included_source]:-}"
+      if [[ -n "$included_layer" && "$decoder_layers" != *" $included_layer "* ]]; then
+        report "$file is in the decoder's layer ${layer_of[$source]} but includes \"$inc\" (layer $included_layer)"
+      fi
+    done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file")
+  done
+done
+if [ ${#layer_of[@]} -eq 0 ]; then report "no ddc_add_layer() sources found in */CMakeLists.txt"; fi
+
 # Public headers: only other public headers and standard headers.
 for file in include/ddcodec/*.h; do
   while IFS= read -r inc; do
