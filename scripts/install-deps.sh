@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev     # reading the golden files' expected.json in tests
   clang-14 libclang-rt-14-dev  # libFuzzer targets
+  clang-format-14        # the format check (scripts/check-format.sh, ctest "format")
   python3-numpy python3-matplotlib  # bench scripts (run with /usr/bin/python3)
 )
 
