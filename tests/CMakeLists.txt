@@ -1,4 +1,5 @@
-# The test suite. Labels: unit, golden, cli, install, fuzz-replay, bench-smoke.
+# The test suite. Labels: unit, golden, cli, install, fuzz-replay, bench-smoke; also property (the
+# rate-control sweep) and dataset (the shared sequences), which run with unit as well.
 find_package(GTest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED CONFIG)  # golden files' expected.json
 include(GoogleTest)
@@ -21,8 +22,15 @@ function(ddc_add_gtest)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ddc_internal ddc_test_support GTest::gtest GTest::gtest_main)
   ddc_target_warnings(${ARG_NAME})
+  # gtest_discover_tests flattens PROPERTIES into one list, so LABELS "unit;property" would
+  # arrive as LABELS unit, then "property" taken for a property name, and the TIMEOUT after it
+  # lost (CMake issue 17812). One LABELS pair per label instead: ctest adds them up.
+  set(label_properties "")
+  foreach(label IN LISTS ARG_LABELS)
+    list(APPEND label_properties LABELS ${label})
+  endforeach()
   gtest_discover_tests(${ARG_NAME}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES ${label_properties} TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
