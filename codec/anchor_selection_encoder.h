@@ -13,8 +13,8 @@ namespace ddc::codec {
 
 // Returns max(requested, num_components) distinct vertex indices, sorted ascending.
 // First one anchor per connected component — the Laplacian's null space holds one constant
-// per component, so a component without an anchor is undetermined (FINDINGS.md #1: chicken
-// has 41 components) — the vertex nearest its component's centroid; then farthest-point
+// per component, so a component without an anchor is undetermined (chickenCrossing has 41
+// components; codec/README.md, "Parameters") — the vertex nearest its component's centroid; then farthest-point
 // sampling (Euclidean, on `positions`, V x 3) from the anchors chosen so far. Ties go to the
 // lowest index, so the choice is deterministic.
 // component_of_vertex: V entries in [0, num_components). requested is capped at V.

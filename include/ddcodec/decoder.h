@@ -45,7 +45,11 @@ struct StreamInfo {
 DDC_EXPORT Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size);
 
 // The encoder's options and other key/value metadata stored in the stream (frame names are
-// returned by Decode instead). Safe on untrusted input. Thread-safe.
+// returned by Decode instead), in stream order; empty when the stream has no metadata chunk.
+// Errors: kInvalidArgument (data null with size > 0); the container's errors as InspectStream
+// (ddcodec/inspect.h) reports them; kCorruptData for a metadata chunk that does not decode;
+// kLimitExceeded when it declares more bytes than the metadata limit.
+// Safe on untrusted input. Thread-safe.
 DDC_EXPORT Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
     const uint8_t* data, size_t size, const DecoderLimits& limits = {});
 

@@ -25,15 +25,14 @@ struct EncodedStream {
 // Deterministic: the same animation and options give the same bytes, whatever
 // options.threads is. Thread-safe: calls share no state.
 // Peak memory: the animation plus the larger of the PCA's working set and the self-check's
-// (the model plus the decoder's working set); samba's are 0.5x and 1.4x its float32
-// positions (bench/RESULTS.md).
+// (the model plus the decoder's working set); measured figures: codec/README.md ("Memory").
 DDC_EXPORT Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options);
 
 // The same bytes as Encode(const AnimatedMesh&, ...), for a caller that needs the animation no
 // more: its positions are released once the PCA model is built, before the Laplacian, δ and
-// self-check stages. The peak is then the animation plus the PCA's working set (samba: heap
-// 1.5x its float32 positions, ddenc's whole process 1.96x). `animation` is left empty (a
-// default AnimatedMesh).
+// self-check stages. The peak is then the animation plus the PCA's working set. Errors,
+// determinism and thread safety as above. `animation` is left empty (a default AnimatedMesh)
+// on success and on error.
 DDC_EXPORT Result<EncodedStream> Encode(AnimatedMesh&& animation, const EncoderOptions& options);
 
 }  // namespace ddc

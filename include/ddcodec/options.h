@@ -41,15 +41,11 @@ struct EncoderOptions {
   // 4..20, or 0 for automatic: kAutoWeightBits, and kFallbackWeightBits when the stream made
   // with those does not decode (tiny or degenerate meshes, whose quantized operator can turn
   // singular; that encode is then repeated once). EncodeStats::weight_bits tells which.
-  // Why 8: δ is taken with the quantized operator itself, so coarse weights add no error of
-  // their own; they only make L a little less data-dependent. On the five shared sequences
-  // 7-12 bits give the same KG and STED within run-to-run noise while every bit costs about
-  // 2 bits per vertex (10 -> 8: -3 % of the stream on samba and pdance, -5 % on
-  // horse-gallop); at 5-6 bits the operator's conditioning can break (chickenCrossing KG
-  // 0.7 % -> 7 % at 5 bits), so 8 keeps a margin (bench/RESULTS.md, codec: weight bits).
-  // The ridge keeps the fit well conditioned (relative to the mean diagonal of the
-  // least-squares normal matrix; 0 is the thesis's unregularized DD).
+  // Why 8 is the default: codec/README.md ("Parameters").
   uint32_t weight_bits = 0;
+  // DD only: ridge of the weight fit, finite and >= 0, relative to the mean diagonal of the
+  // fit's least-squares normal matrix. 0 is the thesis's unregularized DD; the encoder raises
+  // the ridge when the data are rank deficient (EncodeStats::dd_ridge_used).
   double dd_ridge = 1e-4;
 
   // Average-frame kinds only: bits per coordinate of the transmitted average frame.

@@ -56,7 +56,7 @@ struct RateControlOptions {
   RateMeasure minimize = RateMeasure::kKg;
   // 0: r, anchors and basis bits from rules, only the δ step searched (fewest trials);
   // 1: also a fixed-point step on r and a search over the anchor count; 2: also neighbours
-  // of r and the basis bits. On samba at 1 bpfv: 5, 9 and 20 trial encodes.
+  // of r and the basis bits. Trial counts measured: codec/README.md ("Rate control").
   uint32_t effort = 1;
   // Which parameters the search may choose; the others are taken from the base options as
   // given (0 there keeps the encoder's own rule). The δ step is always searched.
