@@ -2,7 +2,8 @@
 // The Data Dependent (DD) Laplacian: weights fitted to per-vertex data (J. Dvořák, "Data
 // Dependent Laplacian for dynamic mesh compression", thesis 2018, §5.2 symmetric, §6.3.4
 // asymmetric; after Váša et al. 2014). Encoder side: the decoder rebuilds L from decoded
-// weights with AssembleSymmetric / AssembleAsymmetric (operators.h).
+// weights with AssembleSymmetric / AssembleAsymmetric (operators.h). How the fit is solved,
+// what it costs and why the ridge is on by default: laplacian/README.md ("The DD fit").
 //
 // Problem (symmetric). Data C is V x k (PCA coefficients of the trajectories, positions of
 // a static mesh, or several frames side by side as columns). Unknowns: one weight w_e per
@@ -13,50 +14,24 @@
 // where s = mean over edges of (|c_i|^2 + |c_j|^2) for the column-centred data (the mean
 // diagonal of A^T A, A the E-column design matrix of the data term), w0_e = (1/deg i +
 // 1/deg j) / 2 (Tutte, symmetrized) and r_e = (R_ij + R_ji) / 2 for a reference operator R.
+// On the unit-sum set the ridge pulls toward the symmetric unit-sum weights closest to w0
+// (1/6 everywhere on a 6-regular mesh). rho = lambda = 0 is the thesis's DD.
 // The result is L = AssembleSymmetric(w): L(i, j) = w_ij, L(i, i) = -sum_j w_ij = -1,
-// delta = L * C (operators.h's convention). Thesis properties kept: symmetry (symmetric
-// fit only), unit sums, locality; not positive weights, not linear precision (it
-// reproduces its training data best instead), definiteness not guaranteed.
+// delta = L * C (operators.h's convention): symmetric (symmetric fit only), unit row sums,
+// local; weights may be negative, no linear precision (it reproduces its training data best
+// instead), definiteness not guaranteed. Every method (DdKktMethod) drives the unit-sum
+// error max_i |sum_j w_ij - 1| below options.tolerance, re-checked on the final w.
 //
-// Ridge target. w0 does not satisfy the unit sums itself, but for every feasible w,
-// |w - w0|^2 = |w - P(w0)|^2 + |P(w0) - w0|^2, where P(w0) is w0's orthogonal projection
-// onto the unit-sum set {G w = 1} (w - P(w0) lies in null(G), P(w0) - w0 in range(G^T)).
-// So the ridge pulls exactly toward P(w0), the symmetric unit-sum weights closest to
-// Tutte; as rho -> infinity the fit tends to P(w0) (= 1/6 everywhere on a 6-regular mesh).
-// rho = lambda = 0 is the thesis's DD. FINDINGS.md #3: on real sequences the unregularized
-// fit is fragile (weights far outside [0, 1], a badly conditioned decoder), and a ridge
-// of 1e-5..1e-4 repairs it; kRecommendedDdRidge is the default.
+// Memory: no V x V or E x E dense matrix is formed. kProjectedCg holds H = A^T A + ridge
+// terms as its lower triangle (O(sum_i deg_i^2) entries) and a V' x V' sparse factor (V' the
+// non-isolated vertices); kSchurCg also holds a sparse Cholesky factor of an E x E matrix
+// with A^T A's sparsity, several times H's lower triangle.
 //
-// Exact solution. With H = A^T A + (rho + lambda) s I, G the V' x E vertex-edge incidence
-// matrix of the non-isolated vertices and g = s (rho w0 + lambda r), w solves the KKT system
-//     [H  G^T] [w ]   [g]
-//     [G   0 ] [mu] = [1].
-// Three methods (DdKktMethod); kAuto (default) takes the first that applies:
-//  - kProjectedCg, when rho + lambda > 0 (H is then SPD and the minimizer unique):
-//    projected preconditioned CG (dd_projected_cg.h). H's lower triangle is assembled in
-//    place and only multiplied; the constraint projection factors the V' x V' matrix
-//    G D^-1 G^T (D = diag H), which is mesh-sized. Converges to a relative gradient of
-//    1e-10 in 127 iterations on samba and 113 on a 100k-vertex torus at the default ridge
-//    (laplacian_bench). This is what keeps the encoder's peak memory near its input's.
-//  - kSchurCg, when the ridge is 0 (the thesis's DD) or projected CG did not converge: the
-//    augmented system H_g = H + gamma G^T G, g_g = g + gamma G^T 1 (add
-//    gamma G^T (G w - 1) = 0 to the first row) has the sparsity of A^T A and is SPD whenever
-//    the KKT matrix is nonsingular; it is factored once by SparseSpdSolver (CHOLMOD), and
-//    the multipliers solve the V' x V' Schur system G H_g^-1 G^T mu = G H_g^-1 g_g - 1 by
-//    matrix-free CG. gamma = 10 ||H||_inf clusters that spectrum near 1/gamma (Golub &
-//    Greif 2003), so CG needs a few iterations. Its factor of H_g is the memory cost:
-//    about seven times H's lower triangle (samba: 15 MB against 2.2 MB). Its rcond
-//    detects rank deficiency.
-//  - kSparseLu factors the whole (E + V') KKT matrix with Eigen's SparseLU (direct; slower;
-//    for cross-checks); never chosen by kAuto.
-// All drive the unit-sum error G w - 1 below options.tolerance (default 1e-13), re-checked
-// on the final w. No V x V or E x E dense matrix is formed.
-//
-// Rank deficiency. Without a ridge H may be singular on null(G) (planar regions with
-// positions as data, k small, a constant column...), so the constrained minimizer is not
-// unique. With auto_ridge, the ridge rho is raised (from kAutoRidgeStart, x10 per step) until
-// the factorization is positive definite with a reciprocal condition estimate >= min_rcond;
-// the value used is reported in DdFit::ridge_used.
+// Rank deficiency. Without a ridge the minimizer need not be unique (planar regions with
+// positions as data, k small, a constant column...); kSchurCg detects it as a factorization
+// that is not positive definite or has a reciprocal condition estimate below min_rcond. With
+// auto_ridge, every numerical failure raises rho to max(10 rho, kAutoRidgeStart) and fits
+// again, up to kAutoRidgeMax; the value used is reported in DdFit::ridge_used.
 #ifndef DDC_LAPLACIAN_DD_FIT_H_
 #define DDC_LAPLACIAN_DD_FIT_H_
 
@@ -83,7 +58,8 @@ enum class DdKktMethod {
 };
 
 struct DdFitOptions {
-  // rho >= 0, relative to s (see above). 0 with lambda = 0 is the thesis's DD.
+  // rho >= 0, relative to s (see above). 0 with lambda = 0 is the thesis's DD, fragile on
+  // real data (laplacian/README.md); kRecommendedDdRidge is the default.
   double ridge = kRecommendedDdRidge;
   // Raise the ridge when the problem is numerically rank deficient (see above).
   bool auto_ridge = true;
