@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// FINDINGS.md #3 check: the DD fit on real PCA coefficients for several ridge values, with
-// weight statistics and a decoder proxy (quantized delta, anchored normal equations).
+// The pipeline model's finding 3 (bench/RESULTS.md, "The pipeline model") checked: the DD fit
+// on real PCA coefficients for several ridge values, with weight statistics and a decoder
+// proxy (quantized delta, anchored normal equations).
 //
 // Usage: dd_ridge_experiment [sequence ...]   (default: samba horse-gallop pdance)
-// Sequences are read from $DDC_SEQUENCES/<name> (default /tmp/ddc-data, see
-// ../shared/datasets/unpack.sh). Prints a Markdown table per sequence.
+// Sequences are read from $DDC_SEQUENCES/<name> (default /tmp/ddc-data, where the shared
+// sequences' archives are to be unpacked). Prints a Markdown table per sequence.
 //
 // Decoder proxy, per operator L (V x V): delta = L C (C: V x r PCA coefficients), uniform
 // quantization with step q = 0.0015 x first-frame bounding-box diagonal, then

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The five shared sequences (../shared/datasets/README.md) read with their documented vertex,
-// triangle and frame counts; chicken has 41 components. Skips visibly when they are absent.
+// The five shared sequences (archives in ../shared/datasets) read with the vertex, triangle and
+// frame counts their distribution documents (restated in the tests below); chicken has 41
+// components. Skips visibly when they are absent.
 #include <gtest/gtest.h>
 
 #include <string>
