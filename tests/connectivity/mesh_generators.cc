@@ -2,27 +2,30 @@
 #include "tests/connectivity/mesh_generators.h"
 
 #include <algorithm>
-#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <numeric>
 #include <sstream>
 #include <utility>
 
+#include "tests/support/test_meshes.h"
+
 namespace ddc::connectivity::testing {
 
-TestMesh Grid(uint32_t w, uint32_t h) {
+namespace {
+
+TestMesh ConnectivityOf(const TriangleMesh& mesh) {
   TestMesh m;
-  m.num_vertices = (w + 1) * (h + 1);
-  for (uint32_t y = 0; y < h; ++y) {
-    for (uint32_t x = 0; x < w; ++x) {
-      const uint32_t a = y * (w + 1) + x, b = a + 1, c = a + w + 1, d = c + 1;
-      m.triangles.insert(m.triangles.end(), {a, b, d, a, d, c});
-    }
-  }
+  m.num_vertices = mesh.num_vertices;
+  m.triangles = mesh.triangles;
   return m;
+}
+
+}  // namespace
+
+TestMesh Grid(uint32_t w, uint32_t h) {
+  return ConnectivityOf(ddc::testing::Grid(w, h, ddc::testing::GridDiagonal::kRising));
 }
 
 TestMesh Tube(uint32_t rings, uint32_t segments) {
@@ -38,31 +41,7 @@ TestMesh Tube(uint32_t rings, uint32_t segments) {
   return m;
 }
 
-TestMesh Icosphere(int levels) {
-  TestMesh m;
-  m.num_vertices = 12;
-  m.triangles = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
-                 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
-                 6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoint;
-    auto mid = [&](uint32_t a, uint32_t b) {
-      const auto key = std::minmax(a, b);
-      auto it = midpoint.find(key);
-      if (it != midpoint.end()) return it->second;
-      midpoint[key] = m.num_vertices;
-      return m.num_vertices++;
-    };
-    std::vector<uint32_t> next;
-    for (size_t f = 0; f < m.triangles.size(); f += 3) {
-      const uint32_t a = m.triangles[f], b = m.triangles[f + 1], c = m.triangles[f + 2];
-      const uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-      next.insert(next.end(), {a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca});
-    }
-    m.triangles = std::move(next);
-  }
-  return m;
-}
+TestMesh Icosphere(int levels) { return ConnectivityOf(ddc::testing::Icosphere(levels)); }
 
 TestMesh Concatenate(const TestMesh& a, const TestMesh& b) {
   TestMesh m = a;

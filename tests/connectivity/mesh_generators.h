@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Small triangle meshes generated in code for the connectivity tests, the orders and defects
-// that real files have, and (temporary) a minimal OBJ face reader.
+// Small triangle meshes generated in code for the connectivity tests (connectivity only), the
+// orders and defects that real files have, and (temporary) a minimal OBJ face reader.
 #ifndef DDC_TESTS_CONNECTIVITY_MESH_GENERATORS_H_
 #define DDC_TESTS_CONNECTIVITY_MESH_GENERATORS_H_
 
@@ -18,11 +18,11 @@ struct TestMesh {
   uint32_t num_faces() const { return static_cast<uint32_t>(triangles.size() / 3); }
 };
 
-// (w + 1) x (h + 1) vertices in row-major order, two triangles per cell, cells row by row.
+// The connectivity of the shared fixtures (tests/support/test_meshes.h): a w x h cell grid
+// split along its rising diagonals, and the unit icosphere subdivided `levels` times.
 TestMesh Grid(uint32_t w, uint32_t h);
 // An open cylinder: `rings` rings of `segments` vertices, ring by ring.
 TestMesh Tube(uint32_t rings, uint32_t segments);
-// A closed icosphere: the icosahedron subdivided `levels` times (vertices in creation order).
 TestMesh Icosphere(int levels);
 // Concatenation: b's vertices follow a's.
 TestMesh Concatenate(const TestMesh& a, const TestMesh& b);

@@ -9,44 +9,17 @@
 #include <sstream>
 #include <utility>
 
+#include "tests/support/test_meshes.h"
+
 namespace ddc::laplacian::testing {
 
 TestMesh Icosphere(int level) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<uint32_t, 3>> f = {
-      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  for (auto& p : v) p.normalize();
-  for (int l = 0; l < level; ++l) {
-    std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
-    auto midpoint = [&](uint32_t a, uint32_t b) {
-      const auto key = std::minmax(a, b);
-      auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      const uint32_t id = static_cast<uint32_t>(v.size() - 1);
-      mid.emplace(key, id);
-      return id;
-    };
-    std::vector<std::array<uint32_t, 3>> next;
-    for (const auto& [a, b, c] : f) {
-      const uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-      next.push_back({a, ab, ca});
-      next.push_back({b, bc, ab});
-      next.push_back({c, ca, bc});
-      next.push_back({ab, bc, ca});
-    }
-    f = std::move(next);
-  }
+  const TriangleMesh sphere = ddc::testing::Icosphere(level);
   TestMesh mesh;
-  mesh.num_vertices = static_cast<uint32_t>(v.size());
-  mesh.positions.resize(v.size(), 3);
-  for (size_t i = 0; i < v.size(); ++i) mesh.positions.row(i) = v[i].transpose();
-  for (const auto& tri : f) mesh.triangles.insert(mesh.triangles.end(), tri.begin(), tri.end());
+  mesh.num_vertices = sphere.num_vertices;
+  mesh.triangles = sphere.triangles;
+  mesh.positions = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+      sphere.positions.data(), sphere.num_vertices, 3);
   return mesh;
 }
 

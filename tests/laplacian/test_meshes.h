@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// Small procedural meshes for the laplacian tests (the mesh module's generators are not
-// merged yet), and a minimal OBJ reader for the shared sequences.
+// Small procedural meshes for the laplacian tests, with Eigen positions (the shared fixtures of
+// tests/support/test_meshes.h converted, and shapes only these tests use), and a minimal OBJ
+// reader for the shared sequences.
 #ifndef DDC_TESTS_LAPLACIAN_TEST_MESHES_H_
 #define DDC_TESTS_LAPLACIAN_TEST_MESHES_H_
 
@@ -18,7 +19,7 @@ struct TestMesh {
   Eigen::MatrixXd positions;        // num_vertices x 3
 };
 
-// Unit icosphere: 12 vertices at level 0, 10 * 4^level + 2 in general.
+// The shared unit icosphere (tests/support/test_meshes.h) with its positions as a matrix.
 TestMesh Icosphere(int level);
 
 // Open cylinder (two boundary loops): `rings` loops of `segments` vertices along z.

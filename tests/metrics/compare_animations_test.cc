@@ -10,13 +10,15 @@
 
 #include "ddcodec/metrics.h"
 #include "tests/metrics/test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
 
+using ddc::testing::GridWave;
+using ddc::testing::WavingGrid;
 using metrics::testing::Perturbed;
 using metrics::testing::Triangle345;
-using metrics::testing::WavyGrid;
 
 QualityReport CompareOrDie(const AnimatedMesh& a, const AnimatedMesh& b,
                            const MetricOptions& options = {}) {
@@ -65,7 +67,7 @@ TEST(CompareAnimationsTest, RmseAndMaxErrorAreRelativeToTheFirstFramesDiagonal) 
 }
 
 TEST(CompareAnimationsTest, IdenticalAnimationsGiveZeroEverywhere) {
-  const AnimatedMesh a = WavyGrid(10, 8, 9);
+  const AnimatedMesh a = WavingGrid(GridWave::kRipple, 10, 8, 9);
   const QualityReport r = CompareOrDie(a, a);
   EXPECT_EQ(r.kg, 0.0);
   EXPECT_EQ(r.sted, 0.0);
@@ -85,7 +87,7 @@ TEST(CompareAnimationsTest, IdenticalAnimationsGiveZeroEverywhere) {
 
 TEST(CompareAnimationsTest, TranslatedCopyHasKnownKgAndRmse) {
   // A' = A + t: ||A - A'||_F = |t| sqrt(VF), every vertex error |t|.
-  const AnimatedMesh original = WavyGrid(10, 8, 5);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 10, 8, 5);
   AnimatedMesh distorted = original;
   for (size_t i = 2; i < distorted.positions.size(); i += 3) distorted.positions[i] += 0.25f;
   const QualityReport r = CompareOrDie(original, distorted);
@@ -109,7 +111,7 @@ TEST(CompareAnimationsTest, TranslatedCopyHasKnownKgAndRmse) {
 
 TEST(CompareAnimationsTest, RelativeMeasuresIgnoreCommonScale) {
   // Scaling both animations by 4 (exact in float) leaves every relative measure unchanged.
-  const AnimatedMesh original = WavyGrid(10, 8, 6);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 10, 8, 6);
   const AnimatedMesh distorted = Perturbed(original, 0.02f);
   AnimatedMesh original4 = original, distorted4 = distorted;
   for (float& p : original4.positions) p *= 4.0f;
@@ -127,7 +129,7 @@ TEST(CompareAnimationsTest, RelativeMeasuresIgnoreCommonScale) {
 }
 
 TEST(CompareAnimationsTest, KgGrowsLinearlyWithTheError) {
-  const AnimatedMesh original = WavyGrid(10, 8, 6);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 10, 8, 6);
   const AnimatedMesh small = Perturbed(original, 0.01f, 5);
   AnimatedMesh twice = original;
   for (size_t i = 0; i < twice.positions.size(); ++i) {
@@ -138,7 +140,7 @@ TEST(CompareAnimationsTest, KgGrowsLinearlyWithTheError) {
 }
 
 TEST(CompareAnimationsTest, PerFrameSeriesAgreeWithTotals) {
-  const AnimatedMesh original = WavyGrid(12, 9, 11);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 12, 9, 11);
   const AnimatedMesh distorted = Perturbed(original, 0.02f);
   const QualityReport r = CompareOrDie(original, distorted);
   const uint32_t F = original.num_frames;
@@ -158,7 +160,7 @@ TEST(CompareAnimationsTest, PerFrameSeriesAgreeWithTotals) {
 
 TEST(CompareAnimationsTest, ResultsDoNotDependOnThreadCount) {
   // 1200 vertices: three temporal chunks, the last with a partial block.
-  const AnimatedMesh original = WavyGrid(40, 30, 14);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 40, 30, 14);
   const AnimatedMesh distorted = Perturbed(original, 0.02f);
   MetricOptions options;
   options.num_threads = 1;
@@ -181,10 +183,10 @@ void ExpectInvalid(const Result<QualityReport>& r, const std::string& message) {
 }
 
 TEST(CompareAnimationsTest, NamesTheCountsThatDiffer) {
-  const AnimatedMesh a = WavyGrid(4, 3, 5);
-  ExpectInvalid(CompareAnimations(a, WavyGrid(4, 4, 5)),
+  const AnimatedMesh a = WavingGrid(GridWave::kRipple, 4, 3, 5);
+  ExpectInvalid(CompareAnimations(a, WavingGrid(GridWave::kRipple, 4, 4, 5)),
                 "vertex counts differ: original 12, distorted 16");
-  ExpectInvalid(CompareAnimations(a, WavyGrid(4, 3, 6)),
+  ExpectInvalid(CompareAnimations(a, WavingGrid(GridWave::kRipple, 4, 3, 6)),
                 "frame counts differ: original 5, distorted 6");
   AnimatedMesh fewer = a;
   fewer.triangles.resize(fewer.triangles.size() - 3);

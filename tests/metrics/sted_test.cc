@@ -11,13 +11,15 @@
 #include "ddcodec/metrics.h"
 #include "metrics/diameter.h"
 #include "tests/metrics/test_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc::metrics {
 namespace {
 
+using ddc::testing::GridWave;
+using ddc::testing::WavingGrid;
 using testing::Perturbed;
 using testing::Triangle345;
-using testing::WavyGrid;
 
 QualityReport CompareOrDie(const AnimatedMesh& a, const AnimatedMesh& b,
                            const MetricOptions& options = {}) {
@@ -58,7 +60,7 @@ TEST(StedSpatialTest, WidthZeroUsesOnlyIncidentEdges) {
 }
 
 TEST(StedSpatialTest, IgnoresUniformScalingAndTranslation) {
-  const AnimatedMesh original = WavyGrid(8, 6, 4);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 8, 6, 4);
   AnimatedMesh distorted = original;
   for (size_t i = 0; i < distorted.positions.size(); ++i) {
     distorted.positions[i] = 1.75f * distorted.positions[i] + (i % 3 == 1 ? 3.0f : 0.0f);
@@ -113,7 +115,7 @@ TEST(StedTemporalTest, AverageUsesTheFramesWhoseWindowContainsK) {
 }
 
 TEST(StedTemporalTest, IgnoresTranslationOfTheDistorted) {
-  const AnimatedMesh original = WavyGrid(8, 6, 7);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 8, 6, 7);
   AnimatedMesh distorted = original;
   for (size_t i = 0; i < distorted.positions.size(); i += 3) distorted.positions[i] += 0.5f;
   const QualityReport r = CompareOrDie(original, distorted);
@@ -122,7 +124,7 @@ TEST(StedTemporalTest, IgnoresTranslationOfTheDistorted) {
 }
 
 TEST(StedTest, DiameterGivenOrEstimated) {
-  const AnimatedMesh original = WavyGrid(30, 20, 3);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 30, 20, 3);
   const AnimatedMesh distorted = Perturbed(original, 0.01f);
   const double exact = ExactDiameter(original.frame(0), original.num_vertices).lower;
 
@@ -223,7 +225,7 @@ LiteralSted ComputeLiterally(const AnimatedMesh& a, const AnimatedMesh& b, const
 }
 
 TEST(StedTest, MatchesALiteralTranscriptionOfTheDefinition) {
-  const AnimatedMesh original = WavyGrid(6, 5, 13);
+  const AnimatedMesh original = WavingGrid(GridWave::kRipple, 6, 5, 13);
   const AnimatedMesh distorted = Perturbed(original, 0.03f);
   for (uint32_t width : {0u, 1u, 2u}) {
     for (uint32_t window : {1u, 3u, 5u, 20u}) {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Animations generated in code for the metrics tests.
+// Animations generated in code for the metrics tests (their grid is the shared WavingGrid of
+// tests/support/test_meshes.h).
 #ifndef DDC_TESTS_METRICS_TEST_MESHES_H_
 #define DDC_TESTS_METRICS_TEST_MESHES_H_
 
-#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -20,34 +20,6 @@ inline AnimatedMesh Triangle345(uint32_t num_frames = 1) {
   a.triangles = {0, 1, 2};
   for (uint32_t f = 0; f < num_frames; ++f) {
     a.positions.insert(a.positions.end(), {0, 0, 0, 3, 0, 0, 0, 4, 0});
-  }
-  return a;
-}
-
-// A (cols x rows) vertex grid in the z = 0 plane, two triangles per cell, spacing 1, with
-// every frame a smooth wave plus small seeded noise: an animation with varied edge
-// lengths and motions.
-inline AnimatedMesh WavyGrid(uint32_t cols, uint32_t rows, uint32_t num_frames, uint32_t seed = 7) {
-  AnimatedMesh a;
-  a.num_vertices = cols * rows;
-  a.num_frames = num_frames;
-  for (uint32_t r = 0; r + 1 < rows; ++r) {
-    for (uint32_t c = 0; c + 1 < cols; ++c) {
-      const uint32_t v = r * cols + c;
-      a.triangles.insert(a.triangles.end(), {v, v + 1, v + cols, v + 1, v + cols + 1, v + cols});
-    }
-  }
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> noise(-0.05f, 0.05f);
-  for (uint32_t f = 0; f < num_frames; ++f) {
-    for (uint32_t r = 0; r < rows; ++r) {
-      for (uint32_t c = 0; c < cols; ++c) {
-        const float phase = 0.3f * static_cast<float>(f);
-        a.positions.push_back(static_cast<float>(c) + noise(rng));
-        a.positions.push_back(static_cast<float>(r) + noise(rng));
-        a.positions.push_back(std::sin(0.5f * static_cast<float>(c) + phase) + noise(rng));
-      }
-    }
   }
   return a;
 }

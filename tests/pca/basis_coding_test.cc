@@ -15,6 +15,7 @@
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
 #include "tests/pca/pca_test_util.h"
+#include "tests/support/test_meshes.h"
 #include "tests/support/test_paths.h"
 
 namespace ddc::pca {
@@ -23,7 +24,8 @@ namespace {
 constexpr uint32_t kHeadMagic = 0xDDC0FFEE;  // sentinels prove the decoder consumed
 constexpr uint32_t kTailMagic = 0x5EA1ED00;  // exactly what was written
 
-using testing::MakeWavingGrid;
+using ddc::testing::GridWave;
+using ddc::testing::WavingGrid;
 
 struct Fixture {
   Eigen::MatrixXd trajectories;
@@ -34,7 +36,8 @@ struct Fixture {
 Fixture MakeFixture(uint32_t rows, uint32_t cols, uint32_t frames, int rank, uint32_t seed) {
   Fixture f;
   f.num_frames = frames;
-  f.trajectories = BuildTrajectoryMatrix(MakeWavingGrid(rows, cols, frames, seed)).value();
+  f.trajectories =
+      BuildTrajectoryMatrix(WavingGrid(GridWave::kTwisting, cols, rows, frames, seed)).value();
   PcaOptions options;
   options.rank = RankChoice::Explicit(rank);
   f.pca = ComputePca(f.trajectories, options).value();

@@ -10,13 +10,15 @@
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
 #include "tests/pca/pca_test_util.h"
+#include "tests/support/test_meshes.h"
 #include "tests/support/test_paths.h"
 
 namespace ddc::pca {
 namespace {
 
+using ddc::testing::GridWave;
+using ddc::testing::WavingGrid;
 using testing::MakeLowRankTrajectories;
-using testing::MakeWavingGrid;
 
 // An AnimatedMesh from a trajectory matrix (triangles are irrelevant to PCA).
 AnimatedMesh AnimationFromTrajectories(const Eigen::MatrixXd& t, uint32_t num_frames) {
@@ -76,7 +78,7 @@ TEST(StreamingPcaTest, RecoversRankRDataExactly) {
 }
 
 TEST(StreamingPcaTest, MatchesExactEnergyOnSmoothAnimation) {
-  const AnimatedMesh a = MakeWavingGrid(30, 30, 60, 8);  // V = 900, 3F = 180
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 30, 30, 60, 8);  // V = 900, 3F = 180
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   constexpr int kRank = 20;
   const PcaResult exact =
@@ -99,7 +101,7 @@ TEST(StreamingPcaTest, MatchesExactEnergyOnSmoothAnimation) {
 }
 
 TEST(StreamingPcaTest, ReadsFramesInOrderPassByPass) {
-  const AnimatedMesh a = MakeWavingGrid(8, 8, 10, 1);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 8, 8, 10, 1);
   RecordingSource source(a);
   StreamingPcaOptions options;
   options.rank = RankChoice::Explicit(5);
@@ -112,7 +114,7 @@ TEST(StreamingPcaTest, ReadsFramesInOrderPassByPass) {
 }
 
 TEST(StreamingPcaTest, IsDeterministicAndBitIdenticalWithOneAndTwoThreads) {
-  const AnimatedMesh a = MakeWavingGrid(12, 12, 20, 3);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 12, 12, 20, 3);
   StreamingPcaOptions options;
   options.rank = RankChoice::Explicit(8);
   options.threads = 1;
@@ -129,7 +131,7 @@ TEST(StreamingPcaTest, IsDeterministicAndBitIdenticalWithOneAndTwoThreads) {
 }
 
 TEST(StreamingPcaTest, PropagatesSourceErrorsAndRejectsBadOptions) {
-  const AnimatedMesh a = MakeWavingGrid(6, 6, 8, 1);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 6, 6, 8, 1);
   RecordingSource failing(a);
   failing.fail_at = 20;  // during the third pass
   StreamingPcaOptions options;
@@ -156,7 +158,7 @@ TEST(StreamingPcaTest, PropagatesSourceErrorsAndRejectsBadOptions) {
 }
 
 TEST(StreamingPcaTest, SearchedRankStaysWithinMaxRankAndReachesTheTarget) {
-  const AnimatedMesh a = MakeWavingGrid(20, 20, 40, 4);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 20, 20, 40, 4);
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   AnimatedMeshFrameSource source(a);
   StreamingPcaOptions options;
@@ -173,7 +175,7 @@ TEST(StreamingPcaTest, SearchedRankStaysWithinMaxRankAndReachesTheTarget) {
 }
 
 TEST(StreamingPcaTest, ProjectOnBasisFromSourceMatchesInMemory) {
-  const AnimatedMesh a = MakeWavingGrid(10, 10, 14, 6);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 10, 10, 14, 6);
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   const PcaResult pca = ComputePca(t, PcaOptions{PcaRoute::kAuto, RankChoice::Explicit(6), 0}).value();
   const Eigen::MatrixXd basis = pca.basis + 0.01 * testing::RandomMatrix(42, 6, 2);

@@ -10,12 +10,14 @@
 
 #include "pca/trajectory_layout.h"
 #include "tests/pca/pca_test_util.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc::pca {
 namespace {
 
+using ddc::testing::GridWave;
+using ddc::testing::WavingGrid;
 using testing::MakeLowRankTrajectories;
-using testing::MakeWavingGrid;
 
 const char* RouteName(PcaRoute route) {
   switch (route) {
@@ -43,7 +45,7 @@ double OrthonormalityError(const Eigen::MatrixXd& b) {
 }
 
 TEST(TrajectoryLayoutTest, RowIsXThenYThenZThirdsInFrameOrder) {
-  const AnimatedMesh a = MakeWavingGrid(3, 4, 5, 1);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 4, 3, 5, 1);
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   ASSERT_EQ(t.rows(), 12);
   ASSERT_EQ(t.cols(), 15);
@@ -59,7 +61,7 @@ TEST(TrajectoryLayoutTest, RowIsXThenYThenZThirdsInFrameOrder) {
 }
 
 TEST(TrajectoryLayoutTest, RejectsInconsistentSizes) {
-  AnimatedMesh a = MakeWavingGrid(3, 3, 2, 1);
+  AnimatedMesh a = WavingGrid(GridWave::kTwisting, 3, 3, 2, 1);
   a.positions.pop_back();
   EXPECT_EQ(BuildTrajectoryMatrix(a).status().code(), StatusCode::kInvalidArgument);
   a.num_frames = 0;
@@ -148,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(ComputePcaTest, ExactRoutesAgree) {
-  const AnimatedMesh a = MakeWavingGrid(12, 10, 30, 3);  // V = 120 > 3F = 90
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 10, 12, 30, 3);  // V = 120 > 3F = 90
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   constexpr int kRank = 12;
   const PcaResult auto_pca = PcaOrDie(t, PcaRoute::kAuto, RankChoice::Explicit(kRank));
@@ -164,14 +166,15 @@ TEST(ComputePcaTest, ExactRoutesAgree) {
     EXPECT_LT((other->coefficients - auto_pca.coefficients).cwiseAbs().maxCoeff(), 1e-6);
   }
   // V < 3F picks the Gram route.
-  const AnimatedMesh wide = MakeWavingGrid(5, 6, 40, 3);
+  const AnimatedMesh wide = WavingGrid(GridWave::kTwisting, 6, 5, 40, 3);
   EXPECT_EQ(PcaOrDie(BuildTrajectoryMatrix(wide).value(), PcaRoute::kAuto, RankChoice::Explicit(3))
                 .route,
             PcaRoute::kGram);
 }
 
 TEST(ComputePcaTest, IsBitIdenticalWithOneAndTwoThreads) {
-  const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(20, 15, 25, 5)).value();
+  const Eigen::MatrixXd t =
+      BuildTrajectoryMatrix(WavingGrid(GridWave::kTwisting, 15, 20, 25, 5)).value();
   for (PcaRoute route : {PcaRoute::kAutocorrelation, PcaRoute::kGram}) {
     const PcaResult one = PcaOrDie(t, route, RankChoice::Explicit(10), 1);
     const PcaResult two = PcaOrDie(t, route, RankChoice::Explicit(10), 2);
@@ -182,7 +185,8 @@ TEST(ComputePcaTest, IsBitIdenticalWithOneAndTwoThreads) {
 }
 
 TEST(ComputePcaTest, WithoutCoefficientsTheBasisAndSpectrumAreUnchanged) {
-  const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(20, 15, 25, 5)).value();
+  const Eigen::MatrixXd t =
+      BuildTrajectoryMatrix(WavingGrid(GridWave::kTwisting, 15, 20, 25, 5)).value();
   PcaOptions options;
   options.rank = RankChoice::Explicit(7);
   const PcaResult full = ComputePca(t, options).value();
@@ -197,7 +201,8 @@ TEST(ComputePcaTest, WithoutCoefficientsTheBasisAndSpectrumAreUnchanged) {
 }
 
 TEST(ComputePcaTest, SignConventionMakesLargestEntryPositive) {
-  const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(8, 8, 10, 9)).value();
+  const Eigen::MatrixXd t =
+      BuildTrajectoryMatrix(WavingGrid(GridWave::kTwisting, 8, 8, 10, 9)).value();
   const PcaResult pca = PcaOrDie(t, PcaRoute::kAuto, RankChoice::Explicit(6));
   for (Eigen::Index j = 0; j < pca.basis.cols(); ++j) {
     const double largest = pca.basis.col(j).cwiseAbs().maxCoeff();
@@ -262,7 +267,8 @@ TEST(ChooseRankTest, EnergyFractionAndTargetKgPickTheSmallestSufficientRank) {
 }
 
 TEST(ChooseRankTest, ComputePcaHonoursTargetKgOnRealisticData) {
-  const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(15, 15, 40, 2)).value();
+  const Eigen::MatrixXd t =
+      BuildTrajectoryMatrix(WavingGrid(GridWave::kTwisting, 15, 15, 40, 2)).value();
   for (double target : {5.0, 1.0, 0.1}) {
     const PcaResult pca = PcaOrDie(t, PcaRoute::kAuto, RankChoice::TargetKg(target));
     const double kg = KgError(t, ReconstructTrajectories(pca.mean, pca.basis, pca.coefficients));
@@ -275,14 +281,16 @@ TEST(ChooseRankTest, ComputePcaHonoursTargetKgOnRealisticData) {
 }
 
 TEST(ProjectOnBasisTest, EqualsCoefficientsForOrthonormalBasis) {
-  const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(10, 10, 12, 4)).value();
+  const Eigen::MatrixXd t =
+      BuildTrajectoryMatrix(WavingGrid(GridWave::kTwisting, 10, 10, 12, 4)).value();
   const PcaResult pca = PcaOrDie(t, PcaRoute::kAuto, RankChoice::Explicit(7));
   const Eigen::MatrixXd c = ProjectOnBasis(t, pca.mean, pca.basis).value();
   EXPECT_LT((c - pca.coefficients).cwiseAbs().maxCoeff(), 1e-10);
 }
 
 TEST(ProjectOnBasisTest, IsTheLeastSquaresFitForAPerturbedBasis) {
-  const Eigen::MatrixXd t = BuildTrajectoryMatrix(MakeWavingGrid(10, 10, 12, 4)).value();
+  const Eigen::MatrixXd t =
+      BuildTrajectoryMatrix(WavingGrid(GridWave::kTwisting, 10, 10, 12, 4)).value();
   const PcaResult pca = PcaOrDie(t, PcaRoute::kAuto, RankChoice::Explicit(7));
   // A non-orthonormal basis and a mean that is not the centroid, as after quantization.
   const Eigen::MatrixXd basis = pca.basis + 0.01 * testing::RandomMatrix(36, 7, 5);

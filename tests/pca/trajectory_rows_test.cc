@@ -11,11 +11,13 @@
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
 #include "tests/pca/pca_test_util.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc::pca {
 namespace {
 
-using testing::MakeWavingGrid;
+using ddc::testing::GridWave;
+using ddc::testing::WavingGrid;
 
 // A permutation of 0..n-1 that moves every element (reversal with a rotation).
 std::vector<uint32_t> ScrambledOrder(uint32_t n) {
@@ -25,7 +27,8 @@ std::vector<uint32_t> ScrambledOrder(uint32_t n) {
 }
 
 TEST(TrajectoryRowsTest, AnimationRowsEqualTheTrajectoryMatrixRows) {
-  const AnimatedMesh a = MakeWavingGrid(40, 30, 7, 2);  // V = 1200 > one 1024-row block
+  const AnimatedMesh a =
+      WavingGrid(GridWave::kTwisting, 30, 40, 7, 2);  // V = 1200 > one 1024-row block
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   const TrajectoryRows rows = TrajectoryRows::OfAnimation(a).value();
   ASSERT_EQ(rows.rows(), t.rows());
@@ -40,7 +43,7 @@ TEST(TrajectoryRowsTest, AnimationRowsEqualTheTrajectoryMatrixRows) {
 }
 
 TEST(TrajectoryRowsTest, OrderPicksInputVertexPerRow) {
-  const AnimatedMesh a = MakeWavingGrid(6, 5, 4, 1);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 5, 6, 4, 1);
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   const std::vector<uint32_t> order = ScrambledOrder(a.num_vertices);
   const TrajectoryRows rows = TrajectoryRows::OfAnimation(a, order).value();
@@ -49,7 +52,7 @@ TEST(TrajectoryRowsTest, OrderPicksInputVertexPerRow) {
 }
 
 TEST(TrajectoryRowsTest, RejectsBadOrdersAndSizes) {
-  AnimatedMesh a = MakeWavingGrid(3, 3, 2, 1);
+  AnimatedMesh a = WavingGrid(GridWave::kTwisting, 3, 3, 2, 1);
   EXPECT_EQ(TrajectoryRows::OfAnimation(a, {0, 1}).status().code(), StatusCode::kInvalidArgument);
   std::vector<uint32_t> repeated(a.num_vertices, 0);
   EXPECT_EQ(TrajectoryRows::OfAnimation(a, repeated).status().code(), StatusCode::kInvalidArgument);
@@ -63,7 +66,7 @@ TEST(TrajectoryRowsTest, RejectsBadOrdersAndSizes) {
 // The encoder runs on animation rows, tests and benches on matrices: both must give the same
 // bits, or the streams would depend on the caller.
 TEST(TrajectoryRowsTest, PcaProjectionAndErrorAreBitIdenticalForBothSources) {
-  const AnimatedMesh a = MakeWavingGrid(45, 25, 12, 4);
+  const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 25, 45, 12, 4);
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   const TrajectoryRows rows = TrajectoryRows::OfAnimation(a).value();
   PcaOptions options;
@@ -84,7 +87,7 @@ TEST(TrajectoryRowsTest, PcaProjectionAndErrorAreBitIdenticalForBothSources) {
 }
 
 TEST(TrajectoryRowsTest, MeanTrajectoryIsTheColumnMeanAndFlagsNonFiniteValues) {
-  AnimatedMesh a = MakeWavingGrid(8, 7, 5, 3);
+  AnimatedMesh a = WavingGrid(GridWave::kTwisting, 7, 8, 5, 3);
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
   bool finite = false;
   const Eigen::VectorXd mean = MeanTrajectory(TrajectoryRows::OfAnimation(a).value(), &finite);

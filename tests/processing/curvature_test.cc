@@ -6,11 +6,14 @@
 
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
 
-using processing::testing::Icosphere;
+using ddc::testing::GeodesicSphere;
+using ddc::testing::Grid;
+using ddc::testing::GridDiagonal;
 
 LaplacianOptions Kind(OperatorKind kind) {
   LaplacianOptions o;
@@ -20,7 +23,7 @@ LaplacianOptions Kind(OperatorKind kind) {
 
 TEST(CurvatureTest, CotanAreaOnFineSphereIsWithinTwoPercentOfInverseRadius) {
   constexpr double kRadius = 2.0;
-  const TriangleMesh sphere = Icosphere(16, kRadius);  // 2562 vertices
+  const TriangleMesh sphere = GeodesicSphere(16, kRadius);  // 2562 vertices
   const Result<std::vector<double>> h =
       EstimateMeanCurvature(sphere, Kind(OperatorKind::kCotanArea));
   ASSERT_TRUE(h.ok()) << h.status().ToString();
@@ -34,7 +37,7 @@ TEST(CurvatureTest, CotanAreaStaysNearInverseRadiusOnAnIrregularSphere) {
   // Vertices moved at random and put back on the sphere: irregular (partly obtuse) triangles.
   constexpr double kRadius = 2.0;
   for (double amplitude : {0.01, 0.02}) {
-    TriangleMesh sphere = Icosphere(16, kRadius);
+    TriangleMesh sphere = GeodesicSphere(16, kRadius);
     processing::testing::AddNoise(&sphere, amplitude, 3, false);
     for (uint32_t v = 0; v < sphere.num_vertices; ++v) {
       double* p = &sphere.positions[3 * v];
@@ -56,7 +59,7 @@ TEST(CurvatureTest, CotanAreaStaysNearInverseRadiusOnAnIrregularSphere) {
 }
 
 TEST(CurvatureTest, SignFollowsTheOrientation) {
-  const TriangleMesh sphere = Icosphere(8, 1.0);
+  const TriangleMesh sphere = GeodesicSphere(8, 1.0);
   const TriangleMesh inside_out = processing::testing::Flipped(sphere);
   const auto out = EstimateMeanCurvature(sphere, Kind(OperatorKind::kCotanArea));
   const auto in = EstimateMeanCurvature(inside_out, Kind(OperatorKind::kCotanArea));
@@ -70,7 +73,7 @@ TEST(CurvatureTest, SignFollowsTheOrientation) {
 TEST(CurvatureTest, GeometricKindsAgreeOnAFineSphere) {
   // Every geometric operator's normalized delta approximates 2H on a near-regular mesh
   // (exactly on a regular equilateral one).
-  const TriangleMesh sphere = Icosphere(16, 1.0);
+  const TriangleMesh sphere = GeodesicSphere(16, 1.0);
   for (OperatorKind kind :
        {OperatorKind::kKirchhoff, OperatorKind::kTutte, OperatorKind::kCotan,
         OperatorKind::kSymCotan, OperatorKind::kMeanValue}) {
@@ -86,7 +89,7 @@ TEST(CurvatureTest, GeometricKindsAgreeOnAFineSphere) {
 }
 
 TEST(CurvatureTest, PlaneHasZeroCurvatureInsideForLinearPrecisionKinds) {
-  TriangleMesh plane = processing::testing::Grid(12, 10, 3.0, 2.0);
+  TriangleMesh plane = Grid(12, 10, GridDiagonal::kAlternating, 3.0, 2.0);
   processing::testing::AddNoise(&plane, 0.05, 7, false);
   for (uint32_t v = 0; v < plane.num_vertices; ++v) plane.positions[3 * v + 2] = 0.0;
   for (OperatorKind kind : {OperatorKind::kCotanArea, OperatorKind::kMeanValue}) {
@@ -101,7 +104,7 @@ TEST(CurvatureTest, PlaneHasZeroCurvatureInsideForLinearPrecisionKinds) {
 }
 
 TEST(CurvatureTest, DdKindsGiveFiniteValues) {
-  const TriangleMesh sphere = Icosphere(6, 1.0);
+  const TriangleMesh sphere = GeodesicSphere(6, 1.0);
   for (OperatorKind kind : {OperatorKind::kDd, OperatorKind::kDdAsymmetric}) {
     const auto h = EstimateMeanCurvature(sphere, Kind(kind));
     ASSERT_TRUE(h.ok()) << h.status().ToString();
@@ -110,23 +113,23 @@ TEST(CurvatureTest, DdKindsGiveFiniteValues) {
 }
 
 TEST(CurvatureTest, RejectsInvalidMeshes) {
-  TriangleMesh mesh = Icosphere(2, 1.0);
+  TriangleMesh mesh = GeodesicSphere(2, 1.0);
   mesh.triangles[4] = mesh.num_vertices;
   EXPECT_EQ(EstimateMeanCurvature(mesh, {}).status().code(), StatusCode::kInvalidArgument);
-  mesh = Icosphere(2, 1.0);
+  mesh = GeodesicSphere(2, 1.0);
   mesh.positions[5] = std::nan("");
   EXPECT_EQ(EstimateMeanCurvature(mesh, {}).status().code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(EstimateMeanCurvature(Icosphere(2, 1.0), Kind(static_cast<OperatorKind>(42)))
+  EXPECT_EQ(EstimateMeanCurvature(GeodesicSphere(2, 1.0), Kind(static_cast<OperatorKind>(42)))
                 .status()
                 .code(),
             StatusCode::kInvalidArgument);
   LaplacianOptions negative_ridge = Kind(OperatorKind::kDd);
   negative_ridge.dd_ridge = -1.0;
-  EXPECT_EQ(EstimateMeanCurvature(Icosphere(2, 1.0), negative_ridge).status().code(),
+  EXPECT_EQ(EstimateMeanCurvature(GeodesicSphere(2, 1.0), negative_ridge).status().code(),
             StatusCode::kInvalidArgument);
   LaplacianOptions bad = Kind(OperatorKind::kDd);
   bad.dd_training_frames = {1.0, 2.0};
-  EXPECT_EQ(EstimateMeanCurvature(Icosphere(2, 1.0), bad).status().code(),
+  EXPECT_EQ(EstimateMeanCurvature(GeodesicSphere(2, 1.0), bad).status().code(),
             StatusCode::kInvalidArgument);
 }
 

@@ -5,14 +5,18 @@
 
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
 
+using ddc::testing::Grid;
+using ddc::testing::GridDiagonal;
+
 using namespace processing::testing;  // NOLINT: test helpers
 
 TriangleMesh Surface() {
-  TriangleMesh mesh = Grid(14, 12, 2.0, 1.5);
+  TriangleMesh mesh = Grid(14, 12, GridDiagonal::kAlternating, 2.0, 1.5);
   AddNoise(&mesh, 0.01, 4, false);
   AddBumps(&mesh, 0.2);
   return mesh;

@@ -5,16 +5,19 @@
 
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
+
+using ddc::testing::GeodesicSphere;
 
 using namespace processing::testing;  // NOLINT: test helpers
 
 TEST(LeastSquaresMeshTest, ControlsAtOnePointGiveThatPoint) {
   // Constants are in every Laplacian's null space: the least-squares mesh of controls all
   // at p is every vertex at p.
-  const TriangleMesh mesh = Icosphere(4, 1.0);
+  const TriangleMesh mesh = GeodesicSphere(4, 1.0);
   for (OperatorKind kind : {OperatorKind::kTutte, OperatorKind::kCotan, OperatorKind::kDd}) {
     LsMeshOptions o;
     o.laplacian.kind = kind;
@@ -29,7 +32,7 @@ TEST(LeastSquaresMeshTest, ControlsAtOnePointGiveThatPoint) {
 }
 
 TEST(LeastSquaresMeshTest, MoreControlsApproximateTheReferenceBetter) {
-  const TriangleMesh mesh = Icosphere(6, 1.0);
+  const TriangleMesh mesh = GeodesicSphere(6, 1.0);
   double previous = 1e9;
   for (uint32_t count : {10u, 40u, 160u}) {
     LsMeshOptions o;
@@ -46,7 +49,7 @@ TEST(LeastSquaresMeshTest, MoreControlsApproximateTheReferenceBetter) {
 }
 
 TEST(LeastSquaresMeshTest, HeavierWeightPullsAControlCloser) {
-  const TriangleMesh mesh = Icosphere(4, 1.0);
+  const TriangleMesh mesh = GeodesicSphere(4, 1.0);
   LsMeshOptions o;
   o.controls = FarthestPointSamples(mesh, 12).value();
   auto error_at_first = [&](double weight) {
@@ -62,7 +65,7 @@ TEST(LeastSquaresMeshTest, HeavierWeightPullsAControlCloser) {
 }
 
 TEST(LeastSquaresMeshTest, RejectsBadControls) {
-  const TriangleMesh mesh = Icosphere(2, 1.0);
+  const TriangleMesh mesh = GeodesicSphere(2, 1.0);
   LsMeshOptions o;
   EXPECT_EQ(LeastSquaresMesh(mesh, o).status().code(), StatusCode::kInvalidArgument);
   o.controls = {1, 1};

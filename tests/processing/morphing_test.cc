@@ -5,15 +5,20 @@
 
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
+
+using ddc::testing::GeodesicSphere;
+using ddc::testing::Grid;
+using ddc::testing::GridDiagonal;
 
 using namespace processing::testing;  // NOLINT: test helpers
 
 // Source: a bumpy strip; target: the strip bent into a half cylinder (same connectivity).
 void Pair(TriangleMesh* source, TriangleMesh* target) {
-  *source = Grid(24, 6, 3.0, 0.8);
+  *source = Grid(24, 6, GridDiagonal::kAlternating, 3.0, 0.8);
   AddBumps(source, 0.05);
   *target = *source;
   for (uint32_t v = 0; v < target->num_vertices; ++v) {
@@ -67,7 +72,7 @@ TEST(MorphingTest, PartialMorphFollowsPerVertexT) {
 TEST(MorphingTest, RotationKeepsARigidlyTurnedShapeItsSize) {
   // Target = source turned 90 degrees about z. Halfway, linear interpolation of delta
   // coordinates shrinks them (|cos 45| = 0.71); rotating them keeps their length.
-  const TriangleMesh source = Icosphere(4, 1.0);
+  const TriangleMesh source = GeodesicSphere(4, 1.0);
   TriangleMesh target = source;
   for (uint32_t v = 0; v < target.num_vertices; ++v) {
     double* p = &target.positions[3 * v];
@@ -106,7 +111,7 @@ TEST(MorphingTest, RejectsMismatchedInputs) {
   MorphOptions o;
   o.vertex_t = {0.5};
   EXPECT_EQ(Morph(source, target, 0.5, o).status().code(), StatusCode::kInvalidArgument);
-  TriangleMesh other = Grid(24, 7, 3.0, 0.8);
+  TriangleMesh other = Grid(24, 7, GridDiagonal::kAlternating, 3.0, 0.8);
   EXPECT_EQ(Morph(source, other, 0.5, {}).status().code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(ParseDeltaInterpolation("rotation").value(), DeltaInterpolation::kRotation);
 }

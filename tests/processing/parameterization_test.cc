@@ -5,9 +5,14 @@
 
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
+
+using ddc::testing::GeodesicSphere;
+using ddc::testing::Grid;
+using ddc::testing::GridDiagonal;
 
 using namespace processing::testing;  // NOLINT: test helpers
 
@@ -19,7 +24,7 @@ LaplacianOptions Kind(OperatorKind kind) {
 
 // A bumpy, non-planar disk: the jittered grid lifted by a height field.
 TriangleMesh BumpyDisk() {
-  TriangleMesh mesh = Grid(16, 14, 2.0, 1.7);
+  TriangleMesh mesh = Grid(16, 14, GridDiagonal::kAlternating, 2.0, 1.7);
   AddNoise(&mesh, 0.02, 9, false);
   AddBumps(&mesh, 0.4);
   return mesh;
@@ -27,7 +32,7 @@ TriangleMesh BumpyDisk() {
 
 // The upper part of a sphere: a curved disk whose 3D boundary is not convex in any plane.
 TriangleMesh SphereCap() {
-  const TriangleMesh sphere = Icosphere(12, 1.0);
+  const TriangleMesh sphere = GeodesicSphere(12, 1.0);
   std::vector<bool> keep(sphere.num_vertices);
   for (uint32_t v = 0; v < sphere.num_vertices; ++v) keep[v] = sphere.positions[3 * v + 2] > -0.2;
   return Submesh(sphere, keep);
@@ -99,7 +104,7 @@ TEST(ParameterizationTest, EveryKindMapsTheDisk) {
 }
 
 TEST(ParameterizationTest, RejectsMeshesThatAreNotDisks) {
-  const auto closed = ParameterizeDisk(Icosphere(3, 1.0), {});
+  const auto closed = ParameterizeDisk(GeodesicSphere(3, 1.0), {});
   EXPECT_EQ(closed.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(closed.status().message().find("not a topological disk"), std::string::npos);
   // An annulus: the polar disk without its centre fan.

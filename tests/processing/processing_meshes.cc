@@ -2,9 +2,7 @@
 #include "tests/processing/processing_meshes.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <map>
 #include <random>
 #include <utility>
 
@@ -12,73 +10,6 @@ namespace ddc::processing::testing {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
-
-TriangleMesh Icosphere(uint32_t frequency, double radius) {
-  const double p = (1.0 + std::sqrt(5.0)) / 2.0;
-  const std::vector<std::array<double, 3>> base = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0},
-                                                   {0, -1, p}, {0, 1, p}, {0, -1, -p}, {0, 1, -p},
-                                                   {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
-  const std::vector<std::array<uint32_t, 3>> faces = {
-      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  TriangleMesh mesh;
-  std::map<std::array<int64_t, 3>, uint32_t> index;  // deduplicate shared edge points
-  auto vertex = [&](const std::array<double, 3>& q) {
-    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-    const std::array<int64_t, 3> key = {std::llround(q[0] / n * 1e9), std::llround(q[1] / n * 1e9),
-                                        std::llround(q[2] / n * 1e9)};
-    auto it = index.find(key);
-    if (it != index.end()) return it->second;
-    const uint32_t id = mesh.num_vertices++;
-    for (int k = 0; k < 3; ++k) mesh.positions.push_back(radius * q[k] / n);
-    index.emplace(key, id);
-    return id;
-  };
-  const uint32_t f = frequency;
-  for (const auto& face : faces) {
-    const auto& a = base[face[0]];
-    const auto& b = base[face[1]];
-    const auto& c = base[face[2]];
-    auto point = [&](uint32_t i, uint32_t j) {  // a + i/f (b - a) + j/f (c - a)
-      std::array<double, 3> q;
-      for (int k = 0; k < 3; ++k) q[k] = a[k] + (b[k] - a[k]) * i / f + (c[k] - a[k]) * j / f;
-      return vertex(q);
-    };
-    for (uint32_t i = 0; i < f; ++i) {
-      for (uint32_t j = 0; i + j < f; ++j) {
-        const uint32_t v0 = point(i, j), v1 = point(i + 1, j), v2 = point(i, j + 1);
-        mesh.triangles.insert(mesh.triangles.end(), {v0, v1, v2});
-        if (i + j + 1 < f) {
-          const uint32_t v3 = point(i + 1, j + 1);
-          mesh.triangles.insert(mesh.triangles.end(), {v1, v3, v2});
-        }
-      }
-    }
-  }
-  return mesh;
-}
-
-TriangleMesh Grid(uint32_t nx, uint32_t ny, double width, double height) {
-  TriangleMesh mesh;
-  mesh.num_vertices = (nx + 1) * (ny + 1);
-  for (uint32_t j = 0; j <= ny; ++j) {
-    for (uint32_t i = 0; i <= nx; ++i) {
-      mesh.positions.insert(mesh.positions.end(), {width * i / nx, height * j / ny, 0.0});
-    }
-  }
-  for (uint32_t j = 0; j < ny; ++j) {
-    for (uint32_t i = 0; i < nx; ++i) {
-      const uint32_t a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
-      if ((i + j) % 2 == 0) {
-        mesh.triangles.insert(mesh.triangles.end(), {a, b, d, a, d, c});
-      } else {
-        mesh.triangles.insert(mesh.triangles.end(), {a, b, c, b, d, c});
-      }
-    }
-  }
-  return mesh;
-}
 
 TriangleMesh PolarDisk(uint32_t rings, uint32_t sectors) {
   TriangleMesh mesh;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Procedural meshes for the processing tests and experiments, as ddc::TriangleMesh.
+// Procedural meshes for the processing tests and experiments, as ddc::TriangleMesh, besides the
+// shared grids and spheres of tests/support/test_meshes.h.
 #ifndef DDC_TESTS_PROCESSING_PROCESSING_MESHES_H_
 #define DDC_TESTS_PROCESSING_PROCESSING_MESHES_H_
 
@@ -9,14 +10,6 @@
 #include "ddcodec/processing.h"
 
 namespace ddc::processing::testing {
-
-// Geodesic sphere of radius r: an icosahedron, every face split into `frequency`^2
-// triangles, vertices projected to the sphere. V = 10 f^2 + 2. Faces outward.
-TriangleMesh Icosphere(uint32_t frequency, double radius);
-
-// (nx + 1) x (ny + 1) grid on [0, width] x [0, height] in the z = 0 plane, quads split
-// along alternating diagonals, faces counter-clockwise seen from +z.
-TriangleMesh Grid(uint32_t nx, uint32_t ny, double width, double height);
 
 // Polar disk of radius 1 in z = 0: a centre vertex, `rings` rings of `sectors` vertices at
 // radii k / rings (odd rings turned by half a sector), boundary = the last ring (a regular

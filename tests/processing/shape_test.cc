@@ -3,14 +3,17 @@
 
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
 
+using ddc::testing::GeodesicSphere;
+
 using namespace processing::testing;  // NOLINT: test helpers
 
 TEST(ShapeTest, ScalingKeepsAnglesAndQuadruplesAreasAtTwice) {
-  const TriangleMesh a = Icosphere(3, 1.0);
+  const TriangleMesh a = GeodesicSphere(3, 1.0);
   TriangleMesh b = a;
   for (double& x : b.positions) x *= 2.0;
   const auto same = CompareShapes(a, a);
@@ -21,13 +24,13 @@ TEST(ShapeTest, ScalingKeepsAnglesAndQuadruplesAreasAtTwice) {
   ASSERT_TRUE(d.ok());
   EXPECT_NEAR(d.value().max_angle_difference, 0.0, 1e-12);
   EXPECT_NEAR(d.value().mean_relative_area_difference, 3.0, 1e-12);
-  EXPECT_FALSE(CompareShapes(a, Icosphere(2, 1.0)).ok());
+  EXPECT_FALSE(CompareShapes(a, GeodesicSphere(2, 1.0)).ok());
 }
 
 TEST(ShapeTest, FarthestPointSamplesCoverEveryComponent) {
   // Two spheres far apart: one sample each first, then alternating between them.
-  TriangleMesh two = Icosphere(2, 1.0);
-  const TriangleMesh other = Icosphere(2, 1.0);
+  TriangleMesh two = GeodesicSphere(2, 1.0);
+  const TriangleMesh other = GeodesicSphere(2, 1.0);
   const uint32_t offset = two.num_vertices;
   for (size_t i = 0; i < other.positions.size(); ++i) {
     two.positions.push_back(other.positions[i] + (i % 3 == 0 ? 10.0 : 0.0));

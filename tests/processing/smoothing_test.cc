@@ -5,9 +5,14 @@
 
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace ddc {
 namespace {
+
+using ddc::testing::GeodesicSphere;
+using ddc::testing::Grid;
+using ddc::testing::GridDiagonal;
 
 using namespace processing::testing;  // NOLINT: test helpers
 
@@ -17,7 +22,7 @@ constexpr OperatorKind kAllKinds[] = {OperatorKind::kKirchhoff, OperatorKind::kT
                                        OperatorKind::kDd,        OperatorKind::kDdAsymmetric};
 
 TEST(SmoothingTest, ImplicitFairingLowersHeightVarianceOfNoisyPlane) {
-  TriangleMesh plane = Grid(20, 20, 1.0, 1.0);
+  TriangleMesh plane = Grid(20, 20, GridDiagonal::kAlternating, 1.0, 1.0);
   AddNoise(&plane, 0.02, 3, /*z_only=*/true);
   const double before = HeightVariance(plane);
   for (OperatorKind kind : kAllKinds) {
@@ -35,7 +40,7 @@ TEST(SmoothingTest, ImplicitFairingLowersHeightVarianceOfNoisyPlane) {
 }
 
 TEST(SmoothingTest, TaubinKeepsVolumeWithinOnePercentWhereIterativeShrinks) {
-  TriangleMesh sphere = Icosphere(10, 1.0);
+  TriangleMesh sphere = GeodesicSphere(10, 1.0);
   AddNoise(&sphere, 0.01, 11, false);
   const double volume = Volume(sphere);
   SmoothingOptions taubin;
@@ -64,7 +69,7 @@ TEST(SmoothingTest, TaubinKeepsVolumeWithinOnePercentWhereIterativeShrinks) {
 }
 
 TEST(SmoothingTest, RescalingMakesKirchhoffStepsComparableToTutte) {
-  TriangleMesh plane = Grid(10, 10, 1.0, 1.0);
+  TriangleMesh plane = Grid(10, 10, GridDiagonal::kAlternating, 1.0, 1.0);
   AddNoise(&plane, 0.02, 5, true);
   SmoothingOptions o;
   o.method = SmoothingMethod::kIterative;
@@ -81,7 +86,7 @@ TEST(SmoothingTest, RescalingMakesKirchhoffStepsComparableToTutte) {
 }
 
 TEST(SmoothingTest, AnimationFramesShareOneOperator) {
-  TriangleMesh base = Icosphere(4, 1.0);
+  TriangleMesh base = GeodesicSphere(4, 1.0);
   AddNoise(&base, 0.02, 1, false);
   TriangleMesh second = base;
   for (double& x : second.positions) x *= 1.5;
@@ -120,7 +125,7 @@ TEST(SmoothingTest, AnimationFramesShareOneOperator) {
 }
 
 TEST(SmoothingTest, RejectsBadOptions) {
-  const TriangleMesh mesh = Icosphere(2, 1.0);
+  const TriangleMesh mesh = GeodesicSphere(2, 1.0);
   SmoothingOptions o;
   o.lambda = -1.0;
   EXPECT_EQ(SmoothMesh(mesh, o).status().code(), StatusCode::kInvalidArgument);
