@@ -17,7 +17,8 @@ ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
 
 if [ "${DDC_SKIP_DEBUG:-0}" != 1 ]; then
   cmake -S "$root" -B "$root/build-debug" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DDDC_BUILD_BENCH=OFF
-  cmake --build "$root/build-debug" -j "$jobs" --target codec_golden_tests bitstream_golden_tests
+  cmake --build "$root/build-debug" -j "$jobs" --target codec_golden_tests bitstream_golden_tests \
+    connectivity_golden_tests
   ctest --test-dir "$root/build-debug" -j "$jobs" --output-on-failure -L golden
 fi
 
