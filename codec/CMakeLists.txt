@@ -29,5 +29,6 @@ ddc_add_layer(NAME codec_enc
   encoder.cc
   integer_columns_encoder.cc
   rate_control_encoder.cc
+  rate_control_options_encoder.cc
   reference_extent_encoder.cc
   stream_metadata_encoder.cc)

@@ -546,48 +546,14 @@ RateControlResult Searcher::TakeResult() {
   return result;
 }
 
-Status ValidateRateControlOptions(const RateControlOptions& rc, const EncoderOptions& base) {
-  if (rc.target != RateMeasure::kBpfv && rc.target != RateMeasure::kKg && rc.target != RateMeasure::kSted) {
-    return InvalidArgument("rate control: unknown target measure");
-  }
-  if (!(rc.value > 0) || !std::isfinite(rc.value)) {
-    return InvalidArgument("rate control: the target value must be positive and finite");
-  }
-  if (!(rc.tolerance > 0 && rc.tolerance <= 0.5)) {
-    return InvalidArgument("rate control: tolerance must be in (0, 0.5]");
-  }
-  if (rc.minimize != RateMeasure::kKg && rc.minimize != RateMeasure::kSted) {
-    return InvalidArgument("rate control: minimize must be kg or sted");
-  }
-  if (rc.effort > 2) return InvalidArgument("rate control: effort must be 0, 1 or 2");
-  if (rc.max_trials < 4) return InvalidArgument("rate control: max_trials must be at least 4");
-  const bool sted = rc.target == RateMeasure::kSted ||
-                    (rc.target == RateMeasure::kBpfv && rc.minimize == RateMeasure::kSted);
-  if (sted && !base.keep_vertex_order) {
-    return InvalidArgument(
-        "rate control: STED needs the vertex order kept (a reordered stream cannot be "
-        "compared with the input)");
-  }
-  return OkStatus();
-}
-
 }  // namespace
 }  // namespace codec
-
-const char* RateMeasureName(RateMeasure measure) {
-  switch (measure) {
-    case RateMeasure::kBpfv: return "bpfv";
-    case RateMeasure::kKg: return "kg";
-    case RateMeasure::kSted: return "sted";
-  }
-  return "unknown";
-}
 
 Result<RateControlResult> EncodeToTarget(const AnimatedMesh& animation, const EncoderOptions& base,
                                          const RateControlOptions& rc) {
   DDC_RETURN_IF_ERROR(ValidateAnimation(animation));
   DDC_RETURN_IF_ERROR(ValidateEncoderOptions(base));
-  DDC_RETURN_IF_ERROR(codec::ValidateRateControlOptions(rc, base));
+  DDC_RETURN_IF_ERROR(ValidateRateControlOptions(rc, base));
   try {
     codec::Searcher searcher(animation, base, rc);
     DDC_RETURN_IF_ERROR(searcher.Run());

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "ddcodec/animation.h"
@@ -28,6 +29,8 @@ enum class RateMeasure : int {
 
 // "bpfv", "kg", "sted". Never null.
 DDC_EXPORT const char* RateMeasureName(RateMeasure measure);
+// Inverse of RateMeasureName; kInvalidArgument listing the valid names otherwise.
+DDC_EXPORT Result<RateMeasure> ParseRateMeasure(const std::string& name);
 
 // One trial encode of the search.
 struct RateControlTrial {
@@ -88,6 +91,34 @@ struct RateControlResult {
   double seconds = 0;  // whole search
 };
 
+// True when `rc` needs STED measured: a STED target, or a rate target that minimizes STED.
+// STED compares the decoded mesh with the input vertex by vertex, so it needs
+// EncoderOptions::keep_vertex_order.
+DDC_EXPORT bool RateControlUsesSted(const RateControlOptions& rc);
+
+// Why RateControlOptions cannot run on given encoder options, so that a front end can name
+// the option concerned in its own terms. Listed in the order checked: the first one found is
+// reported.
+enum class RateControlProblem : int {
+  kNone = 0,
+  kUnknownTarget,           // target is not a RateMeasure
+  kBadMinimize,             // minimize is not kKg or kSted
+  kBadValue,                // value <= 0 or not finite
+  kBadEffort,               // effort > 2
+  kBadTolerance,            // tolerance outside (0, 0.5]
+  kTooFewTrials,            // max_trials < 4
+  kStedWithoutVertexOrder,  // RateControlUsesSted with base.keep_vertex_order = false
+};
+
+// The first problem of `rc` with `base` (kNone when EncodeToTarget accepts them). Checks `rc`
+// only: `base` itself is ValidateEncoderOptions' to check.
+DDC_EXPORT RateControlProblem FindRateControlProblem(const RateControlOptions& rc,
+                                                     const EncoderOptions& base);
+// OK when FindRateControlProblem finds none, else kInvalidArgument describing it: the check
+// EncodeToTarget makes.
+DDC_EXPORT Status ValidateRateControlOptions(const RateControlOptions& rc,
+                                             const EncoderOptions& base);
+
 // Encodes `animation` to the target in `rc`, starting from `base` (its laplacian, weight
 // bits, ridge, average-frame bits, vertex order and threads are kept; basis size, basis bits,
 // anchor count and δ step are searched as `rc` allows).
@@ -98,9 +129,8 @@ struct RateControlResult {
 // decode and a comparison, done for STED targets and --minimize sted only, and once for the
 // chosen stream.
 // Errors: kInvalidArgument: the animation fails ValidateAnimation, `base` fails
-//   ValidateEncoderOptions, `rc` is out of range (value <= 0 or not finite, tolerance,
-//   effort > 2, max_trials < 4, minimize = kBpfv), or STED (as target or minimized) with
-//   keep_vertex_order = false; any error of Encode, Decode or CompareAnimations.
+//   ValidateEncoderOptions, or `rc` fails ValidateRateControlOptions; any error of Encode,
+//   Decode or CompareAnimations.
 // Deterministic: the same inputs give the same trials and bytes, whatever the thread counts.
 // Thread-safe: calls share no state.
 DDC_EXPORT Result<RateControlResult> EncodeToTarget(const AnimatedMesh& animation,
