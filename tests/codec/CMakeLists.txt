@@ -20,8 +20,9 @@ target_link_libraries(make_codec_golden PRIVATE codec_golden_streams ddc_test_su
 ddc_add_gtest(NAME codec_dataset_tests SOURCES codec_dataset_test.cc LABELS "unit;dataset" TIMEOUT 900)
 
 # Public API extensions for the tools (issue 8): InspectStream, EncodeToTarget, its option
-# checks.
+# checks, the presets.
 ddc_add_gtest(NAME codec_tools_tests SOURCES
+  presets_test.cc
   rate_control_options_test.cc
   rate_control_test.cc
   stream_inspect_test.cc)
