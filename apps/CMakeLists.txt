@@ -2,8 +2,21 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-# Exit codes, StatusCode mapping, atomic writes, progress line, JSON: shared by the ddtools.
-add_library(ddc_cli_common STATIC cli_common.cc)
+# What the ddtools share (apps/cli/, one concern per file): exit codes and the StatusCode
+# mapping, failure reports, command-line parsing, decoder limits, files, atomic outputs,
+# signals, the progress line, terminal-safe text, JSON, main().
+add_library(ddc_cli_common STATIC
+  cli/arguments.cc
+  cli/decode_limits.cc
+  cli/display_text.cc
+  cli/exit_codes.cc
+  cli/failure_report.cc
+  cli/files.cc
+  cli/json.cc
+  cli/progress.cc
+  cli/run_main.cc
+  cli/safe_output.cc
+  cli/signals.cc)
 target_link_libraries(ddc_cli_common PUBLIC ddcodec::ddcodec CLI11::CLI11 Threads::Threads)
 ddc_target_warnings(ddc_cli_common)
 

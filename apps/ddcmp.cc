@@ -8,7 +8,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli_common.h"
+#include "cli/arguments.h"
+#include "cli/exit_codes.h"
+#include "cli/files.h"
+#include "cli/json.h"
+#include "cli/run_main.h"
 #include "ddcodec/animation_io.h"
 #include "ddcodec/decoder.h"
 #include "ddcodec/metrics.h"

@@ -6,7 +6,13 @@
 #include <optional>
 #include <string>
 
-#include "cli_common.h"
+#include "cli/arguments.h"
+#include "cli/decode_limits.h"
+#include "cli/exit_codes.h"
+#include "cli/files.h"
+#include "cli/progress.h"
+#include "cli/run_main.h"
+#include "cli/safe_output.h"
 #include "ddcodec/animation_io.h"
 #include "ddcodec/decoder.h"
 

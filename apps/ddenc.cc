@@ -10,7 +10,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli_common.h"
+#include "cli/arguments.h"
+#include "cli/exit_codes.h"
+#include "cli/failure_report.h"
+#include "cli/json.h"
+#include "cli/progress.h"
+#include "cli/run_main.h"
+#include "cli/safe_output.h"
 #include "ddcodec/animation_io.h"
 #include "ddcodec/decoder.h"
 #include "ddcodec/encoder.h"

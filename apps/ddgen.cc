@@ -9,7 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli_common.h"
+#include "cli/arguments.h"
+#include "cli/exit_codes.h"
+#include "cli/run_main.h"
+#include "cli/safe_output.h"
 #include "ddcodec/animation_io.h"
 #include "ddcodec/procedural.h"
 

@@ -11,7 +11,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli_common.h"
+#include "cli/arguments.h"
+#include "cli/decode_limits.h"
+#include "cli/display_text.h"
+#include "cli/exit_codes.h"
+#include "cli/files.h"
+#include "cli/json.h"
+#include "cli/progress.h"
+#include "cli/run_main.h"
 #include "ddcodec/decoder.h"
 #include "ddcodec/inspect.h"
 

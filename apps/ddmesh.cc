@@ -537,7 +537,7 @@ int RunLsMesh(const LsMeshArgs& a) {
 
 int main(int argc, char** argv) {
   // A file-size limit must fail the write (EFBIG: an error, the temporary removed), not end
-  // the process by SIGXFSZ with the temporary left behind (as the ddtools, cli_common.cc).
+  // the process by SIGXFSZ with the temporary left behind (as the ddtools, apps/cli/signals.cc).
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "Laplacian mesh processing with the thesis's Laplacians (kirchhoff, tutte, cotan, "

@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// apps/cli_common: the one StatusCode -> exit code table (including the codes no command line
-// can provoke on purpose), atomic file writes, and the JSON writer.
-#include "apps/cli_common.h"
+// apps/cli/ (ddc_cli_common): the one StatusCode -> exit code table (including the codes no
+// command line can provoke on purpose), atomic file and folder writes, the JSON writer, terminal-
+// safe text and the decoder limits.
+#include "apps/cli/decode_limits.h"
+#include "apps/cli/display_text.h"
+#include "apps/cli/exit_codes.h"
+#include "apps/cli/files.h"
+#include "apps/cli/json.h"
+#include "apps/cli/safe_output.h"
 
 #include <dirent.h>
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 # holds the old output (only a hidden temporary may remain). Plus the tools' byte determinism
 # across runs and thread counts.
 # Mid-write signals are made deterministic with the tools' test hook DDC_TEST_PAUSE_WRITE_MS
-# (apps/cli_common.h): the tool pauses with its temporary partly (ddenc) or completely (dddec,
+# (apps/cli/safe_output.h): the tool pauses with its temporary partly (ddenc) or completely (dddec,
 # ddgen, ddmeshinfo: before the move into place) written; the test waits for that temporary,
 # then signals. (ddtools_test.sh also signals at random moments.)
 # Usage: no_data_loss_test.sh BIN_DIR WORK_DIR  (BIN_DIR holds ddgen, ddenc, dddec, ddmeshinfo, ddmesh)
