@@ -2,13 +2,16 @@
 // ddenc: encodes a folder of mesh frames (OBJ/PLY/OFF, one file per frame) into one .ddm
 // stream, with fixed parameters (a preset, or options mirroring ddc::EncoderOptions) or by
 // rate control to a target rate or distortion (ddc::EncodeToTarget).
+// Main is parse (ReadCommandLine, CheckRequest) -> read -> encode (EncodeFixed or
+// EncodeTargeted) -> write -> report (PrintJson or PrintText).
+#include <CLI/CLI.hpp>
+#include <chrono>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
+#include <utility>
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"
@@ -21,6 +24,7 @@
 #include "ddcodec/decoder.h"
 #include "ddcodec/encoder.h"
 #include "ddcodec/metrics.h"
+#include "ddcodec/presets.h"
 #include "ddcodec/rate_control.h"
 
 namespace {
@@ -29,43 +33,77 @@ constexpr const char* kTool = "ddenc";
 using ddc::cli::ExitCode;
 using ddc::cli::Phase;
 
-// Presets: fixed parameters, relative to the data (basis size from the PCA floor, step from
-// the bounding box), so they mean the same on any animation. Measured on samba in
-// apps/README.md.
-struct Preset {
-  const char* name;
-  double target_pca_kg;
-  uint32_t basis_bits;
-  uint32_t delta_bits;
-  uint32_t anchor_divisor;  // anchors = V / divisor
+// The command line as given, before the checks CLI11 cannot make alone.
+struct CommandLine {
+  std::string input;
+  std::string output;
+  bool force = false;
+  bool quiet = false;
+  bool json = false;
+  bool measure = false;
+  std::string preset_name = ddc::kDefaultEncoderPreset;
+  std::string laplacian_name = "dd";
+  ddc::EncoderOptions options;
+  bool no_keep_order = false;
+  double target_bpfv = 0;
+  double target_kg = 0;
+  double target_sted = 0;
+  ddc::RateControlOptions rc;
+  std::string minimize_name = "kg";
+  bool best_effort = false;
+  uint32_t threads = 0;
+  // Which options were given: a preset fills the others, rate control searches them.
+  bool preset_given = false;
+  bool basis_size_given = false;
+  bool pca_kg_given = false;
+  bool basis_bits_given = false;
+  bool delta_bits_given = false;
+  bool delta_step_given = false;
+  bool anchors_given = false;
+  bool bpfv_given = false;
+  bool kg_given = false;
+  bool sted_given = false;
 };
-constexpr Preset kPresets[] = {
-    {"small", 0.4, 12, 7, 12},
-    {"balanced", 0.2, 14, 10, 12},
-    {"high", 0.08, 16, 12, 12},
+
+// What to do, checked.
+struct Request {
+  std::string input;
+  std::string output;
+  bool force = false;
+  bool quiet = false;
+  bool json = false;
+  bool measure = false;
+  bool best_effort = false;
+  ddc::EncoderOptions options;  // the base options of rate control when targeted
+  bool targeted = false;
+  ddc::RateControlOptions rc;  // targeted only
+  // Fixed parameters without --anchors: the preset's anchor count, once V is known.
+  std::optional<ddc::EncoderPreset> preset_anchors;
 };
 
-const Preset* FindPreset(const std::string& name) {
-  for (const Preset& p : kPresets) {
-    if (name == p.name) return &p;
-  }
-  return nullptr;
-}
+// The animation read, and what the report needs of it after the encoder took it over.
+struct Input {
+  ddc::AnimatedMesh animation;
+  uint32_t num_frames = 0;
+  uint32_t num_vertices = 0;
+  size_t num_triangles = 0;
+  double seconds = 0;
+};
 
-std::string TrialText(const ddc::RateControlTrial& t) {
-  char buffer[200];
-  std::snprintf(buffer, sizeof buffer,
-                "trial %u: r=%u bb=%u anchors=%u step=2^-%.2f -> %.4f bpfv, KG %.4f", t.index + 1,
-                t.basis_size, t.basis_bits, t.anchor_count, t.delta_bits, t.bpfv, t.kg);
-  std::string text = buffer;
-  if (t.measured) {
-    std::snprintf(buffer, sizeof buffer, ", STED %.5f", t.sted);
-    text += buffer;
-  }
-  return text;
-}
+// A stream ready to write, and how it was found.
+struct Encoding {
+  ddc::EncodedStream stream;
+  ddc::EncoderOptions options;  // the options that reproduce `stream`
+  // Rate control only: the search (its stream moved to `stream`).
+  std::optional<ddc::RateControlResult> search;
+  bool have_quality = false;  // rate control measured it; fixed parameters only with --measure
+  ddc::QualityReport quality;
+  double seconds = 0;  // encode (the whole search when targeted)
+  bool target_met() const { return !search || search->target_met; }
+};
 
-int Main(int argc, char** argv) {
+// Returns -1 when the tool should go on, otherwise the exit code to return now.
+int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   CLI::App app{
       "ddenc: encodes an animated mesh (a folder with one OBJ/PLY/OFF file per frame, all with\n"
       "the same connectivity) into one .ddm stream. Fixed parameters come from a preset\n"
@@ -81,43 +119,30 @@ int Main(int argc, char** argv) {
       "  ddenc frames/ -o anim.ddm --target-kg 0.5 --json\n"
       "  ddenc frames/ -o anim.ddm --basis-size 55 --basis-bits 14 --delta-step 0.002 --force");
 
-  std::string input;
-  std::string output;
-  bool force = false;
-  bool quiet = false;
-  bool json = false;
-  bool measure = false;
-  std::string preset_name = "balanced";
-  std::string laplacian_name = "dd";
-  ddc::EncoderOptions options;
-  bool no_keep_order = false;
-  double target_bpfv = 0;
-  double target_kg = 0;
-  double target_sted = 0;
-  ddc::RateControlOptions rc;
-  std::string minimize_name = "kg";
-  bool best_effort = false;
-  uint32_t threads = 0;
-
-  app.add_option("INPUT_DIR", input, "folder of mesh frames")->required();
-  app.add_option("-o,--output", output, "output .ddm file")->required();
-  app.add_flag("-f,--force", force, "replace an existing output file");
-  app.add_flag("-q,--quiet", quiet, "no progress line and no summary (errors only)");
-  app.add_flag("--json", json, "print the summary as one JSON object on stdout");
-  auto* preset_opt = app.add_option("--preset", preset_name, "small, balanced or high")
+  ddc::EncoderOptions& options = line->options;
+  ddc::RateControlOptions& rc = line->rc;
+  app.add_option("INPUT_DIR", line->input, "folder of mesh frames")->required();
+  app.add_option("-o,--output", line->output, "output .ddm file")->required();
+  app.add_flag("-f,--force", line->force, "replace an existing output file");
+  app.add_flag("-q,--quiet", line->quiet, "no progress line and no summary (errors only)");
+  app.add_flag("--json", line->json, "print the summary as one JSON object on stdout");
+  auto* preset_opt = app.add_option("--preset", line->preset_name, "small, balanced or high")
                          ->capture_default_str();
-  app.add_option("--laplacian", laplacian_name,
-                     "dd, dd-asym, mv-average, cotan-average, tutte or kirchhoff")
-          ->capture_default_str();
-  auto* basis_size_opt = app.add_option(
-      "--basis-size", options.basis_size, "number r of principal trajectories (0: from --target-pca-kg)");
+  app.add_option("--laplacian", line->laplacian_name,
+                 "dd, dd-asym, mv-average, cotan-average, tutte or kirchhoff")
+      ->capture_default_str();
+  auto* basis_size_opt =
+      app.add_option("--basis-size", options.basis_size,
+                     "number r of principal trajectories (0: from --target-pca-kg)");
   auto* pca_kg_opt = app.add_option("--target-pca-kg", options.target_pca_kg,
                                     "with r = 0: smallest r whose PCA alone reaches this KG (%)");
-  auto* basis_bits_opt = app.add_option("--basis-bits", options.basis_bits, "bits per basis value, 8..24");
+  auto* basis_bits_opt =
+      app.add_option("--basis-bits", options.basis_bits, "bits per basis value, 8..24");
   auto* delta_bits_opt = app.add_option("--delta-bits", options.delta_bits,
                                         "delta step = first-frame bbox diagonal * 2^-bits, 1..30");
-  auto* delta_step_opt = app.add_option("--delta-step", options.delta_step,
-                                        "absolute delta step in input units (overrides --delta-bits)");
+  auto* delta_step_opt =
+      app.add_option("--delta-step", options.delta_step,
+                     "absolute delta step in input units (overrides --delta-bits)");
   auto* anchors_opt = app.add_option("--anchors", options.anchor_count,
                                      "anchor vertices (at least one per component; 0: V/50)");
   app.add_option("--weight-bits", options.weight_bits,
@@ -128,313 +153,463 @@ int Main(int argc, char** argv) {
   app.add_option("--average-frame-bits", options.average_frame_bits,
                  "mv-/cotan-average: bits per average-frame coordinate, 4..24")
       ->capture_default_str();
-  app.add_flag("--no-keep-order", no_keep_order,
+  app.add_flag("--no-keep-order", line->no_keep_order,
                "let the encoder reorder vertices and faces (smaller; the decoder returns the "
                "coder's order)");
-  app.add_option("--threads", threads, "worker threads; 0 = all cores")->capture_default_str();
-  app.add_flag("--measure", measure, "also decode and report KG, STED, RMSE (fixed parameters)");
+  app.add_option("--threads", line->threads, "worker threads; 0 = all cores")
+      ->capture_default_str();
+  app.add_flag("--measure", line->measure,
+               "also decode and report KG, STED, RMSE (fixed parameters)");
 
-  auto* bpfv_opt = app.add_option("--target-bpfv", target_bpfv, "rate control: bits per frame and vertex");
-  auto* kg_opt = app.add_option("--target-kg", target_kg, "rate control: KG error in percent");
-  auto* sted_opt = app.add_option("--target-sted", target_sted, "rate control: STED");
+  auto* bpfv_opt =
+      app.add_option("--target-bpfv", line->target_bpfv, "rate control: bits per frame and vertex");
+  auto* kg_opt =
+      app.add_option("--target-kg", line->target_kg, "rate control: KG error in percent");
+  auto* sted_opt = app.add_option("--target-sted", line->target_sted, "rate control: STED");
   bpfv_opt->excludes(kg_opt)->excludes(sted_opt);
   kg_opt->excludes(sted_opt);
   app.add_option("--tolerance", rc.tolerance,
                  "rate control: relative tolerance of a rate target (a distortion target is "
                  "never exceeded)")
       ->capture_default_str();
-  app.add_option("--effort", rc.effort,
-                 "rate control: 0 fast (step only), 1 also basis size and anchors, 2 also basis bits")
+  app.add_option(
+         "--effort", rc.effort,
+         "rate control: 0 fast (step only), 1 also basis size and anchors, 2 also basis bits")
       ->capture_default_str();
-  app.add_option("--minimize", minimize_name, "rate control, rate targets: kg or sted")
+  app.add_option("--minimize", line->minimize_name, "rate control, rate targets: kg or sted")
       ->capture_default_str();
   app.add_option("--max-trials", rc.max_trials, "rate control: cap on trial encodes")
       ->capture_default_str();
-  app.add_flag("--best-effort", best_effort,
+  app.add_flag("--best-effort", line->best_effort,
                "rate control: write the closest result even when the target is missed");
 
-  if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
-  // From here on every failure also reaches stdout as JSON with --json.
-  const ddc::cli::FailureReport fail(kTool, json);
+  if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) {
+    return code;
+  }
+  line->preset_given = preset_opt->count() > 0;
+  line->basis_size_given = basis_size_opt->count() > 0;
+  line->pca_kg_given = pca_kg_opt->count() > 0;
+  line->basis_bits_given = basis_bits_opt->count() > 0;
+  line->delta_bits_given = delta_bits_opt->count() > 0;
+  line->delta_step_given = delta_step_opt->count() > 0;
+  line->anchors_given = anchors_opt->count() > 0;
+  line->bpfv_given = bpfv_opt->count() > 0;
+  line->kg_given = kg_opt->count() > 0;
+  line->sted_given = sted_opt->count() > 0;
+  return -1;
+}
 
-  // --- Values that CLI11 cannot check alone.
-  const ddc::Result<ddc::LaplacianKind> kind = ddc::ParseLaplacianKind(laplacian_name);
+// A rate-control problem in ddenc's terms (its option names); empty for those no command line
+// can cause.
+std::string RateControlUsageError(ddc::RateControlProblem problem,
+                                  const std::string& minimize_name) {
+  switch (problem) {
+    case ddc::RateControlProblem::kBadMinimize:
+      return "unknown --minimize '" + minimize_name + "' (valid: kg, sted)";
+    case ddc::RateControlProblem::kBadValue:
+      return "the target must be a positive number";
+    case ddc::RateControlProblem::kBadEffort:
+      return "--effort must be 0, 1 or 2";
+    case ddc::RateControlProblem::kBadTolerance:
+      return "--tolerance must be in (0, 0.5]";
+    case ddc::RateControlProblem::kTooFewTrials:
+      return "--max-trials must be >= 4";
+    case ddc::RateControlProblem::kStedWithoutVertexOrder:
+      return "STED (--target-sted, --minimize sted) needs the vertex order: drop "
+             "--no-keep-order";
+    case ddc::RateControlProblem::kNone:
+    case ddc::RateControlProblem::kUnknownTarget:
+      break;
+  }
+  return "";
+}
+
+// The checks CLI11 cannot make alone, in the order their errors are reported. Returns -1 when
+// the tool should go on, otherwise the exit code to return now (the failure reported).
+int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, Request* request) {
+  request->input = line.input;
+  request->output = line.output;
+  request->force = line.force;
+  request->quiet = line.quiet;
+  request->json = line.json;
+  request->measure = line.measure;
+  request->best_effort = line.best_effort;
+  ddc::EncoderOptions& options = request->options;
+  options = line.options;
+  ddc::RateControlOptions& rc = request->rc;
+  rc = line.rc;
+
+  const ddc::Result<ddc::LaplacianKind> kind = ddc::ParseLaplacianKind(line.laplacian_name);
   if (!kind.ok()) return fail(kind.status(), Phase::kUsage);
   options.laplacian = kind.value();
-  const Preset* preset = FindPreset(preset_name);
-  if (preset == nullptr) {
+  const ddc::Result<ddc::EncoderPreset> preset = ddc::FindEncoderPreset(line.preset_name);
+  if (!preset.ok()) return fail(ExitCode::kUsage, preset.status().message());
+  request->targeted = line.bpfv_given || line.kg_given || line.sted_given;
+  const bool targeted = request->targeted;
+  if (targeted && (line.delta_bits_given || line.delta_step_given)) {
     return fail(ExitCode::kUsage,
-                          "unknown preset '" + preset_name + "' (valid: small, balanced, high)");
+                "--delta-bits / --delta-step cannot be combined with a target: rate "
+                "control chooses the step");
   }
-  const bool targeted = bpfv_opt->count() + kg_opt->count() + sted_opt->count() > 0;
-  if (targeted && (delta_bits_opt->count() || delta_step_opt->count())) {
-    return fail(ExitCode::kUsage,
-                          "--delta-bits / --delta-step cannot be combined with a target: rate "
-                          "control chooses the step");
-  }
-  if (targeted && preset_opt->count()) {
+  if (targeted && line.preset_given) {
     return fail(ExitCode::kUsage, "--preset cannot be combined with a target");
   }
   if (!targeted) {
     // The preset fills what was not given explicitly.
-    if (!basis_size_opt->count() && !pca_kg_opt->count()) options.target_pca_kg = preset->target_pca_kg;
-    if (!basis_bits_opt->count()) options.basis_bits = preset->basis_bits;
-    if (!delta_bits_opt->count()) options.delta_bits = preset->delta_bits;
+    if (!line.basis_size_given && !line.pca_kg_given) {
+      options.target_pca_kg = preset.value().target_pca_kg;
+    }
+    if (!line.basis_bits_given) options.basis_bits = preset.value().basis_bits;
+    if (!line.delta_bits_given) options.delta_bits = preset.value().delta_bits;
   }
-  options.keep_vertex_order = !no_keep_order;
-  options.threads = threads;
+  options.keep_vertex_order = !line.no_keep_order;
+  options.threads = line.threads;
   if (const ddc::Status s = ddc::ValidateEncoderOptions(options); !s.ok()) {
     return fail(s, Phase::kUsage);
   }
   if (targeted) {
-    if (bpfv_opt->count()) {
+    if (line.bpfv_given) {
       rc.target = ddc::RateMeasure::kBpfv;
-      rc.value = target_bpfv;
-    } else if (kg_opt->count()) {
+      rc.value = line.target_bpfv;
+    } else if (line.kg_given) {
       rc.target = ddc::RateMeasure::kKg;
-      rc.value = target_kg;
+      rc.value = line.target_kg;
     } else {
       rc.target = ddc::RateMeasure::kSted;
-      rc.value = target_sted;
+      rc.value = line.target_sted;
     }
-    if (minimize_name == "kg") {
-      rc.minimize = ddc::RateMeasure::kKg;
-    } else if (minimize_name == "sted") {
-      rc.minimize = ddc::RateMeasure::kSted;
-    } else {
+    const ddc::Result<ddc::RateMeasure> minimize = ddc::ParseRateMeasure(line.minimize_name);
+    if (!minimize.ok()) {
       return fail(ExitCode::kUsage,
-                            "unknown --minimize '" + minimize_name + "' (valid: kg, sted)");
+                  RateControlUsageError(ddc::RateControlProblem::kBadMinimize, line.minimize_name));
     }
-    if (!(rc.value > 0) || !std::isfinite(rc.value)) {
-      return fail(ExitCode::kUsage, "the target must be a positive number");
+    rc.minimize = minimize.value();
+    const ddc::RateControlProblem problem = ddc::FindRateControlProblem(rc, options);
+    if (const std::string error = RateControlUsageError(problem, line.minimize_name);
+        !error.empty()) {
+      return fail(ExitCode::kUsage, error);
     }
-    if (rc.effort > 2) return fail(ExitCode::kUsage, "--effort must be 0, 1 or 2");
-    if (!(rc.tolerance > 0 && rc.tolerance <= 0.5)) {
-      return fail(ExitCode::kUsage, "--tolerance must be in (0, 0.5]");
+    if (const ddc::Status s = ddc::ValidateRateControlOptions(rc, options); !s.ok()) {
+      return fail(s, Phase::kUsage);
     }
-    if (rc.max_trials < 4) return fail(ExitCode::kUsage, "--max-trials must be >= 4");
-    const bool sted = rc.target == ddc::RateMeasure::kSted ||
-                      (rc.target == ddc::RateMeasure::kBpfv && rc.minimize == ddc::RateMeasure::kSted);
-    if (sted && no_keep_order) {
-      return fail(ExitCode::kUsage,
-                            "STED (--target-sted, --minimize sted) needs the vertex order: drop "
-                            "--no-keep-order");
-    }
-    rc.search_basis_size = !basis_size_opt->count() && !pca_kg_opt->count();
-    rc.search_basis_bits = !basis_bits_opt->count();
-    rc.search_anchors = !anchors_opt->count();
-    rc.metrics.num_threads = threads;
-  } else if (!anchors_opt->count()) {
-    options.anchor_count = 0;  // set from V below, once it is known
+    rc.search_basis_size = !line.basis_size_given && !line.pca_kg_given;
+    rc.search_basis_bits = !line.basis_bits_given;
+    rc.search_anchors = !line.anchors_given;
+    rc.metrics.num_threads = line.threads;
+  } else if (!line.anchors_given) {
+    options.anchor_count = 0;  // set from V once it is known (ReadInput)
+    request->preset_anchors = preset.value();
   }
 
-  if (measure && no_keep_order) {
+  if (line.measure && line.no_keep_order) {
     return fail(ExitCode::kUsage, "--measure needs the vertex order: drop --no-keep-order");
   }
+  return -1;
+}
 
-  // --- Refuse an existing output before doing any work.
-  if (const ddc::Status s = ddc::cli::CheckOutputFile(output, force); !s.ok()) {
+// Reads the input folder; the preset's anchor count follows from its vertex count.
+ddc::Status ReadInput(Request* request, ddc::cli::Progress* progress, Input* input) {
+  const auto start = std::chrono::steady_clock::now();
+  ddc::ReadOptions read_options;
+  read_options.threads = request->options.threads;
+  std::optional<ddc::Result<ddc::AnimationReadResult>> read;
+  ddc::cli::RunWithProgress(progress, "reading", nullptr, [&] {
+    read.emplace(ddc::ReadAnimationFolder(request->input, read_options));
+  });
+  if (!read->ok()) return read->status();
+  input->animation = std::move(read->value().animation);
+  const ddc::AnimatedMesh& animation = input->animation;
+  input->num_frames = animation.num_frames;
+  input->num_vertices = animation.num_vertices;
+  input->num_triangles = animation.num_triangles();
+  input->seconds = ddc::cli::SecondsSince(start);
+  char text[160];
+  std::snprintf(text, sizeof text, "%u frames, %u vertices, %.1f MB in %.2f s",
+                animation.num_frames, animation.num_vertices, read->value().report.bytes_read / 1e6,
+                input->seconds);
+  progress->Done("reading", text);
+  if (request->preset_anchors) {
+    request->options.anchor_count =
+        ddc::PresetAnchorCount(*request->preset_anchors, animation.num_vertices);
+  }
+  return ddc::OkStatus();
+}
+
+// Fixed parameters: one Encode, and with --measure a decode compared with the input.
+ddc::Result<Encoding> EncodeFixed(const Request& request, ddc::AnimatedMesh* animation,
+                                  ddc::cli::Progress* progress) {
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<ddc::Result<ddc::EncodedStream>> encoded;
+  ddc::cli::RunWithProgress(progress, "encoding", nullptr, [&] {
+    // --measure compares against the animation afterwards; otherwise the encoder may release
+    // it halfway (a lower peak).
+    encoded.emplace(request.measure ? ddc::Encode(*animation, request.options)
+                                    : ddc::Encode(std::move(*animation), request.options));
+  });
+  if (!encoded->ok()) return encoded->status();
+  Encoding encoding;
+  encoding.stream = std::move(encoded->value());
+  encoding.options = request.options;
+  encoding.seconds = ddc::cli::SecondsSince(start);
+  char text[160];
+  std::snprintf(text, sizeof text, "%.4f bpfv in %.2f s", encoding.stream.stats.total_bpfv,
+                encoding.seconds);
+  progress->Done("encoding", text);
+  if (request.measure) {
+    const ddc::EncodedStream& stream = encoding.stream;
+    const auto decoded = ddc::Decode(stream.bytes.data(), stream.bytes.size());
+    if (!decoded.ok()) return decoded.status();
+    ddc::MetricOptions metric_options;
+    metric_options.num_threads = request.options.threads;
+    const auto compared = ddc::CompareAnimations(*animation, decoded.value(), metric_options);
+    if (!compared.ok()) return compared.status();
+    encoding.quality = compared.value();
+    encoding.have_quality = true;
+  }
+  return encoding;
+}
+
+// The progress line of rate control: the latest trial and the best one so far that meets the
+// target.
+class TrialProgress {
+ public:
+  explicit TrialProgress(const ddc::RateControlOptions& rc)
+      : rc_(rc), uses_sted_(ddc::RateControlUsesSted(rc)) {}
+  const ddc::cli::SharedText* text() const { return &text_; }
+
+  void Add(const ddc::RateControlTrial& t) {
+    if (t.measured || !uses_sted_) {
+      const double d = rc_.minimize == ddc::RateMeasure::kSted ? t.sted : t.kg;
+      bool meets = false;
+      double score = 0;
+      if (rc_.target == ddc::RateMeasure::kBpfv) {
+        meets = std::abs(t.bpfv / rc_.value - 1) <= rc_.tolerance;
+        score = d;
+      } else {
+        meets = (rc_.target == ddc::RateMeasure::kKg ? t.kg : t.sted) <= rc_.value;
+        score = t.bpfv;
+      }
+      if (meets && (best_.empty() || score < best_score_)) {
+        best_score_ = score;
+        char b[96];
+        std::snprintf(b, sizeof b, " | best %.4f bpfv, KG %.4f", t.bpfv, t.kg);
+        best_ = b;
+      }
+    }
+    text_.Set(TrialText(t) + best_);
+  }
+
+ private:
+  static std::string TrialText(const ddc::RateControlTrial& t) {
+    char buffer[200];
+    std::snprintf(buffer, sizeof buffer,
+                  "trial %u: r=%u bb=%u anchors=%u step=2^-%.2f -> %.4f bpfv, KG %.4f", t.index + 1,
+                  t.basis_size, t.basis_bits, t.anchor_count, t.delta_bits, t.bpfv, t.kg);
+    std::string text = buffer;
+    if (t.measured) {
+      std::snprintf(buffer, sizeof buffer, ", STED %.5f", t.sted);
+      text += buffer;
+    }
+    return text;
+  }
+
+  const ddc::RateControlOptions& rc_;
+  const bool uses_sted_;
+  std::string best_;
+  double best_score_ = 0;
+  ddc::cli::SharedText text_;
+};
+
+// Rate control: the search of ddc::EncodeToTarget, which also measures the quality.
+ddc::Result<Encoding> EncodeTargeted(const Request& request, const ddc::AnimatedMesh& animation,
+                                     ddc::cli::Progress* progress) {
+  const auto start = std::chrono::steady_clock::now();
+  ddc::RateControlOptions rc = request.rc;
+  TrialProgress trials(rc);
+  rc.on_trial = [&](const ddc::RateControlTrial& t) { trials.Add(t); };
+  std::optional<ddc::Result<ddc::RateControlResult>> controlled;
+  ddc::cli::RunWithProgress(progress, "encoding", trials.text(), [&] {
+    controlled.emplace(ddc::EncodeToTarget(animation, request.options, rc));
+  });
+  if (!controlled->ok()) return controlled->status();
+  Encoding encoding;
+  ddc::RateControlResult& search = encoding.search.emplace(std::move(controlled->value()));
+  encoding.stream = std::move(search.stream);
+  encoding.options = search.options;
+  encoding.have_quality = search.quality_measured;
+  encoding.quality = search.quality;
+  encoding.seconds = ddc::cli::SecondsSince(start);
+  char text[160];
+  std::snprintf(text, sizeof text, "%.4f bpfv in %.2f s", encoding.stream.stats.total_bpfv,
+                encoding.seconds);
+  progress->Done("encoding",
+                 text + std::string(", ") + std::to_string(search.trials.size()) + " trials");
+  return encoding;
+}
+
+// The exit-5 message of a missed target.
+std::string MissedTargetText(const ddc::RateControlOptions& rc, const Encoding& encoding) {
+  const ddc::QualityReport& quality = encoding.quality;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "rate control missed --target-%s %g: closest reached %.4f bpfv%s (nothing written; "
+                "--best-effort writes it anyway)",
+                ddc::RateMeasureName(rc.target), rc.value, encoding.stream.stats.total_bpfv,
+                encoding.have_quality ? (", KG " + std::to_string(quality.kg) + ", STED " +
+                                         std::to_string(quality.sted))
+                                            .c_str()
+                                      : "");
+  return text;
+}
+
+void PrintJson(const Request& request, const Input& input, const Encoding& encoding,
+               double write_seconds) {
+  const ddc::EncodeStats& stats = encoding.stream.stats;
+  const ddc::EncoderOptions& used = encoding.options;
+  const ddc::QualityReport& quality = encoding.quality;
+  ddc::cli::Json j;
+  j.BeginObject();
+  j.String("input", request.input).String("output", request.output);
+  j.Integer("frames", input.num_frames).Integer("vertices", input.num_vertices);
+  j.Integer("triangles", input.num_triangles);
+  j.Integer("bytes", stats.total_bytes).Number("bpfv", stats.total_bpfv);
+  j.BeginObject("options");
+  j.String("laplacian", ddc::LaplacianKindName(used.laplacian));
+  j.Integer("basis_size", stats.basis_size).Integer("basis_bits", used.basis_bits);
+  j.Number("delta_step", stats.delta_step).Integer("anchors", stats.anchor_count);
+  j.Integer("weight_bits", stats.weight_bits).Number("ridge", used.dd_ridge);
+  j.Number("ridge_used", stats.dd_ridge_used);
+  j.Integer("average_frame_bits", used.average_frame_bits);
+  j.Bool("keep_vertex_order", used.keep_vertex_order);
+  j.EndObject();
+  j.Number("pca_kg", stats.pca_kg).Number("decoder_kg", stats.kg);
+  j.Number("reference_diagonal", stats.reference_diagonal);
+  j.Integer("unreferenced_vertices", stats.unreferenced_vertices);
+  j.Integer("components", stats.num_components);
+  j.BeginObject("sections");
+  for (const ddc::SectionSize& s : stats.sections) {
+    j.BeginObject(s.name.c_str()).Integer("bytes", s.bytes).Number("bpfv", s.bpfv).EndObject();
+  }
+  j.EndObject();
+  j.BeginObject("timings");
+  j.Number("read", input.seconds).Number("encode", encoding.seconds);
+  j.Number("write", write_seconds);
+  for (const ddc::StageTime& t : stats.timings) {
+    j.Number(("encode." + t.name).c_str(), t.seconds);
+  }
+  j.EndObject();
+  if (encoding.have_quality) {
+    j.BeginObject("quality");
+    j.Number("kg", quality.kg).Number("sted", quality.sted);
+    j.Number("sted_spatial", quality.sted_spatial).Number("sted_temporal", quality.sted_temporal);
+    j.Number("rmse", quality.rmse).Number("max_error", quality.max_error);
+    j.EndObject();
+  }
+  if (encoding.search) {
+    const ddc::RateControlOptions& rc = request.rc;
+    const ddc::RateControlResult& r = *encoding.search;
+    j.BeginObject("rate_control");
+    j.String("target", ddc::RateMeasureName(rc.target)).Number("value", rc.value);
+    j.Number("tolerance", rc.tolerance).Bool("met", r.target_met);
+    j.Integer("effort", rc.effort).Number("seconds", r.seconds);
+    j.BeginArray("trials");
+    for (const ddc::RateControlTrial& t : r.trials) {
+      j.BeginObject().Integer("basis_size", t.basis_size).Integer("basis_bits", t.basis_bits);
+      j.Integer("anchors", t.anchor_count).Number("delta_step", t.delta_step);
+      j.Number("delta_bits", t.delta_bits).Number("bpfv", t.bpfv);
+      if (t.measured) j.Number("kg", t.kg).Number("sted", t.sted);
+      j.Number("seconds", t.seconds).EndObject();
+    }
+    j.EndArray().EndObject();
+  }
+  j.EndObject();
+  std::printf("%s\n", j.str().c_str());
+}
+
+void PrintText(const Request& request, const Input& input, const Encoding& encoding,
+               double write_seconds) {
+  const ddc::EncodeStats& stats = encoding.stream.stats;
+  const ddc::EncoderOptions& used = encoding.options;
+  const ddc::QualityReport& quality = encoding.quality;
+  std::printf("%s: %s -> %s: %u frames x %u vertices, %zu triangles\n", kTool,
+              request.input.c_str(), request.output.c_str(), input.num_frames, input.num_vertices,
+              input.num_triangles);
+  std::printf("  %s, r=%u, basis bits %u, step %.6g, %u anchors, PCA KG %.4f %%\n",
+              ddc::LaplacianKindName(used.laplacian), stats.basis_size, used.basis_bits,
+              stats.delta_step, stats.anchor_count, stats.pca_kg);
+  std::printf("  relative steps in frame 0's bbox diagonal %.6g", stats.reference_diagonal);
+  if (stats.unreferenced_vertices > 0) {
+    std::printf(" (%u unreferenced vertices left out of the box, still coded)",
+                stats.unreferenced_vertices);
+  }
+  std::printf("\n");
+  for (const ddc::SectionSize& s : stats.sections) {
+    std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", s.name.c_str(), s.bytes, s.bpfv);
+  }
+  std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", "total", stats.total_bytes, stats.total_bpfv);
+  if (encoding.search) {
+    const ddc::RateControlResult& r = *encoding.search;
+    std::printf("  target %s %g%s: reached %.4f bpfv after %zu trials in %.1f s\n",
+                ddc::RateMeasureName(request.rc.target), request.rc.value,
+                r.target_met ? " met" : " MISSED", stats.total_bpfv, r.trials.size(), r.seconds);
+  }
+  if (encoding.have_quality) {
+    std::printf(
+        "  KG %.4f %%  STED %.5f (spatial %.5f, temporal %.4f)  RMSE %.3g  max %.3g "
+        "(of the bbox diagonal)\n",
+        quality.kg, quality.sted, quality.sted_spatial, quality.sted_temporal, quality.rmse,
+        quality.max_error);
+  } else {
+    std::printf("  KG %.4f %% (the encoder's own measure)%s\n", stats.kg,
+                request.options.keep_vertex_order
+                    ? ""
+                    : "; STED not measured: the vertex order was not kept");
+  }
+  std::printf("  read %.2f s, encode %.2f s, write %.3f s\n", input.seconds, encoding.seconds,
+              write_seconds);
+}
+
+int Main(int argc, char** argv) {
+  CommandLine line;
+  if (const int code = ReadCommandLine(argc, argv, &line); code >= 0) return code;
+  // From here on every failure also reaches stdout as JSON with --json.
+  const ddc::cli::FailureReport fail(kTool, line.json);
+  Request request;
+  if (const int code = CheckRequest(line, fail, &request); code >= 0) return code;
+
+  // Refuse an existing output before doing any work.
+  if (const ddc::Status s = ddc::cli::CheckOutputFile(request.output, request.force); !s.ok()) {
     return fail(s, Phase::kWriteOutput);
   }
 
-  ddc::cli::Progress progress(quiet || json);
-  auto start = std::chrono::steady_clock::now();
-  ddc::ReadOptions read_options;
-  read_options.threads = threads;
-  std::optional<ddc::Result<ddc::AnimationReadResult>> read;
-  ddc::cli::RunWithProgress(&progress, "reading", nullptr,
-                            [&] { read.emplace(ddc::ReadAnimationFolder(input, read_options)); });
-  if (!read->ok()) return fail(read->status(), Phase::kReadInput);
-  ddc::AnimatedMesh& animation = read->value().animation;
-  // Kept for the report: without --measure the encoder takes the animation over.
-  const uint32_t num_frames = animation.num_frames, num_vertices = animation.num_vertices;
-  const auto num_triangles = animation.num_triangles();
-  const double read_seconds = ddc::cli::SecondsSince(start);
-  char text[160];
-  std::snprintf(text, sizeof text, "%u frames, %u vertices, %.1f MB in %.2f s", animation.num_frames,
-                animation.num_vertices, read->value().report.bytes_read / 1e6, read_seconds);
-  progress.Done("reading", text);
-  if (!targeted && !anchors_opt->count()) {
-    options.anchor_count = std::max<uint32_t>(1, animation.num_vertices / preset->anchor_divisor);
+  ddc::cli::Progress progress(request.quiet || request.json);
+  Input input;
+  if (const ddc::Status s = ReadInput(&request, &progress, &input); !s.ok()) {
+    return fail(s, Phase::kReadInput);
   }
 
-  // --- Encode.
-  start = std::chrono::steady_clock::now();
-  std::optional<ddc::Result<ddc::EncodedStream>> encoded;
-  std::optional<ddc::Result<ddc::RateControlResult>> controlled;
-  ddc::cli::SharedText trial_text;
-  if (targeted) {
-    // The progress line shows the latest trial and the best one that meets the target.
-    std::string best;
-    double best_score = 0;
-    rc.on_trial = [&](const ddc::RateControlTrial& t) {
-      const bool uses_sted = rc.target == ddc::RateMeasure::kSted ||
-                             (rc.target == ddc::RateMeasure::kBpfv && rc.minimize == ddc::RateMeasure::kSted);
-      if (t.measured || !uses_sted) {
-        const double d = rc.minimize == ddc::RateMeasure::kSted ? t.sted : t.kg;
-        bool meets = false;
-        double score = 0;
-        if (rc.target == ddc::RateMeasure::kBpfv) {
-          meets = std::abs(t.bpfv / rc.value - 1) <= rc.tolerance;
-          score = d;
-        } else {
-          meets = (rc.target == ddc::RateMeasure::kKg ? t.kg : t.sted) <= rc.value;
-          score = t.bpfv;
-        }
-        if (meets && (best.empty() || score < best_score)) {
-          best_score = score;
-          char b[96];
-          std::snprintf(b, sizeof b, " | best %.4f bpfv, KG %.4f", t.bpfv, t.kg);
-          best = b;
-        }
-      }
-      trial_text.Set(TrialText(t) + best);
-    };
-    ddc::cli::RunWithProgress(&progress, "encoding", &trial_text,
-                              [&] { controlled.emplace(ddc::EncodeToTarget(animation, options, rc)); });
-    if (!controlled->ok()) return fail(controlled->status(), Phase::kProcess);
-  } else {
-    ddc::cli::RunWithProgress(&progress, "encoding", nullptr,
-                              [&] {
-                                // --measure compares against the animation afterwards; otherwise
-                                // the encoder may release it halfway (a lower peak).
-                                encoded.emplace(measure ? ddc::Encode(animation, options)
-                                                        : ddc::Encode(std::move(animation), options));
-                              });
-    if (!encoded->ok()) return fail(encoded->status(), Phase::kProcess);
-  }
-  const double encode_seconds = ddc::cli::SecondsSince(start);
-  const ddc::EncodedStream& stream = targeted ? controlled->value().stream : encoded->value();
-  const ddc::EncodeStats& stats = stream.stats;
-  const ddc::EncoderOptions& used = targeted ? controlled->value().options : options;
-  std::snprintf(text, sizeof text, "%.4f bpfv in %.2f s", stats.total_bpfv, encode_seconds);
-  progress.Done("encoding", targeted ? text + std::string(", ") +
-                                           std::to_string(controlled->value().trials.size()) + " trials"
-                                     : text);
-
-  // --- Quality: rate control measured it; fixed parameters only with --measure.
-  bool have_quality = false;
-  ddc::QualityReport quality;
-  if (targeted) {
-    have_quality = controlled->value().quality_measured;
-    quality = controlled->value().quality;
-  } else if (measure) {
-    const auto decoded = ddc::Decode(stream.bytes.data(), stream.bytes.size());
-    if (!decoded.ok()) return fail(decoded.status(), Phase::kProcess);
-    ddc::MetricOptions metric_options;
-    metric_options.num_threads = threads;
-    const auto compared = ddc::CompareAnimations(animation, decoded.value(), metric_options);
-    if (!compared.ok()) return fail(compared.status(), Phase::kProcess);
-    quality = compared.value();
-    have_quality = true;
+  ddc::Result<Encoding> encoded = request.targeted
+                                      ? EncodeTargeted(request, input.animation, &progress)
+                                      : EncodeFixed(request, &input.animation, &progress);
+  if (!encoded.ok()) return fail(encoded.status(), Phase::kProcess);
+  const Encoding& encoding = encoded.value();
+  if (!encoding.target_met() && !request.best_effort) {
+    return fail(ExitCode::kTargetMissed, MissedTargetText(request.rc, encoding));
   }
 
-  const bool met = !targeted || controlled->value().target_met;
-  if (!met && !best_effort) {
-    std::snprintf(text, sizeof text,
-                  "rate control missed --target-%s %g: closest reached %.4f bpfv%s (nothing written; "
-                  "--best-effort writes it anyway)",
-                  ddc::RateMeasureName(rc.target), rc.value, stats.total_bpfv,
-                  have_quality ? (", KG " + std::to_string(quality.kg) + ", STED " +
-                                  std::to_string(quality.sted)).c_str()
-                               : "");
-    return fail(ExitCode::kTargetMissed, text);
-  }
-
-  // --- Write.
-  start = std::chrono::steady_clock::now();
-  if (const ddc::Status s = ddc::cli::WriteFileAtomically(output, stream.bytes, force); !s.ok()) {
+  const auto start = std::chrono::steady_clock::now();
+  if (const ddc::Status s =
+          ddc::cli::WriteFileAtomically(request.output, encoding.stream.bytes, request.force);
+      !s.ok()) {
     return fail(s, Phase::kWriteOutput);
   }
   const double write_seconds = ddc::cli::SecondsSince(start);
-  progress.Done("writing", output);
+  progress.Done("writing", request.output);
 
-  if (json) {
-    ddc::cli::Json j;
-    j.BeginObject();
-    j.String("input", input).String("output", output);
-    j.Integer("frames", num_frames).Integer("vertices", num_vertices);
-    j.Integer("triangles", num_triangles);
-    j.Integer("bytes", stats.total_bytes).Number("bpfv", stats.total_bpfv);
-    j.BeginObject("options");
-    j.String("laplacian", ddc::LaplacianKindName(used.laplacian));
-    j.Integer("basis_size", stats.basis_size).Integer("basis_bits", used.basis_bits);
-    j.Number("delta_step", stats.delta_step).Integer("anchors", stats.anchor_count);
-    j.Integer("weight_bits", stats.weight_bits).Number("ridge", used.dd_ridge);
-    j.Number("ridge_used", stats.dd_ridge_used);
-    j.Integer("average_frame_bits", used.average_frame_bits);
-    j.Bool("keep_vertex_order", used.keep_vertex_order);
-    j.EndObject();
-    j.Number("pca_kg", stats.pca_kg).Number("decoder_kg", stats.kg);
-    j.Number("reference_diagonal", stats.reference_diagonal);
-    j.Integer("unreferenced_vertices", stats.unreferenced_vertices);
-    j.Integer("components", stats.num_components);
-    j.BeginObject("sections");
-    for (const ddc::SectionSize& s : stats.sections) {
-      j.BeginObject(s.name.c_str()).Integer("bytes", s.bytes).Number("bpfv", s.bpfv).EndObject();
-    }
-    j.EndObject();
-    j.BeginObject("timings");
-    j.Number("read", read_seconds).Number("encode", encode_seconds).Number("write", write_seconds);
-    for (const ddc::StageTime& t : stats.timings) j.Number(("encode." + t.name).c_str(), t.seconds);
-    j.EndObject();
-    if (have_quality) {
-      j.BeginObject("quality");
-      j.Number("kg", quality.kg).Number("sted", quality.sted);
-      j.Number("sted_spatial", quality.sted_spatial).Number("sted_temporal", quality.sted_temporal);
-      j.Number("rmse", quality.rmse).Number("max_error", quality.max_error);
-      j.EndObject();
-    }
-    if (targeted) {
-      const ddc::RateControlResult& r = controlled->value();
-      j.BeginObject("rate_control");
-      j.String("target", ddc::RateMeasureName(rc.target)).Number("value", rc.value);
-      j.Number("tolerance", rc.tolerance).Bool("met", r.target_met);
-      j.Integer("effort", rc.effort).Number("seconds", r.seconds);
-      j.BeginArray("trials");
-      for (const ddc::RateControlTrial& t : r.trials) {
-        j.BeginObject().Integer("basis_size", t.basis_size).Integer("basis_bits", t.basis_bits);
-        j.Integer("anchors", t.anchor_count).Number("delta_step", t.delta_step);
-        j.Number("delta_bits", t.delta_bits).Number("bpfv", t.bpfv);
-        if (t.measured) j.Number("kg", t.kg).Number("sted", t.sted);
-        j.Number("seconds", t.seconds).EndObject();
-      }
-      j.EndArray().EndObject();
-    }
-    j.EndObject();
-    std::printf("%s\n", j.str().c_str());
-  } else if (!quiet) {
-    std::printf("%s: %s -> %s: %u frames x %u vertices, %zu triangles\n", kTool, input.c_str(),
-                output.c_str(), num_frames, num_vertices, num_triangles);
-    std::printf("  %s, r=%u, basis bits %u, step %.6g, %u anchors, PCA KG %.4f %%\n",
-                ddc::LaplacianKindName(used.laplacian), stats.basis_size, used.basis_bits,
-                stats.delta_step, stats.anchor_count, stats.pca_kg);
-    std::printf("  relative steps in frame 0's bbox diagonal %.6g", stats.reference_diagonal);
-    if (stats.unreferenced_vertices > 0) {
-      std::printf(" (%u unreferenced vertices left out of the box, still coded)", stats.unreferenced_vertices);
-    }
-    std::printf("\n");
-    for (const ddc::SectionSize& s : stats.sections) {
-      std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", s.name.c_str(), s.bytes, s.bpfv);
-    }
-    std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", "total", stats.total_bytes, stats.total_bpfv);
-    if (targeted) {
-      const ddc::RateControlResult& r = controlled->value();
-      std::printf("  target %s %g%s: reached %.4f bpfv after %zu trials in %.1f s\n",
-                  ddc::RateMeasureName(rc.target), rc.value, r.target_met ? " met" : " MISSED",
-                  stats.total_bpfv, r.trials.size(), r.seconds);
-    }
-    if (have_quality) {
-      std::printf("  KG %.4f %%  STED %.5f (spatial %.5f, temporal %.4f)  RMSE %.3g  max %.3g "
-                  "(of the bbox diagonal)\n",
-                  quality.kg, quality.sted, quality.sted_spatial, quality.sted_temporal, quality.rmse,
-                  quality.max_error);
-    } else {
-      std::printf("  KG %.4f %% (the encoder's own measure)%s\n", stats.kg,
-                  no_keep_order ? "; STED not measured: the vertex order was not kept" : "");
-    }
-    std::printf("  read %.2f s, encode %.2f s, write %.3f s\n", read_seconds, encode_seconds,
-                write_seconds);
+  if (request.json) {
+    PrintJson(request, input, encoding, write_seconds);
+  } else if (!request.quiet) {
+    PrintText(request, input, encoding, write_seconds);
   }
   return 0;
 }
