@@ -33,14 +33,20 @@ constexpr const char* kTool = "ddenc";
 using ddc::cli::ExitCode;
 using ddc::cli::Phase;
 
-// The command line as given, before the checks CLI11 cannot make alone.
-struct CommandLine {
+// The flags every stage reads as given.
+struct Flags {
   std::string input;
   std::string output;
   bool force = false;
   bool quiet = false;
   bool json = false;
   bool measure = false;
+  bool best_effort = false;
+};
+
+// The command line as given, before the checks CLI11 cannot make alone.
+struct CommandLine {
+  Flags flags;
   std::string preset_name = ddc::kDefaultEncoderPreset;
   std::string laplacian_name = "dd";
   ddc::EncoderOptions options;
@@ -50,7 +56,6 @@ struct CommandLine {
   double target_sted = 0;
   ddc::RateControlOptions rc;
   std::string minimize_name = "kg";
-  bool best_effort = false;
   uint32_t threads = 0;
   // Which options were given: a preset fills the others, rate control searches them.
   bool preset_given = false;
@@ -67,13 +72,7 @@ struct CommandLine {
 
 // What to do, checked.
 struct Request {
-  std::string input;
-  std::string output;
-  bool force = false;
-  bool quiet = false;
-  bool json = false;
-  bool measure = false;
-  bool best_effort = false;
+  Flags flags;
   ddc::EncoderOptions options;  // the base options of rate control when targeted
   bool targeted = false;
   ddc::RateControlOptions rc;  // targeted only
@@ -121,11 +120,11 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
 
   ddc::EncoderOptions& options = line->options;
   ddc::RateControlOptions& rc = line->rc;
-  app.add_option("INPUT_DIR", line->input, "folder of mesh frames")->required();
-  app.add_option("-o,--output", line->output, "output .ddm file")->required();
-  app.add_flag("-f,--force", line->force, "replace an existing output file");
-  app.add_flag("-q,--quiet", line->quiet, "no progress line and no summary (errors only)");
-  app.add_flag("--json", line->json, "print the summary as one JSON object on stdout");
+  app.add_option("INPUT_DIR", line->flags.input, "folder of mesh frames")->required();
+  app.add_option("-o,--output", line->flags.output, "output .ddm file")->required();
+  app.add_flag("-f,--force", line->flags.force, "replace an existing output file");
+  app.add_flag("-q,--quiet", line->flags.quiet, "no progress line and no summary (errors only)");
+  app.add_flag("--json", line->flags.json, "print the summary as one JSON object on stdout");
   auto* preset_opt = app.add_option("--preset", line->preset_name, "small, balanced or high")
                          ->capture_default_str();
   app.add_option("--laplacian", line->laplacian_name,
@@ -158,7 +157,7 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
                "coder's order)");
   app.add_option("--threads", line->threads, "worker threads; 0 = all cores")
       ->capture_default_str();
-  app.add_flag("--measure", line->measure,
+  app.add_flag("--measure", line->flags.measure,
                "also decode and report KG, STED, RMSE (fixed parameters)");
 
   auto* bpfv_opt =
@@ -180,7 +179,7 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
       ->capture_default_str();
   app.add_option("--max-trials", rc.max_trials, "rate control: cap on trial encodes")
       ->capture_default_str();
-  app.add_flag("--best-effort", line->best_effort,
+  app.add_flag("--best-effort", line->flags.best_effort,
                "rate control: write the closest result even when the target is missed");
 
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) {
@@ -227,13 +226,7 @@ std::string RateControlUsageError(ddc::RateControlProblem problem,
 // The checks CLI11 cannot make alone, in the order their errors are reported. Returns -1 when
 // the tool should go on, otherwise the exit code to return now (the failure reported).
 int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, Request* request) {
-  request->input = line.input;
-  request->output = line.output;
-  request->force = line.force;
-  request->quiet = line.quiet;
-  request->json = line.json;
-  request->measure = line.measure;
-  request->best_effort = line.best_effort;
+  request->flags = line.flags;
   ddc::EncoderOptions& options = request->options;
   options = line.options;
   ddc::RateControlOptions& rc = request->rc;
@@ -301,7 +294,7 @@ int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, R
     request->preset_anchors = preset.value();
   }
 
-  if (line.measure && line.no_keep_order) {
+  if (line.flags.measure && line.no_keep_order) {
     return fail(ExitCode::kUsage, "--measure needs the vertex order: drop --no-keep-order");
   }
   return -1;
@@ -314,7 +307,7 @@ ddc::Status ReadInput(Request* request, ddc::cli::Progress* progress, Input* inp
   read_options.threads = request->options.threads;
   std::optional<ddc::Result<ddc::AnimationReadResult>> read;
   ddc::cli::RunWithProgress(progress, "reading", nullptr, [&] {
-    read.emplace(ddc::ReadAnimationFolder(request->input, read_options));
+    read.emplace(ddc::ReadAnimationFolder(request->flags.input, read_options));
   });
   if (!read->ok()) return read->status();
   input->animation = std::move(read->value().animation);
@@ -343,8 +336,8 @@ ddc::Result<Encoding> EncodeFixed(const Request& request, ddc::AnimatedMesh* ani
   ddc::cli::RunWithProgress(progress, "encoding", nullptr, [&] {
     // --measure compares against the animation afterwards; otherwise the encoder may release
     // it halfway (a lower peak).
-    encoded.emplace(request.measure ? ddc::Encode(*animation, request.options)
-                                    : ddc::Encode(std::move(*animation), request.options));
+    encoded.emplace(request.flags.measure ? ddc::Encode(*animation, request.options)
+                                          : ddc::Encode(std::move(*animation), request.options));
   });
   if (!encoded->ok()) return encoded->status();
   Encoding encoding;
@@ -355,7 +348,7 @@ ddc::Result<Encoding> EncodeFixed(const Request& request, ddc::AnimatedMesh* ani
   std::snprintf(text, sizeof text, "%.4f bpfv in %.2f s", encoding.stream.stats.total_bpfv,
                 encoding.seconds);
   progress->Done("encoding", text);
-  if (request.measure) {
+  if (request.flags.measure) {
     const ddc::EncodedStream& stream = encoding.stream;
     const auto decoded = ddc::Decode(stream.bytes.data(), stream.bytes.size());
     if (!decoded.ok()) return decoded.status();
@@ -469,7 +462,7 @@ void PrintJson(const Request& request, const Input& input, const Encoding& encod
   const ddc::QualityReport& quality = encoding.quality;
   ddc::cli::Json j;
   j.BeginObject();
-  j.String("input", request.input).String("output", request.output);
+  j.String("input", request.flags.input).String("output", request.flags.output);
   j.Integer("frames", input.num_frames).Integer("vertices", input.num_vertices);
   j.Integer("triangles", input.num_triangles);
   j.Integer("bytes", stats.total_bytes).Number("bpfv", stats.total_bpfv);
@@ -532,8 +525,8 @@ void PrintText(const Request& request, const Input& input, const Encoding& encod
   const ddc::EncoderOptions& used = encoding.options;
   const ddc::QualityReport& quality = encoding.quality;
   std::printf("%s: %s -> %s: %u frames x %u vertices, %zu triangles\n", kTool,
-              request.input.c_str(), request.output.c_str(), input.num_frames, input.num_vertices,
-              input.num_triangles);
+              request.flags.input.c_str(), request.flags.output.c_str(), input.num_frames,
+              input.num_vertices, input.num_triangles);
   std::printf("  %s, r=%u, basis bits %u, step %.6g, %u anchors, PCA KG %.4f %%\n",
               ddc::LaplacianKindName(used.laplacian), stats.basis_size, used.basis_bits,
               stats.delta_step, stats.anchor_count, stats.pca_kg);
@@ -573,16 +566,17 @@ int Main(int argc, char** argv) {
   CommandLine line;
   if (const int code = ReadCommandLine(argc, argv, &line); code >= 0) return code;
   // From here on every failure also reaches stdout as JSON with --json.
-  const ddc::cli::FailureReport fail(kTool, line.json);
+  const ddc::cli::FailureReport fail(kTool, line.flags.json);
   Request request;
   if (const int code = CheckRequest(line, fail, &request); code >= 0) return code;
 
   // Refuse an existing output before doing any work.
-  if (const ddc::Status s = ddc::cli::CheckOutputFile(request.output, request.force); !s.ok()) {
+  if (const ddc::Status s = ddc::cli::CheckOutputFile(request.flags.output, request.flags.force);
+      !s.ok()) {
     return fail(s, Phase::kWriteOutput);
   }
 
-  ddc::cli::Progress progress(request.quiet || request.json);
+  ddc::cli::Progress progress(request.flags.quiet || request.flags.json);
   Input input;
   if (const ddc::Status s = ReadInput(&request, &progress, &input); !s.ok()) {
     return fail(s, Phase::kReadInput);
@@ -593,22 +587,22 @@ int Main(int argc, char** argv) {
                                       : EncodeFixed(request, &input.animation, &progress);
   if (!encoded.ok()) return fail(encoded.status(), Phase::kProcess);
   const Encoding& encoding = encoded.value();
-  if (!encoding.target_met() && !request.best_effort) {
+  if (!encoding.target_met() && !request.flags.best_effort) {
     return fail(ExitCode::kTargetMissed, MissedTargetText(request.rc, encoding));
   }
 
   const auto start = std::chrono::steady_clock::now();
-  if (const ddc::Status s =
-          ddc::cli::WriteFileAtomically(request.output, encoding.stream.bytes, request.force);
+  if (const ddc::Status s = ddc::cli::WriteFileAtomically(
+          request.flags.output, encoding.stream.bytes, request.flags.force);
       !s.ok()) {
     return fail(s, Phase::kWriteOutput);
   }
   const double write_seconds = ddc::cli::SecondsSince(start);
-  progress.Done("writing", request.output);
+  progress.Done("writing", request.flags.output);
 
-  if (request.json) {
+  if (request.flags.json) {
     PrintJson(request, input, encoding, write_seconds);
-  } else if (!request.quiet) {
+  } else if (!request.flags.quiet) {
     PrintText(request, input, encoding, write_seconds);
   }
   return 0;
