@@ -22,7 +22,13 @@ if(TARGET ddenc AND TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ddenc_targets_test.sh
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/ddenc_targets_work)
   set_tests_properties(ddenc_targets_cli PROPERTIES LABELS cli TIMEOUT 300)
-  ddc_add_gtest(NAME cli_common_tests SOURCES cli_common_test.cc LABELS cli unit)
+  ddc_add_gtest(NAME cli_common_tests SOURCES
+    cli/decode_limits_test.cc
+    cli/display_text_test.cc
+    cli/exit_codes_test.cc
+    cli/json_test.cc
+    cli/safe_output_test.cc
+    LABELS cli unit)
   target_link_libraries(cli_common_tests PRIVATE ddc_cli_common)
 endif()
 if(TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
