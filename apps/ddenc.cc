@@ -223,6 +223,41 @@ std::string RateControlUsageError(ddc::RateControlProblem problem,
   return "";
 }
 
+// The rate-control part of CheckRequest: the target and --minimize, the library's check of
+// them named in ddenc's options, and what the search may choose.
+int CheckRateControl(const CommandLine& line, const ddc::EncoderOptions& options,
+                     const ddc::cli::FailureReport& fail, ddc::RateControlOptions* rc) {
+  if (line.bpfv_given) {
+    rc->target = ddc::RateMeasure::kBpfv;
+    rc->value = line.target_bpfv;
+  } else if (line.kg_given) {
+    rc->target = ddc::RateMeasure::kKg;
+    rc->value = line.target_kg;
+  } else {
+    rc->target = ddc::RateMeasure::kSted;
+    rc->value = line.target_sted;
+  }
+  const ddc::Result<ddc::RateMeasure> minimize = ddc::ParseRateMeasure(line.minimize_name);
+  if (!minimize.ok()) {
+    return fail(ExitCode::kUsage,
+                RateControlUsageError(ddc::RateControlProblem::kBadMinimize, line.minimize_name));
+  }
+  rc->minimize = minimize.value();
+  const ddc::RateControlProblem problem = ddc::FindRateControlProblem(*rc, options);
+  if (const std::string error = RateControlUsageError(problem, line.minimize_name);
+      !error.empty()) {
+    return fail(ExitCode::kUsage, error);
+  }
+  if (const ddc::Status s = ddc::ValidateRateControlOptions(*rc, options); !s.ok()) {
+    return fail(s, Phase::kUsage);
+  }
+  rc->search_basis_size = !line.basis_size_given && !line.pca_kg_given;
+  rc->search_basis_bits = !line.basis_bits_given;
+  rc->search_anchors = !line.anchors_given;
+  rc->metrics.num_threads = line.threads;
+  return -1;
+}
+
 // The checks CLI11 cannot make alone, in the order their errors are reported. Returns -1 when
 // the tool should go on, otherwise the exit code to return now (the failure reported).
 int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, Request* request) {
@@ -261,34 +296,7 @@ int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, R
     return fail(s, Phase::kUsage);
   }
   if (targeted) {
-    if (line.bpfv_given) {
-      rc.target = ddc::RateMeasure::kBpfv;
-      rc.value = line.target_bpfv;
-    } else if (line.kg_given) {
-      rc.target = ddc::RateMeasure::kKg;
-      rc.value = line.target_kg;
-    } else {
-      rc.target = ddc::RateMeasure::kSted;
-      rc.value = line.target_sted;
-    }
-    const ddc::Result<ddc::RateMeasure> minimize = ddc::ParseRateMeasure(line.minimize_name);
-    if (!minimize.ok()) {
-      return fail(ExitCode::kUsage,
-                  RateControlUsageError(ddc::RateControlProblem::kBadMinimize, line.minimize_name));
-    }
-    rc.minimize = minimize.value();
-    const ddc::RateControlProblem problem = ddc::FindRateControlProblem(rc, options);
-    if (const std::string error = RateControlUsageError(problem, line.minimize_name);
-        !error.empty()) {
-      return fail(ExitCode::kUsage, error);
-    }
-    if (const ddc::Status s = ddc::ValidateRateControlOptions(rc, options); !s.ok()) {
-      return fail(s, Phase::kUsage);
-    }
-    rc.search_basis_size = !line.basis_size_given && !line.pca_kg_given;
-    rc.search_basis_bits = !line.basis_bits_given;
-    rc.search_anchors = !line.anchors_given;
-    rc.metrics.num_threads = line.threads;
+    if (const int code = CheckRateControl(line, options, fail, &rc); code >= 0) return code;
   } else if (!line.anchors_given) {
     options.anchor_count = 0;  // set from V once it is known (ReadInput)
     request->preset_anchors = preset.value();
