@@ -6,6 +6,7 @@ if(NOT CGAL_FOUND)
   message(STATUS "CGAL not found: bench/experiments (docs/experiments.md) is not built")
   return()
 endif()
-add_executable(experiments experiments.cc ${PROJECT_SOURCE_DIR}/tests/processing/processing_meshes.cc)
+add_executable(experiments experiments.cc ${PROJECT_SOURCE_DIR}/tests/processing/processing_meshes.cc
+  ${PROJECT_SOURCE_DIR}/tests/support/test_meshes.cc)
 target_link_libraries(experiments PRIVATE ddc_laplacian_bench_support ddc_internal CGAL::CGAL)
 ddc_target_warnings(experiments)

@@ -32,6 +32,7 @@
 #include "laplacian/properties.h"
 #include "processing/operator.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace {
 
@@ -212,7 +213,7 @@ void Definiteness() {
     std::optional<Eigen::MatrixXd> frames;
   };
   std::vector<Case> cases;
-  cases.push_back({"icosphere (642 v)", ddc::processing::testing::Icosphere(8, 1.0), {}});
+  cases.push_back({"icosphere (642 v)", ddc::testing::GeodesicSphere(8, 1.0), {}});
   cases.push_back(
       {"jittered plane 20×20", FromPlanar(ddc::laplacian::MakeJitteredPlane(20, 20, 0.3, 3)), {}});
   cases.push_back({"tube (procedural)", ProceduralFrame(ddc::ProceduralKind::kTube, 24), {}});

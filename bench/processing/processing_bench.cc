@@ -12,6 +12,7 @@
 #include "ddcodec/animation_io.h"
 #include "ddcodec/processing.h"
 #include "tests/processing/processing_meshes.h"
+#include "tests/support/test_meshes.h"
 
 namespace {
 
@@ -23,7 +24,7 @@ const ddc::TriangleMesh& Mesh() {
     const std::string root = env != nullptr ? env : "/tmp/ddc-data";
     auto read = ddc::ReadMeshFile(root + "/samba/mesh_0000.obj");
     if (read.ok()) return ddc::MeshFromFrame(read.value().animation, 0);
-    return ddc::processing::testing::Icosphere(32, 1.0);
+    return ddc::testing::GeodesicSphere(32, 1.0);
   }();
   return mesh;
 }
@@ -31,7 +32,7 @@ const ddc::TriangleMesh& Mesh() {
 // A disk for the parameterization: the grid 100 x 100 with bumps (V = 10201).
 const ddc::TriangleMesh& Disk() {
   static const ddc::TriangleMesh disk = [] {
-    ddc::TriangleMesh d = ddc::processing::testing::Grid(100, 100, 2.0, 2.0);
+    ddc::TriangleMesh d = ddc::testing::Grid(100, 100, ddc::testing::GridDiagonal::kAlternating, 2.0, 2.0);
     ddc::processing::testing::AddBumps(&d, 0.3);
     return d;
   }();
