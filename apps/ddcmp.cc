@@ -103,7 +103,7 @@ int Main(int argc, char** argv) {
   }
 
   ddc::MetricOptions options;
-  options.num_threads = threads;
+  options.threads = threads;
   const ddc::Result<ddc::QualityReport> report = ddc::CompareAnimations(a, b, options);
   if (!report.ok()) return ddc::cli::Fail(kTool, report.status(), Phase::kProcess);
   const ddc::QualityReport& q = report.value();

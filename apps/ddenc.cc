@@ -254,7 +254,7 @@ int CheckRateControl(const CommandLine& line, const ddc::EncoderOptions& options
   rc->search_basis_size = !line.basis_size_given && !line.pca_kg_given;
   rc->search_basis_bits = !line.basis_bits_given;
   rc->search_anchors = !line.anchors_given;
-  rc->metrics.num_threads = line.threads;
+  rc->metrics.threads = line.threads;
   return -1;
 }
 
@@ -361,7 +361,7 @@ ddc::Result<Encoding> EncodeFixed(const Request& request, ddc::AnimatedMesh* ani
     const auto decoded = ddc::Decode(stream.bytes.data(), stream.bytes.size());
     if (!decoded.ok()) return decoded.status();
     ddc::MetricOptions metric_options;
-    metric_options.num_threads = request.options.threads;
+    metric_options.threads = request.options.threads;
     const auto compared = ddc::CompareAnimations(*animation, decoded.value(), metric_options);
     if (!compared.ok()) return compared.status();
     encoding.quality = compared.value();

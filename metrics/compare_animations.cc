@@ -153,7 +153,7 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
   }
 
   const unsigned num_workers =
-      std::min({ResolveThreadCount(options.num_threads), kMaxThreads, std::max(1u, num_frames)});
+      std::min({ResolveThreadCount(options.threads), kMaxThreads, std::max(1u, num_frames)});
 
   const metrics::EdgeGraph graph =
       metrics::BuildEdgeGraph(num_vertices, original.triangles, sted.spatial_width);

@@ -118,7 +118,7 @@ void RunCompare(benchmark::State& state, const AnimatedMesh& original) {
   }
   const AnimatedMesh distorted = WithNoise(original, 1e-3f);
   MetricOptions options;
-  options.num_threads = static_cast<uint32_t>(state.range(0));
+  options.threads = static_cast<uint32_t>(state.range(0));
   QualityReport report;
   for (auto _ : state) {
     Result<QualityReport> r = CompareAnimations(original, distorted, options);

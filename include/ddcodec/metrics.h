@@ -43,7 +43,7 @@ struct MetricOptions {
   // Worker threads (the caller's included): 0 = std::thread::hardware_concurrency(); at
   // most 256 and at most num_frames are used. Results do not depend on it (partial sums are
   // combined in a fixed order).
-  uint32_t num_threads = 0;
+  uint32_t threads = 0;
 };
 
 // All errors of `distorted` against `original`. Relative measures use the ORIGINAL's size.
@@ -90,7 +90,7 @@ struct QualityReport {
 //   4 bytes per neighbourhood edge: 9 w^2 + 15 w + 6 at spatial_width w (30 at w = 1)
 //   on a regular mesh; and 16 bytes per edge per thread).
 // Safe on untrusted animations (validated first). Thread-safe: no global state; spawns up
-// to options.num_threads short-lived threads.
+// to options.threads short-lived threads.
 DDC_EXPORT Result<QualityReport> CompareAnimations(const AnimatedMesh& original,
                                                    const AnimatedMesh& distorted,
                                                    const MetricOptions& options = {});

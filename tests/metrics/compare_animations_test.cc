@@ -163,10 +163,10 @@ TEST(CompareAnimationsTest, ResultsDoNotDependOnThreadCount) {
   const AnimatedMesh original = WavingGrid(GridWave::kRipple, 40, 30, 14);
   const AnimatedMesh distorted = Perturbed(original, 0.02f);
   MetricOptions options;
-  options.num_threads = 1;
+  options.threads = 1;
   const QualityReport one = CompareOrDie(original, distorted, options);
   for (uint32_t threads : {2u, 3u, 0u}) {
-    options.num_threads = threads;
+    options.threads = threads;
     const QualityReport r = CompareOrDie(original, distorted, options);
     EXPECT_EQ(r.kg, one.kg) << threads;
     EXPECT_EQ(r.sted, one.sted) << threads;
