@@ -489,7 +489,8 @@ void PrintJson(const Request& request, const Input& input, const Encoding& encod
   j.Integer("components", stats.num_components);
   j.BeginObject("sections");
   for (const ddc::SectionSize& s : stats.sections) {
-    j.BeginObject(s.name.c_str()).Integer("bytes", s.bytes).Number("bpfv", s.bpfv).EndObject();
+    j.BeginObject(ddc::StreamSectionName(s.id)).Integer("bytes", s.bytes);
+    j.Number("bpfv", s.bpfv).EndObject();
   }
   j.EndObject();
   j.BeginObject("timings");
@@ -545,7 +546,8 @@ void PrintText(const Request& request, const Input& input, const Encoding& encod
   }
   std::printf("\n");
   for (const ddc::SectionSize& s : stats.sections) {
-    std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", s.name.c_str(), s.bytes, s.bpfv);
+    std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", ddc::StreamSectionName(s.id), s.bytes,
+                s.bpfv);
   }
   std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", "total", stats.total_bytes, stats.total_bpfv);
   if (encoding.search) {

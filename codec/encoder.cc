@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <new>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -74,14 +75,14 @@ Eigen::MatrixXd AverageFrame(const pca::TrajectoryRows& trajectories) {
   return average;
 }
 
-void AddSection(EncodeStats* stats, const char* name, uint64_t bytes, double vertex_frames) {
-  stats->sections.push_back({name, bytes, 8.0 * static_cast<double>(bytes) / vertex_frames});
+void AddSection(EncodeStats* stats, StreamSection id, uint64_t bytes, double vertex_frames) {
+  stats->sections.push_back({id, bytes, 8.0 * static_cast<double>(bytes) / vertex_frames});
 }
 
 struct LaplacianChoice {
   Eigen::SparseMatrix<double> L;
   std::vector<uint8_t> payload;  // kLaplacian chunk, empty for kinds that send nothing
-  const char* section = nullptr;
+  std::optional<StreamSection> section;  // none for kinds that send nothing
 };
 
 Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
@@ -102,7 +103,7 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
       DDC_RETURN_IF_ERROR(
           EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kSymmetricPerEdge, weight_bits, q, &out));
       choice.payload = out.Take();
-      choice.section = "weights";
+      choice.section = StreamSection::kWeights;
       DDC_ASSIGN_OR_RETURN(choice.L, SymmetricLaplacianFromWeights(topology, q, weight_bits));
       return choice;
     }
@@ -114,7 +115,7 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
       DDC_RETURN_IF_ERROR(
           EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kAsymmetricPerSlot, weight_bits, q, &out));
       choice.payload = out.Take();
-      choice.section = "weights";
+      choice.section = StreamSection::kWeights;
       DDC_ASSIGN_OR_RETURN(choice.L, AsymmetricLaplacianFromWeights(topology, q, weight_bits));
       return choice;
     }
@@ -124,7 +125,7 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
       const Eigen::MatrixXd decoded = EncodeAverageFrame(
           topology, average_frame, static_cast<int32_t>(options.average_frame_bits), &out);
       choice.payload = out.Take();
-      choice.section = "average_frame";
+      choice.section = StreamSection::kAverageFrame;
       DDC_ASSIGN_OR_RETURN(choice.L, GeometricLaplacian(options.laplacian, topology, decoded));
       return choice;
     }
@@ -386,18 +387,20 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   result.bytes = writer.Finish();
   timer.Lap("entropy_coding");
 
-  AddSection(&stats, "connectivity", model.connectivity_payload.size(), vertex_frames);
-  AddSection(&stats, "mean", model.mean_bytes, vertex_frames);
-  AddSection(&stats, "basis", model.basis_payload.size() - model.mean_bytes, vertex_frames);
-  if (laplacian_choice.section != nullptr) {
-    AddSection(&stats, laplacian_choice.section, laplacian_choice.payload.size(), vertex_frames);
+  AddSection(&stats, StreamSection::kConnectivity, model.connectivity_payload.size(),
+             vertex_frames);
+  AddSection(&stats, StreamSection::kMean, model.mean_bytes, vertex_frames);
+  AddSection(&stats, StreamSection::kBasis, model.basis_payload.size() - model.mean_bytes,
+             vertex_frames);
+  if (laplacian_choice.section) {
+    AddSection(&stats, *laplacian_choice.section, laplacian_choice.payload.size(), vertex_frames);
   }
-  AddSection(&stats, "anchors", anchor_payload.size(), vertex_frames);
-  AddSection(&stats, "deltas", delta_payload.size(), vertex_frames);
-  AddSection(&stats, "metadata", metadata_payload.size(), vertex_frames);
+  AddSection(&stats, StreamSection::kAnchors, anchor_payload.size(), vertex_frames);
+  AddSection(&stats, StreamSection::kDeltas, delta_payload.size(), vertex_frames);
+  AddSection(&stats, StreamSection::kMetadata, metadata_payload.size(), vertex_frames);
   uint64_t payload_bytes = 0;
   for (const auto& s : stats.sections) payload_bytes += s.bytes;
-  AddSection(&stats, "container", result.bytes.size() - payload_bytes, vertex_frames);
+  AddSection(&stats, StreamSection::kContainer, result.bytes.size() - payload_bytes, vertex_frames);
   stats.total_bytes = result.bytes.size();
   stats.total_bpfv = 8.0 * static_cast<double>(result.bytes.size()) / vertex_frames;
   return result;

@@ -175,9 +175,9 @@ double Searcher::StartBits(const Shape& shape, const Evaluated& b) const {
   if (!RateTarget()) return x;
   double basis = 0, anchors = 0, deltas = 0;
   for (const SectionSize& s : b.stream.stats.sections) {
-    if (s.name == "basis") basis = s.bpfv;
-    if (s.name == "anchors") anchors = s.bpfv;
-    if (s.name == "deltas") deltas = s.bpfv;
+    if (s.id == StreamSection::kBasis) basis = s.bpfv;
+    if (s.id == StreamSection::kAnchors) anchors = s.bpfv;
+    if (s.id == StreamSection::kDeltas) deltas = s.bpfv;
   }
   // Basis and anchor values grow with r, anchors with their count; the δ of the extra,
   // weaker columns cost little at the same step; one basis bit costs ~3r/V bpfv.
@@ -494,7 +494,10 @@ Status Searcher::Run() {
       if (RateTarget()) {
         double variable = 0;
         for (const SectionSize& s : probe->stream.stats.sections) {
-          if (s.name == "basis" || s.name == "anchors" || s.name == "deltas") variable += s.bpfv;
+          if (s.id == StreamSection::kBasis || s.id == StreamSection::kAnchors ||
+              s.id == StreamSection::kDeltas) {
+            variable += s.bpfv;
+          }
         }
         const double budget = std::max(rc_.value - (probe->trial.bpfv - variable), 0.05 * rc_.value);
         basis_size = static_cast<uint32_t>(std::clamp<long>(

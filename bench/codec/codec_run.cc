@@ -97,7 +97,10 @@ int main(int argc, char** argv) {
                     {"delta_step", s.delta_step},
                     {"pca_kg", s.pca_kg},
                     {"dd_ridge_used", s.dd_ridge_used}};
-    for (const auto& section : s.sections) report.extra.push_back({section.name + "_bpfv", section.bpfv});
+    for (const auto& section : s.sections) {
+      const std::string name = ddc::StreamSectionName(section.id);
+      report.extra.push_back({name + "_bpfv", section.bpfv});
+    }
     for (const auto& t : s.timings) report.extra.push_back({"time_" + t.name + "_s", t.seconds});
     return ddc::bench::CompareAndPrint(original, decoded.value(), report);
   }
@@ -111,7 +114,7 @@ int main(int argc, char** argv) {
               kind_name.c_str(), original.num_vertices, original.num_frames, s.basis_size,
               s.anchor_count, s.num_components, s.delta_step, s.pca_kg, s.kg, s.dd_ridge_used);
   for (const auto& section : s.sections) {
-    std::printf("  %-14s %10llu B %8.4f bpfv\n", section.name.c_str(),
+    std::printf("  %-14s %10llu B %8.4f bpfv\n", ddc::StreamSectionName(section.id),
                 static_cast<unsigned long long>(section.bytes), section.bpfv);
   }
   std::printf("  %-14s %10llu B %8.4f bpfv\n", "total", static_cast<unsigned long long>(s.total_bytes),

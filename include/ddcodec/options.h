@@ -63,10 +63,26 @@ struct EncoderOptions {
 // Checks ranges of every field; kInvalidArgument naming the field otherwise.
 DDC_EXPORT Status ValidateEncoderOptions(const EncoderOptions& options);
 
+// The parts of a stream that EncodeStats accounts for, in the order they are listed.
+enum class StreamSection : int {
+  kConnectivity = 0,
+  kMean = 1,
+  kBasis = 2,
+  kWeights = 3,       // DD kinds: the operator's weights
+  kAverageFrame = 4,  // average-frame kinds: the temporal mean frame
+  kAnchors = 5,
+  kDeltas = 6,
+  kMetadata = 7,
+  kContainer = 8,     // framing and checksums
+};
+
+// "connectivity", "mean", "basis", "weights", "average_frame", "anchors", "deltas",
+// "metadata", "container"; "unknown" for any other value. Never null.
+DDC_EXPORT const char* StreamSectionName(StreamSection section);
+
 // Where the bytes of a stream went.
 struct SectionSize {
-  std::string name;  // "connectivity", "basis", "mean", "weights", "average_frame", "anchors",
-                     // "deltas", "metadata", "container"
+  StreamSection id = StreamSection::kConnectivity;
   uint64_t bytes = 0;
   double bpfv = 0;   // bits per frame and vertex: 8 * bytes / (F * V)
 };

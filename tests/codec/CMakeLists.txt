@@ -5,7 +5,8 @@ ddc_add_gtest(NAME codec_tests SOURCES
   dd_weight_coding_test.cc
   decode_robustness_test.cc
   frame_decoder_test.cc
-  reference_extent_test.cc)
+  reference_extent_test.cc
+  stream_section_test.cc)
 
 # Golden streams (tests/golden/v2, v3): content shared by the test and the one-off generator.
 add_library(codec_golden_streams STATIC golden_streams.cc)

@@ -77,7 +77,7 @@ TEST_P(FarFromOriginTest, TranslatedBy6000DiagonalsEncodesAsWellAsTheOriginal) {
   // The mean is coded around its centroid: its size does not grow with the distance.
   const auto mean_bytes = [](const EncodeStats& s) {
     for (const SectionSize& section : s.sections) {
-      if (section.name == "mean") return section.bytes;
+      if (section.id == StreamSection::kMean) return section.bytes;
     }
     return uint64_t{0};
   };

@@ -30,7 +30,7 @@ EncodedStream EncodeOrDie(LaplacianKind laplacian, uint32_t frames = 6, uint32_t
 
 std::map<std::string, uint64_t> SectionBytes(const EncodeStats& stats) {
   std::map<std::string, uint64_t> out;
-  for (const SectionSize& s : stats.sections) out[s.name] = s.bytes;
+  for (const SectionSize& s : stats.sections) out[StreamSectionName(s.id)] = s.bytes;
   return out;
 }
 
