@@ -32,4 +32,5 @@ ddc_add_layer(NAME codec_enc
   rate_control_encoder.cc
   rate_control_options_encoder.cc
   reference_extent_encoder.cc
+  step_search_encoder.cc
   stream_metadata_encoder.cc)

@@ -16,6 +16,7 @@
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "codec/reference_extent_encoder.h"
+#include "codec/step_search_encoder.h"
 #include "ddcodec/decoder.h"
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
@@ -238,13 +239,14 @@ Result<Evaluated> Searcher::Trial(const Shape& shape, double delta_bits, bool me
   return e;
 }
 
-// The 1-D search over the δ bits x for one shape. g(x) increases with x and is 0 at the goal:
+// The 1-D search over the δ bits x for one shape (step_search_encoder.h), on a g that
+// increases with x and is 0 at the goal:
 //   rate target:        g = ln(bpfv / R),          accepted when |bpfv/R - 1| <= min(tol/3, 1 %)
 //   distortion target:  g = ln(Y (1 - tol/2) / D), accepted when Y (1 - tol) <= D <= Y
-// Secant steps (slope learned from earlier shapes) until the goal is bracketed, then
-// regula falsi with the Illinois modification. Returns an invalid candidate when the trial
-// budget ran out before any trial of this shape.
-Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits, const Evaluated* seed) {
+// The slope it learns carries over to the next shape. Returns an invalid candidate when the
+// trial budget ran out before any trial of this shape.
+Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits,
+                                     const Evaluated* seed) {
   const bool rate = RateTarget();
   const double tol = rc_.tolerance;
   const double rate_tol = std::min(tol / 3, 0.01);
@@ -252,11 +254,6 @@ Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits, cons
   const double goal = rate ? rc_.value : rc_.value * (1 - tol / 2);
   double& slope = rate ? rate_slope_ : distortion_slope_;
 
-  struct Point {
-    double x, g;
-  };
-  std::optional<Point> lo, hi, last;
-  int lo_repeats = 0, hi_repeats = 0;
   std::optional<Evaluated> chosen;  // best trial of this shape so far
   auto accepted = [&](const Evaluated& e) {
     if (rate) return std::abs(e.trial.bpfv / rc_.value - 1) <= rate_tol;
@@ -272,10 +269,21 @@ Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits, cons
     return fa ? a.trial.bpfv < b.trial.bpfv : Distortion(a, measure) < Distortion(b, measure);
   };
 
-  double x = seed ? seed->trial.delta_bits : std::clamp(start_bits, kMinDeltaBits, kMaxDeltaBits);
-  for (uint32_t inner = 0; inner < kMaxInnerTrials; ++inner) {
-    const bool seeded = seed != nullptr && inner == 0;
-    if (!seeded && !BudgetLeft()) break;
+  StepSearchOptions step;
+  step.start = seed ? seed->trial.delta_bits : start_bits;
+  step.min_x = kMinDeltaBits;
+  step.max_x = kMaxDeltaBits;
+  step.slope = slope;
+  step.max_move = kMaxStepMove;
+  step.max_evaluations = kMaxInnerTrials;
+  // A distortion that stops falling with x is the PCA floor: the target is below what this
+  // shape can reach.
+  step.stop_at_floor = !rate;
+  bool first = true;
+  const auto evaluate = [&](double x) -> Result<std::optional<StepSample>> {
+    const bool seeded = seed != nullptr && first;
+    first = false;
+    if (!seeded && !BudgetLeft()) return std::optional<StepSample>();
     Evaluated e;
     if (seeded) {
       e = *seed;
@@ -283,51 +291,15 @@ Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits, cons
     } else {
       DDC_ASSIGN_OR_RETURN(e, Trial(shape, x, /*measure=*/measure == RateMeasure::kSted && !rate));
     }
-    const double g = rate ? std::log(e.trial.bpfv / goal)
-                          : std::log(goal / std::max(Distortion(e, measure), 1e-300));
-    const bool done = accepted(e);
-    if (last && std::abs(x - last->x) > 1e-9) {
-      const double s = (g - last->g) / (x - last->x);
-      if (s > 0.02) slope = s;
-    }
-    const Point p{x, g};
+    StepSample sample;
+    sample.g = rate ? std::log(e.trial.bpfv / goal)
+                    : std::log(goal / std::max(Distortion(e, measure), 1e-300));
+    sample.accepted = accepted(e);
     if (!chosen || prefer(e, *chosen)) chosen = std::move(e);
-    if (done) break;
-    if (g < 0) {
-      lo = p;
-      ++lo_repeats;
-      hi_repeats = 0;
-    } else {
-      hi = p;
-      ++hi_repeats;
-      lo_repeats = 0;
-    }
-    double next;
-    if (lo && hi) {
-      // Illinois: halve the g of the end that stayed put twice, so the bracket shrinks from
-      // both sides.
-      double glo = lo->g, ghi = hi->g;
-      if (lo_repeats >= 2) ghi /= 2;
-      if (hi_repeats >= 2) glo /= 2;
-      next = lo->x - glo * (hi->x - lo->x) / (ghi - glo);
-      const double w = hi->x - lo->x;
-      next = std::clamp(next, lo->x + 0.05 * w, hi->x - 0.05 * w);
-      if (w < 0.002) break;  // a jump in g (e.g. a rate step): cannot do better
-    } else {
-      // Distortion floor: D no longer falls with x, the target is below what this shape
-      // can reach.
-      if (!rate && last && g < 0 && last->g < 0 && x > last->x &&
-          (g - last->g) / (x - last->x) < 0.02) {
-        break;
-      }
-      next = x - g / std::max(slope, 0.02);
-      next = std::clamp(next, x - kMaxStepMove, x + kMaxStepMove);
-    }
-    next = std::clamp(next, kMinDeltaBits, kMaxDeltaBits);
-    if (std::abs(next - x) < 1e-6) break;  // pinned at a bound
-    last = p;
-    x = next;
-  }
+    return std::optional<StepSample>(sample);
+  };
+  DDC_ASSIGN_OR_RETURN(const StepSearchResult searched, SearchStep(step, evaluate));
+  slope = searched.slope;
   Candidate c;
   if (!chosen) return c;
   c.valid = true;

@@ -46,3 +46,6 @@ ddc_add_gtest(NAME codec_hostile_header_tests SOURCES hostile_header_test.cc)
 target_link_libraries(codec_hostile_header_tests PRIVATE codec_hostile_streams)
 target_link_options(codec_hostile_header_tests PRIVATE
   -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
+
+# Rate control's search on synthetic functions (issue 22): the 1-D step search.
+ddc_add_gtest(NAME codec_rate_search_tests SOURCES step_search_test.cc)
