@@ -28,6 +28,7 @@ ddc_add_layer(NAME codec_enc
   delta_quantizer_encoder.cc
   encoder.cc
   integer_columns_encoder.cc
+  pattern_search_encoder.cc
   presets_encoder.cc
   rate_control_encoder.cc
   rate_control_options_encoder.cc

@@ -2,22 +2,21 @@
 // EncodeToTarget: trial encodes searching the basis size r, anchor count, basis bits and the
 // δ step for a rate or distortion target. Design and measurements: codec/README.md,
 // "Rate control".
-#include "ddcodec/rate_control.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <new>
 #include <optional>
-#include <tuple>
 #include <utility>
 
 #include "base/status_builders.h"
 #include "base/status_macros.h"
+#include "codec/pattern_search_encoder.h"
 #include "codec/reference_extent_encoder.h"
 #include "codec/step_search_encoder.h"
 #include "ddcodec/decoder.h"
+#include "ddcodec/rate_control.h"
 #include "pca/trajectory_layout.h"
 #include "pca/trajectory_pca.h"
 #include "pca/trajectory_rows.h"
@@ -55,21 +54,8 @@ constexpr double kMaxStepMove = 4.0;      // bits per secant move before a brack
 constexpr uint32_t kMaxInnerTrials = 8;   // per step search
 constexpr double kMoveGain = 0.005;       // a shape must be 0.5 % better to be taken
 
-// The parameters a candidate fixes; the δ step is searched for each.
-struct Shape {
-  uint32_t basis_size = 0;    // 0: the encoder's rule (base.target_pca_kg)
-  uint32_t anchor_count = 0;  // 0: the encoder's default
-  uint32_t basis_bits = 16;
-  bool operator<(const Shape& o) const {
-    return std::tie(basis_size, anchor_count, basis_bits) <
-           std::tie(o.basis_size, o.anchor_count, o.basis_bits);
-  }
-};
-
-bool SameShape(const Shape& a, const Shape& b) { return !(a < b) && !(b < a); }
-
 struct Evaluated {
-  Shape shape;  // the shape the trial encoded
+  TrialShape shape;  // the shape the trial encoded
   RateControlTrial trial;
   EncodedStream stream;
   EncoderOptions options;
@@ -78,7 +64,7 @@ struct Evaluated {
 
 struct Candidate {
   bool valid = false;    // false: the trial budget ran out before any trial of the shape
-  Shape shape;
+  TrialShape shape;
   Evaluated best;
   bool met = false;      // within the target's tolerance
   double score = 0;      // lower is better, comparable among candidates with equal `met`
@@ -108,25 +94,28 @@ class Searcher {
   uint32_t BasisBits(double delta_bits) const;
   // A shape with the given r and anchors and the basis bits of the rule at the step it is
   // predicted to need (from `reference`, a trial of another shape, when given).
-  Shape RuleShape(uint32_t basis_size, uint32_t anchor_count, const Evaluated* reference) const;
+  TrialShape RuleShape(uint32_t basis_size, uint32_t anchor_count,
+                       const Evaluated* reference) const;
   // Where the step search of `shape` should start: the δ bits of `reference` (a trial of
   // another shape), moved by the rate the change of shape is predicted to add (rate targets).
-  double StartBits(const Shape& shape, const Evaluated& reference) const;
+  double StartBits(const TrialShape& shape, const Evaluated& reference) const;
 
-  Result<Evaluated> Trial(const Shape& shape, double delta_bits, bool measure);
+  Result<Evaluated> Trial(const TrialShape& shape, double delta_bits, bool measure);
   Status Measure(Evaluated* e);
   Status Finish();
   // The step search of one shape, from start_bits; `seed`, a trial of the same shape made
   // earlier (the probe), is its first point instead of a new trial.
-  Result<Candidate> Evaluate(const Shape& shape, double start_bits, const Evaluated* seed);
+  Result<Candidate> Evaluate(const TrialShape& shape, double start_bits, const Evaluated* seed);
   void Score(Candidate* c) const;
   static bool Better(const Candidate& a, const Candidate& b, double gain);
   // Evaluates a shape whose step search has not run (it starts from `reference`'s step, or
   // kStartDeltaBits; a reference of the same shape is the search's first point); with
   // follow_rule, a shape whose step ends far from the one its basis bits were chosen for is
   // evaluated again with the rule's bits. True if it became the best.
-  Result<bool> TryShape(const Shape& shape, const Evaluated* reference, bool follow_rule);
-  Status PatternSearch();
+  Result<bool> TryShape(const TrialShape& shape, const Evaluated* reference, bool follow_rule);
+  // The pattern search from the best shape (pattern_search_encoder.h), over the axes that
+  // effort and the search_* options allow.
+  Status RunPatternSearch();
 
   const AnimatedMesh& animation_;
   const EncoderOptions base_;
@@ -136,7 +125,8 @@ class Searcher {
   double rate_slope_ = kDefaultRateSlope;           // g-units (ln) per δ bit
   double distortion_slope_ = kDefaultDistortionSlope;
   std::vector<RateControlTrial> trials_;
-  std::map<Shape, bool> tried_;  // shapes whose step search ran (a lone probe trial is not one)
+  std::map<TrialShape, bool>
+      tried_;            // shapes whose step search ran (a lone probe trial is not one)
   int bits_offset_ = 0;  // learned correction of the basis-bits rule (effort 2)
   std::optional<Candidate> best_;
   Clock::time_point start_ = Clock::now();
@@ -159,9 +149,9 @@ uint32_t Searcher::BasisBits(double delta_bits) const {
   return static_cast<uint32_t>(std::clamp(std::lround(bits), 8L, 24L));
 }
 
-Shape Searcher::RuleShape(uint32_t basis_size, uint32_t anchor_count,
-                         const Evaluated* reference) const {
-  Shape s;
+TrialShape Searcher::RuleShape(uint32_t basis_size, uint32_t anchor_count,
+                               const Evaluated* reference) const {
+  TrialShape s;
   s.basis_size = basis_size;
   s.anchor_count = anchor_count;
   s.basis_bits = BasisBits(reference ? reference->trial.delta_bits : kStartDeltaBits);
@@ -171,7 +161,7 @@ Shape Searcher::RuleShape(uint32_t basis_size, uint32_t anchor_count,
   return s;
 }
 
-double Searcher::StartBits(const Shape& shape, const Evaluated& b) const {
+double Searcher::StartBits(const TrialShape& shape, const Evaluated& b) const {
   const double x = b.trial.delta_bits;
   if (!RateTarget()) return x;
   double basis = 0, anchors = 0, deltas = 0;
@@ -209,7 +199,7 @@ Status Searcher::Measure(Evaluated* e) {
   return OkStatus();
 }
 
-Result<Evaluated> Searcher::Trial(const Shape& shape, double delta_bits, bool measure) {
+Result<Evaluated> Searcher::Trial(const TrialShape& shape, double delta_bits, bool measure) {
   const auto t0 = Clock::now();
   Evaluated e;
   e.shape = shape;
@@ -245,7 +235,7 @@ Result<Evaluated> Searcher::Trial(const Shape& shape, double delta_bits, bool me
 //   distortion target:  g = ln(Y (1 - tol/2) / D), accepted when Y (1 - tol) <= D <= Y
 // The slope it learns carries over to the next shape. Returns an invalid candidate when the
 // trial budget ran out before any trial of this shape.
-Result<Candidate> Searcher::Evaluate(const Shape& shape, double start_bits,
+Result<Candidate> Searcher::Evaluate(const TrialShape& shape, double start_bits,
                                      const Evaluated* seed) {
   const bool rate = RateTarget();
   const double tol = rc_.tolerance;
@@ -336,15 +326,16 @@ bool Searcher::Better(const Candidate& a, const Candidate& b, double gain) {
   return a.score < b.score * (1 - gain);
 }
 
-Result<bool> Searcher::TryShape(const Shape& shape, const Evaluated* reference, bool follow_rule) {
+Result<bool> Searcher::TryShape(const TrialShape& shape, const Evaluated* reference,
+                                bool follow_rule) {
   if (tried_.count(shape) || !BudgetLeft()) return false;
   tried_[shape] = true;
-  const Evaluated* seed = reference != nullptr && SameShape(reference->shape, shape) ? reference : nullptr;
+  const Evaluated* seed = reference != nullptr && reference->shape == shape ? reference : nullptr;
   DDC_ASSIGN_OR_RETURN(
       Candidate c, Evaluate(shape, reference ? StartBits(shape, *reference) : kStartDeltaBits, seed));
   if (!c.valid) return false;
   if (follow_rule && rc_.search_basis_bits && BudgetLeft()) {
-    Shape fixed = shape;
+    TrialShape fixed = shape;
     fixed.basis_bits = BasisBits(c.best.trial.delta_bits);
     if (fixed.basis_bits != shape.basis_bits && !tried_.count(fixed)) {
       tried_[fixed] = true;
@@ -359,69 +350,37 @@ Result<bool> Searcher::TryShape(const Shape& shape, const Evaluated* reference, 
   return false;
 }
 
-Status Searcher::PatternSearch() {
-  // Dimensions in the order searched: r (multiplicative steps), anchors (doubling), basis
-  // bits (+-1).
-  enum class Kind { kBasisSize, kAnchors, kBasisBits };
-  struct Dim {
-    Kind kind;
-    double factor;
+Status Searcher::RunPatternSearch() {
+  // Moves in the order searched: r (multiplicative steps), anchors (doubling), basis bits
+  // (+-1), r in finer steps.
+  PatternSearchOptions options;
+  const bool thorough = rc_.effort >= 2;
+  if (thorough && rc_.search_basis_size) options.moves.push_back({PatternAxis::kBasisSize, 1.25});
+  if (rc_.search_anchors) options.moves.push_back({PatternAxis::kAnchors, 2.0});
+  if (thorough && rc_.search_basis_bits) options.moves.push_back({PatternAxis::kBasisBits, 1.0});
+  if (thorough && rc_.search_basis_size) options.moves.push_back({PatternAxis::kBasisSize, 1.1});
+  options.rounds = thorough ? 2 : 1;
+  options.max_steps = 3;
+  options.max_basis_size = MaxRank();
+  options.max_anchor_count = animation_.num_vertices;
+  options.min_basis_bits = 8;
+  options.max_basis_bits = 24;
+
+  PatternSearchCallbacks callbacks;
+  callbacks.budget_left = [this] { return BudgetLeft(); };
+  callbacks.rule_basis_bits = [this](const TrialShape& s) {
+    return RuleShape(s.basis_size, s.anchor_count, &best_->best).basis_bits;
   };
-  std::vector<Dim> dims;
-  if (rc_.effort >= 2 && rc_.search_basis_size) dims.push_back({Kind::kBasisSize, 1.25});
-  if (rc_.search_anchors) dims.push_back({Kind::kAnchors, 2.0});
-  if (rc_.effort >= 2 && rc_.search_basis_bits) dims.push_back({Kind::kBasisBits, 1.0});
-  if (rc_.effort >= 2 && rc_.search_basis_size) dims.push_back({Kind::kBasisSize, 1.1});
-  const uint32_t V = animation_.num_vertices;
-  auto moved = [&](const Shape& s, const Dim& d, int direction) -> std::optional<Shape> {
-    const Evaluated* reference = &best_->best;
-    Shape t = s;
-    switch (d.kind) {
-      case Kind::kBasisSize: {
-        const double r = direction > 0 ? s.basis_size * d.factor : s.basis_size / d.factor;
-        uint32_t next = static_cast<uint32_t>(std::clamp<long>(std::lround(r), 1, MaxRank()));
-        if (next == s.basis_size) next = std::clamp<uint32_t>(s.basis_size + direction, 1, MaxRank());
-        t = RuleShape(next, s.anchor_count, reference);
-        break;
-      }
-      case Kind::kAnchors: {
-        const double a = direction > 0 ? s.anchor_count * d.factor : s.anchor_count / d.factor;
-        t = RuleShape(s.basis_size, static_cast<uint32_t>(std::clamp<long>(std::lround(a), 1, V)),
-                      reference);
-        break;
-      }
-      case Kind::kBasisBits:
-        t.basis_bits = static_cast<uint32_t>(std::clamp<int>(int(s.basis_bits) + direction, 8, 24));
-        break;
-    }
-    if (!rc_.search_basis_bits) t.basis_bits = base_.basis_bits;
-    if (SameShape(t, s)) return std::nullopt;
-    return t;
+  callbacks.try_shape = [this](const TrialShape& shape, PatternAxis axis,
+                               int direction) -> Result<std::optional<TrialShape>> {
+    const Evaluated reference = best_->best;  // TryShape may replace best_
+    DDC_ASSIGN_OR_RETURN(const bool took,
+                         TryShape(shape, &reference, axis != PatternAxis::kBasisBits));
+    if (!took) return std::optional<TrialShape>();
+    if (axis == PatternAxis::kBasisBits) bits_offset_ += direction;  // the rule follows a win
+    return std::optional<TrialShape>(best_->shape);
   };
-  const int rounds = rc_.effort >= 2 ? 2 : 1;
-  for (int round = 0; round < rounds; ++round) {
-    bool improved_round = false;
-    for (const Dim& d : dims) {
-      if (d.kind == Kind::kBasisSize && best_->shape.basis_size == 0) continue;
-      if (d.kind == Kind::kAnchors && best_->shape.anchor_count == 0) continue;
-      for (int direction : {+1, -1}) {
-        bool improved_here = false;
-        for (int step = 0; step < 3 && BudgetLeft(); ++step) {
-          const std::optional<Shape> next = moved(best_->shape, d, direction);
-          if (!next) break;
-          const Evaluated reference = best_->best;
-          DDC_ASSIGN_OR_RETURN(const bool took,
-                               TryShape(*next, &reference, d.kind != Kind::kBasisBits));
-          if (!took) break;
-          if (d.kind == Kind::kBasisBits) bits_offset_ += direction;
-          improved_here = improved_round = true;
-        }
-        if (improved_here) break;  // the opposite direction was the worse side
-      }
-    }
-    if (!improved_round) break;
-  }
-  return OkStatus();
+  return PatternSearch(best_->shape, options, callbacks).status();
 }
 
 Status Searcher::Run() {
@@ -460,8 +419,8 @@ Status Searcher::Run() {
       // or relates STED to KG so that the KG rule applies (STED targets).
       // The probe is a trial, not a search: when the first shape below is the probe's (small
       // meshes, whose r rule gives kProbeBasisSize), its step search starts from this trial.
-      const Shape probe_shape = RuleShape(std::min<uint32_t>(MaxRank(), kProbeBasisSize),
-                                          anchor_count, nullptr);
+      const TrialShape probe_shape =
+          RuleShape(std::min<uint32_t>(MaxRank(), kProbeBasisSize), anchor_count, nullptr);
       DDC_ASSIGN_OR_RETURN(probe, Trial(probe_shape, kStartDeltaBits, /*measure=*/!RateTarget()));
       if (RateTarget()) {
         double variable = 0;
@@ -500,7 +459,7 @@ Status Searcher::Run() {
       if (!took) break;
     }
   }
-  DDC_RETURN_IF_ERROR(PatternSearch());
+  DDC_RETURN_IF_ERROR(RunPatternSearch());
   return Finish();
 }
 

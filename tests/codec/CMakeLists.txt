@@ -47,5 +47,8 @@ target_link_libraries(codec_hostile_header_tests PRIVATE codec_hostile_streams)
 target_link_options(codec_hostile_header_tests PRIVATE
   -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign)
 
-# Rate control's search on synthetic functions (issue 22): the 1-D step search.
-ddc_add_gtest(NAME codec_rate_search_tests SOURCES step_search_test.cc)
+# Rate control's searches on synthetic functions (issue 22): the 1-D step search, the pattern
+# search.
+ddc_add_gtest(NAME codec_rate_search_tests SOURCES
+  pattern_search_test.cc
+  step_search_test.cc)
