@@ -128,7 +128,8 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   auto* preset_opt = app.add_option("--preset", line->preset_name, "small, balanced or high")
                          ->capture_default_str();
   app.add_option("--laplacian", line->laplacian_name,
-                 "dd, dd-asym, mv-average, cotan-average, tutte or kirchhoff")
+                 ddc::LaplacianKindNames(ddc::IsStreamLaplacian) +
+                     " (also dd-symmetric, dd-asymmetric: older names of dd, dd-asym)")
       ->capture_default_str();
   auto* basis_size_opt =
       app.add_option("--basis-size", options.basis_size,
@@ -267,7 +268,8 @@ int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, R
   ddc::RateControlOptions& rc = request->rc;
   rc = line.rc;
 
-  const ddc::Result<ddc::LaplacianKind> kind = ddc::ParseLaplacianKind(line.laplacian_name);
+  const ddc::Result<ddc::LaplacianKind> kind =
+      ddc::ParseLaplacianKind(line.laplacian_name, ddc::IsStreamLaplacian);
   if (!kind.ok()) return fail(kind.status(), Phase::kUsage);
   options.laplacian = kind.value();
   const ddc::Result<ddc::EncoderPreset> preset = ddc::FindEncoderPreset(line.preset_name);

@@ -70,7 +70,8 @@ struct Common {
 void AddCommon(CLI::App* sub, Common* c, const char* default_kind) {
   c->laplacian = default_kind;
   sub->add_option("--laplacian", c->laplacian,
-                  "kirchhoff, tutte, cotan, cotan-area, sym-cotan, mean-value, dd, dd-asym")
+                  ddc::LaplacianKindNames(ddc::IsProcessingLaplacian) +
+                      " (also dd-symmetric, dd-asymmetric: older names of dd, dd-asym)")
       ->capture_default_str();
   sub->add_option("--dd-ridge", c->dd_ridge, "DD fit ridge toward 1/deg weights (0 = thesis DD)")
       ->capture_default_str();
@@ -101,7 +102,8 @@ Result<ddc::TriangleMesh> ReadFrame(const std::string& path, uint32_t frame) {
 
 Result<ddc::LaplacianOptions> MakeLaplacian(const Common& c, uint32_t num_vertices) {
   ddc::LaplacianOptions options;
-  Result<ddc::OperatorKind> kind = ddc::ParseOperatorKind(c.laplacian);
+  Result<ddc::LaplacianKind> kind =
+      ddc::ParseLaplacianKind(c.laplacian, ddc::IsProcessingLaplacian);
   if (!kind.ok()) return kind.status();
   options.kind = kind.value();
   options.dd_ridge = c.dd_ridge;

@@ -1,9 +1,10 @@
-# base/: the ground types every layer uses (Status/Result, AnimatedMesh), the frame-name rule
-# that files and streams share, and their helpers. The lowest layer: depends on nothing.
+# base/: the ground types every layer uses (Status/Result, AnimatedMesh, the LaplacianKind
+# names), the frame-name rule that files and streams share, and their helpers. The lowest layer: depends on nothing.
 ddc_add_layer(NAME base SOURCES
   animation.cc
   bounding_box.cc
   frame_names.cc
+  laplacian_kind.cc
   natural_sort.cc
   parallel.cc
   status.cc)

@@ -2,7 +2,6 @@
 # decoder that join the modules. *_encoder.* files are encoder-only, *_decoder.* decoder-only,
 # *_shared.* both: codec_dec holds the shared and decoder files, codec_enc the encoder's.
 ddc_add_layer(NAME codec_dec DEPENDS base bitstream pca laplacian connectivity SOURCES
-  laplacian_kind.cc
   # shared
   anchored_solver_shared.cc
   average_frame_shared.cc

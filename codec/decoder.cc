@@ -318,6 +318,11 @@ Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, Reco
       DDC_ASSIGN_OR_RETURN(L, GeometricLaplacian(parameters.laplacian, topology, Eigen::MatrixXd()));
       break;
     }
+    case LaplacianKind::kCotan:
+    case LaplacianKind::kCotanArea:
+    case LaplacianKind::kSymCotan:
+    case LaplacianKind::kMeanValue:
+      return Status(StatusCode::kInternal, "a stream parameter holds a kind no stream has");
   }
   clock.Record(&ReconstructTimings::operator_s);
   DDC_ASSIGN_OR_RETURN(AnchoredSolver solver,

@@ -134,8 +134,15 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
       DDC_ASSIGN_OR_RETURN(choice.L, GeometricLaplacian(options.laplacian, topology, average_frame));
       return choice;
     }
+    case LaplacianKind::kCotan:
+    case LaplacianKind::kCotanArea:
+    case LaplacianKind::kSymCotan:
+    case LaplacianKind::kMeanValue:
+      break;  // ValidateEncoderOptions rejects them first
   }
-  return Status(StatusCode::kInvalidArgument, "unknown Laplacian kind");
+  return Status(StatusCode::kInvalidArgument, std::string("Laplacian kind ") +
+                                                  LaplacianKindName(options.laplacian) +
+                                                  " is not a stream kind");
 }
 
 // The target of the PCA's KG rule, for the vertices triangles reference: unreferenced ones (a

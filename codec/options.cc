@@ -29,8 +29,9 @@ const char* StreamSectionName(StreamSection section) {
 }
 
 Status ValidateEncoderOptions(const EncoderOptions& o) {
-  if (std::string(LaplacianKindName(o.laplacian)) == "unknown") {
-    return OutOfRange("laplacian", "one of the LaplacianKind values");
+  if (!IsStreamLaplacian(o.laplacian)) {
+    return OutOfRange("laplacian", "a stream kind (" + LaplacianKindNames(IsStreamLaplacian) +
+                                       "), got " + LaplacianKindName(o.laplacian));
   }
   if (o.basis_size == 0 && !(o.target_pca_kg > 0 && std::isfinite(o.target_pca_kg))) {
     return OutOfRange("target_pca_kg", "positive and finite when basis_size is 0");

@@ -70,18 +70,23 @@ Result<Eigen::SparseMatrix<double>> GeometricLaplacian(LaplacianKind kind,
                                                        const Eigen::MatrixXd& average_frame) {
   switch (kind) {
     case LaplacianKind::kTutte:
-      return laplacian::BuildCombinatorialLaplacian(laplacian::LaplacianKind::kTutte, topology);
+      return laplacian::BuildCombinatorialLaplacian(LaplacianKind::kTutte, topology);
     case LaplacianKind::kKirchhoff:
-      return laplacian::BuildCombinatorialLaplacian(laplacian::LaplacianKind::kKirchhoff, topology);
+      return laplacian::BuildCombinatorialLaplacian(LaplacianKind::kKirchhoff, topology);
     case LaplacianKind::kMeanValueAverage:
-      return laplacian::BuildLaplacian(laplacian::LaplacianKind::kMeanValue, topology, average_frame);
+      return laplacian::BuildLaplacian(LaplacianKind::kMeanValue, topology, average_frame);
     case LaplacianKind::kCotanAverage:
-      return laplacian::BuildLaplacian(laplacian::LaplacianKind::kCotan, topology, average_frame);
+      return laplacian::BuildLaplacian(LaplacianKind::kCotan, topology, average_frame);
     case LaplacianKind::kDd:
     case LaplacianKind::kDdAsymmetric:
+      return Status(StatusCode::kInternal, "GeometricLaplacian called for a fitted kind");
+    case LaplacianKind::kCotan:
+    case LaplacianKind::kCotanArea:
+    case LaplacianKind::kSymCotan:
+    case LaplacianKind::kMeanValue:
       break;
   }
-  return Status(StatusCode::kInternal, "GeometricLaplacian called for a fitted kind");
+  return Status(StatusCode::kInternal, "GeometricLaplacian called for a kind no stream has");
 }
 
 }  // namespace ddc::codec

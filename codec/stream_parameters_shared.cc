@@ -33,7 +33,7 @@ uint32_t HeaderFlags(LaplacianKind kind, bool vertex_order_kept) {
 Result<LaplacianKind> LaplacianKindFromHeaderFlags(uint32_t flags) {
   DDC_FAIL_IF((flags & ~kHeaderKnownFlags) != 0, kCorruptData, "header: unknown flag bits");
   const uint32_t kind = (flags >> kHeaderLaplacianShift) & 0xFFu;
-  DDC_FAIL_IF(kind > static_cast<uint32_t>(LaplacianKind::kKirchhoff), kCorruptData,
+  DDC_FAIL_IF(!IsStreamLaplacian(static_cast<LaplacianKind>(kind)), kCorruptData,
               "header: unknown Laplacian kind " + std::to_string(kind));
   return static_cast<LaplacianKind>(kind);
 }

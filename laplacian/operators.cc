@@ -177,37 +177,11 @@ std::vector<double> EdgeToSlots(const MeshTopology& topology, const std::vector<
 
 }  // namespace
 
-const char* LaplacianKindName(LaplacianKind kind) {
-  switch (kind) {
-    case LaplacianKind::kKirchhoff:
-      return "kirchhoff";
-    case LaplacianKind::kTutte:
-      return "tutte";
-    case LaplacianKind::kCotan:
-      return "cotan";
-    case LaplacianKind::kCotanArea:
-      return "cotan-area";
-    case LaplacianKind::kSymCotan:
-      return "sym-cotan";
-    case LaplacianKind::kMeanValue:
-      return "mean-value";
-    case LaplacianKind::kDdSymmetric:
-      return "dd-symmetric";
-    case LaplacianKind::kDdAsymmetric:
-      return "dd-asymmetric";
-  }
-  return "unknown";
-}
-
-bool IsSymmetricKind(LaplacianKind kind) {
-  return kind == LaplacianKind::kKirchhoff || kind == LaplacianKind::kSymCotan ||
-         kind == LaplacianKind::kDdSymmetric;
-}
-
 bool HasUnitSums(LaplacianKind kind) {
   return kind == LaplacianKind::kTutte || kind == LaplacianKind::kCotan ||
-         kind == LaplacianKind::kMeanValue || kind == LaplacianKind::kDdSymmetric ||
-         kind == LaplacianKind::kDdAsymmetric;
+         kind == LaplacianKind::kMeanValue || kind == LaplacianKind::kDd ||
+         kind == LaplacianKind::kDdAsymmetric || kind == LaplacianKind::kMeanValueAverage ||
+         kind == LaplacianKind::kCotanAverage;
 }
 
 Result<SpMat> BuildCombinatorialLaplacian(LaplacianKind kind, const MeshTopology& topology) {
@@ -231,8 +205,17 @@ Result<SpMat> BuildLaplacian(LaplacianKind kind, const MeshTopology& topology,
   OperatorStats local_stats;
   if (stats == nullptr) stats = &local_stats;
   *stats = OperatorStats();
-  if (kind == LaplacianKind::kDdSymmetric || kind == LaplacianKind::kDdAsymmetric) {
+  if (kind == LaplacianKind::kDd || kind == LaplacianKind::kDdAsymmetric) {
     return InvalidArgument("Data Dependent Laplacians come from FitSymmetricDd / FitAsymmetricDd");
+  }
+  if (kind == LaplacianKind::kMeanValueAverage || kind == LaplacianKind::kCotanAverage) {
+    return InvalidArgument(std::string(LaplacianKindName(kind)) +
+                           " is a stream kind: build mean-value or cotan on the average frame");
+  }
+  if (kind != LaplacianKind::kKirchhoff && kind != LaplacianKind::kTutte &&
+      kind != LaplacianKind::kCotan && kind != LaplacianKind::kCotanArea &&
+      kind != LaplacianKind::kSymCotan && kind != LaplacianKind::kMeanValue) {
+    return InvalidArgument("unknown Laplacian kind " + std::to_string(static_cast<int>(kind)));
   }
   DDC_RETURN_IF_ERROR(CheckPositions(topology, positions));
   if (kind == LaplacianKind::kKirchhoff || kind == LaplacianKind::kTutte) {

@@ -23,7 +23,7 @@
 //   kMeanValue    (tan(a-/2) + tan(a+/2)) / |x_j - x_i|, rows    n  y  y  y  n
 //                 normalized (Floater 2003, "Mean value
 //                 coordinates")
-//   kDdSymmetric  fitted per edge (dd_fit.h, thesis §5.2)        y  n  n  y  n
+//   kDd           fitted per edge (dd_fit.h, thesis §5.2)        y  n  n  y  n
 //   kDdAsymmetric fitted per (vertex, neighbour) (§6.3.4)        n  n  n  y  n
 // (1) similar to a PSD matrix (D^-1 K), real non-positive spectrum. (2) same, for
 // non-negative cotangent weights. (3) the FEM stiffness matrix: PSD for any triangulation,
@@ -50,28 +50,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "ddcodec/laplacian_kind.h"
 #include "ddcodec/status.h"
 #include "laplacian/mesh_topology.h"
 
 namespace ddc::laplacian {
 
-enum class LaplacianKind {
-  kKirchhoff,
-  kTutte,
-  kCotan,
-  kCotanArea,
-  kSymCotan,
-  kMeanValue,
-  kDdSymmetric,
-  kDdAsymmetric,
-};
-
-// "kirchhoff", "tutte", "cotan", "cotan-area", "sym-cotan", "mean-value", "dd-symmetric",
-// "dd-asymmetric".
-const char* LaplacianKindName(LaplacianKind kind);
-// Symmetric by construction (kKirchhoff, kSymCotan, kDdSymmetric).
-bool IsSymmetricKind(LaplacianKind kind);
-// Rows sum to one off the diagonal (kTutte, kCotan, kMeanValue, both DD kinds).
+// Kinds are ddc::LaplacianKind (ddcodec/laplacian_kind.h). The stream kinds mv-average and
+// cotan-average are kMeanValue and kCotan built on a frame the codec chooses; here they are
+// rejected so that the frame stays the caller's explicit choice.
+// Rows sum to one off the diagonal (kTutte, kCotan, kMeanValue, both DD kinds, and the
+// stream kinds built from them).
 bool HasUnitSums(LaplacianKind kind);
 
 inline constexpr double kMaxCotangent = 1e5;
@@ -90,7 +79,8 @@ struct OperatorStats {
 // the geometry only through angles, lengths and areas. kKirchhoff and kTutte ignore the
 // positions (pass any V x 3 matrix, or use BuildCombinatorialLaplacian()).
 // Returns V x V with the convention above; stats (optional) counts degenerate events.
-// Errors (kInvalidArgument): positions not V x 3, a non-finite coordinate, a DD kind.
+// Errors (kInvalidArgument): positions not V x 3, a non-finite coordinate, a DD kind, a
+// stream *-average kind, a value outside the enum.
 // Thread-safe; O(F + E).
 Result<Eigen::SparseMatrix<double>> BuildLaplacian(LaplacianKind kind, const MeshTopology& topology,
                                                    const Eigen::MatrixXd& positions,

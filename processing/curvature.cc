@@ -19,7 +19,7 @@ Result<std::vector<double>> EstimateMeanCurvature(const TriangleMesh& mesh,
                          processing::BuildOperator(laplacian, topology, x));
     const Eigen::MatrixXd delta = op.L * x;
     const Eigen::MatrixXd normals = processing::AreaWeightedNormals(topology.faces(), x);
-    const bool area_normalized = laplacian.kind == OperatorKind::kCotanArea;
+    const bool area_normalized = laplacian.kind == LaplacianKind::kCotanArea;
     std::vector<double> h(mesh.num_vertices, 0.0);
     const auto& offsets = topology.ring_offsets();
     const auto& neighbors = topology.ring_neighbors();

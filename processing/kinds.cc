@@ -10,32 +10,14 @@
 namespace ddc {
 namespace {
 
-constexpr const char* kKindNames[] = {"kirchhoff", "tutte",      "cotan", "cotan-area",
-                                      "sym-cotan", "mean-value", "dd",    "dd-asym"};
 constexpr const char* kMethodNames[] = {"iterative", "taubin", "implicit"};
 constexpr const char* kInterpolationNames[] = {"linear", "rotation"};
 
 }  // namespace
 
-const char* OperatorKindName(OperatorKind kind) {
-  const int i = static_cast<int>(kind);
-  return i >= 0 && i < 8 ? kKindNames[i] : "unknown";
-}
-
-Result<OperatorKind> ParseOperatorKind(const std::string& name) {
-  for (int i = 0; i < 8; ++i) {
-    if (name == kKindNames[i]) return static_cast<OperatorKind>(i);
-  }
-  if (name == "dd-symmetric") return OperatorKind::kDd;
-  if (name == "dd-asymmetric") return OperatorKind::kDdAsymmetric;
-  return InvalidArgument(
-      "unknown Laplacian kind \"" + name +
-      "\" (kirchhoff, tutte, cotan, cotan-area, sym-cotan, mean-value, dd, dd-asym)");
-}
-
-bool IsSymmetricLaplacian(OperatorKind kind) {
-  return kind == OperatorKind::kKirchhoff || kind == OperatorKind::kSymCotan ||
-         kind == OperatorKind::kDd;
+bool IsProcessingLaplacian(LaplacianKind kind) {
+  return kind != LaplacianKind::kMeanValueAverage && kind != LaplacianKind::kCotanAverage &&
+         std::string(LaplacianKindName(kind)) != "unknown";
 }
 
 const char* SmoothingMethodName(SmoothingMethod method) {

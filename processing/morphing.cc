@@ -83,8 +83,8 @@ Result<TriangleMesh> Morph(const TriangleMesh& source, const TriangleMesh& targe
     const Eigen::MatrixXd x1 = processing::ToMatrix(target.positions, n);
     SpMat L0, L1;
     double scale = 1.0;
-    if (options.laplacian.kind == OperatorKind::kDd ||
-        options.laplacian.kind == OperatorKind::kDdAsymmetric) {
+    if (options.laplacian.kind == LaplacianKind::kDd ||
+        options.laplacian.kind == LaplacianKind::kDdAsymmetric) {
       Eigen::MatrixXd both(n, 6);
       both << x0, x1;
       DDC_ASSIGN_OR_RETURN(const processing::Operator op,

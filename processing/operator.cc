@@ -9,28 +9,6 @@
 
 namespace ddc::processing {
 
-laplacian::LaplacianKind ToInternalKind(OperatorKind kind) {
-  switch (kind) {
-    case OperatorKind::kKirchhoff:
-      return laplacian::LaplacianKind::kKirchhoff;
-    case OperatorKind::kTutte:
-      return laplacian::LaplacianKind::kTutte;
-    case OperatorKind::kCotan:
-      return laplacian::LaplacianKind::kCotan;
-    case OperatorKind::kCotanArea:
-      return laplacian::LaplacianKind::kCotanArea;
-    case OperatorKind::kSymCotan:
-      return laplacian::LaplacianKind::kSymCotan;
-    case OperatorKind::kMeanValue:
-      return laplacian::LaplacianKind::kMeanValue;
-    case OperatorKind::kDd:
-      return laplacian::LaplacianKind::kDdSymmetric;
-    case OperatorKind::kDdAsymmetric:
-      return laplacian::LaplacianKind::kDdAsymmetric;
-  }
-  return laplacian::LaplacianKind::kTutte;
-}
-
 Eigen::MatrixXd ToMatrix(const std::vector<double>& positions, uint32_t num_vertices) {
   Eigen::MatrixXd x(num_vertices, 3);
   for (uint32_t v = 0; v < num_vertices; ++v) {
@@ -57,12 +35,12 @@ Result<Operator> BuildOperator(const LaplacianOptions& options,
                                const Eigen::MatrixXd& positions, const Eigen::MatrixXd* dd_data) {
   const uint32_t n = topology.num_vertices();
   Operator op;
-  const int kind_value = static_cast<int>(options.kind);
-  DDC_FAIL_IF(kind_value < 0 || kind_value > static_cast<int>(OperatorKind::kDdAsymmetric),
-              kInvalidArgument, "unknown Laplacian kind " + std::to_string(kind_value));
-  const laplacian::LaplacianKind kind = ToInternalKind(options.kind);
-  if (kind == laplacian::LaplacianKind::kDdSymmetric ||
-      kind == laplacian::LaplacianKind::kDdAsymmetric) {
+  const LaplacianKind kind = options.kind;
+  DDC_FAIL_IF(!IsProcessingLaplacian(kind), kInvalidArgument,
+              std::string("Laplacian kind ") + LaplacianKindName(kind) + " (" +
+                  std::to_string(static_cast<int>(kind)) + ") is not a processing kind (valid: " +
+                  LaplacianKindNames(IsProcessingLaplacian) + ")");
+  if (kind == LaplacianKind::kDd || kind == LaplacianKind::kDdAsymmetric) {
     DDC_FAIL_IF(!(options.dd_ridge >= 0.0) || !std::isfinite(options.dd_ridge), kInvalidArgument,
                 "dd_ridge must be finite and >= 0");
     Eigen::MatrixXd training;
@@ -89,7 +67,7 @@ Result<Operator> BuildOperator(const LaplacianOptions& options,
     }
     laplacian::DdFitOptions fit_options;
     fit_options.ridge = options.dd_ridge;
-    if (kind == laplacian::LaplacianKind::kDdSymmetric) {
+    if (kind == LaplacianKind::kDd) {
       DDC_ASSIGN_OR_RETURN(laplacian::DdFit fit,
                            laplacian::FitSymmetricDd(topology, *data, fit_options));
       op.L = std::move(fit.laplacian);
@@ -101,7 +79,7 @@ Result<Operator> BuildOperator(const LaplacianOptions& options,
     }
   } else {
     DDC_ASSIGN_OR_RETURN(op.L, laplacian::BuildLaplacian(kind, topology, positions));
-    op.symmetric = laplacian::IsSymmetricKind(kind);
+    op.symmetric = IsSymmetricLaplacian(kind);
   }
   double sum = 0.0;
   uint32_t count = 0;

@@ -20,8 +20,6 @@ namespace ddc::processing {
 
 using SpMat = Eigen::SparseMatrix<double>;
 
-laplacian::LaplacianKind ToInternalKind(OperatorKind kind);
-
 // positions (3 per vertex) as a V x 3 matrix, and back.
 Eigen::MatrixXd ToMatrix(const std::vector<double>& positions, uint32_t num_vertices);
 std::vector<double> FromMatrix(const Eigen::MatrixXd& positions);
@@ -34,7 +32,8 @@ struct Operator {
 
 // L of options.kind. Geometric kinds are built on `positions` (V x 3). DD kinds are fitted
 // on options.dd_training_frames when non-empty (V x 3n), else on `dd_data` (V x k; when null,
-// on `positions`). Errors: kInvalidArgument (bad sizes, negative ridge), the DD fit's errors.
+// on `positions`). Errors: kInvalidArgument (not IsProcessingLaplacian, bad sizes, negative
+// ridge), the DD fit's errors.
 Result<Operator> BuildOperator(const LaplacianOptions& options,
                                const laplacian::MeshTopology& topology,
                                const Eigen::MatrixXd& positions,

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", options.threads, "encoder threads (0: all cores)");
   app.add_flag("--json", json, "one JSON object instead of text");
   CLI11_PARSE(app, argc, argv);
-  const auto kind = ddc::ParseLaplacianKind(kind_name);
+  const auto kind = ddc::ParseLaplacianKind(kind_name, ddc::IsStreamLaplacian);
   if (!kind.ok()) {
     std::fprintf(stderr, "%s\n", kind.status().ToString().c_str());
     return 2;

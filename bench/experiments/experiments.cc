@@ -36,14 +36,14 @@
 
 namespace {
 
-using ddc::OperatorKind;
+using ddc::LaplacianKind;
 using ddc::TriangleMesh;
 using SpMat = Eigen::SparseMatrix<double>;
 
-constexpr OperatorKind kKinds[] = {OperatorKind::kKirchhoff, OperatorKind::kTutte,
-                                    OperatorKind::kCotan,     OperatorKind::kCotanArea,
-                                    OperatorKind::kSymCotan,  OperatorKind::kMeanValue,
-                                    OperatorKind::kDd,        OperatorKind::kDdAsymmetric};
+constexpr LaplacianKind kKinds[] = {LaplacianKind::kKirchhoff, LaplacianKind::kTutte,
+                                    LaplacianKind::kCotan,     LaplacianKind::kCotanArea,
+                                    LaplacianKind::kSymCotan,  LaplacianKind::kMeanValue,
+                                    LaplacianKind::kDd,        LaplacianKind::kDdAsymmetric};
 constexpr const char* kNoThesis = "thesis value not available here";
 
 std::string sequences_root;
@@ -57,14 +57,14 @@ T OrDie(ddc::Result<T> r, const char* what) {
   return std::move(r).value();
 }
 
-ddc::LaplacianOptions Options(OperatorKind kind, double ridge = ddc::LaplacianOptions{}.dd_ridge) {
+ddc::LaplacianOptions Options(LaplacianKind kind, double ridge = ddc::LaplacianOptions{}.dd_ridge) {
   ddc::LaplacianOptions o;
   o.kind = kind;
   o.dd_ridge = ridge;
   return o;
 }
 
-std::string KindLabel(OperatorKind kind) { return ddc::OperatorKindName(kind); }
+std::string KindLabel(LaplacianKind kind) { return ddc::LaplacianKindName(kind); }
 
 // The operator of a kind on a static mesh (DD fitted on its own positions), internal form.
 ddc::processing::Operator OperatorOf(const TriangleMesh& mesh, const ddc::LaplacianOptions& o,
@@ -188,11 +188,11 @@ void LinearPrecision() {
   };
   const char* expected[] = {"no", "no", "yes", "yes", "yes", "yes", "no", "no"};
   int i = 0;
-  for (OperatorKind kind : kKinds) {
+  for (LaplacianKind kind : kKinds) {
     std::printf("| %s | %.3g | %.3g | %s |\n", KindLabel(kind).c_str(), error(small, Options(kind)),
                 error(large, Options(kind)), expected[i++]);
   }
-  for (OperatorKind kind : {OperatorKind::kDd, OperatorKind::kDdAsymmetric}) {
+  for (LaplacianKind kind : {LaplacianKind::kDd, LaplacianKind::kDdAsymmetric}) {
     std::printf("| %s, ridge 0 | %.3g | %.3g | no |\n", KindLabel(kind).c_str(),
                 error(small, Options(kind, 0.0)), error(large, Options(kind, 0.0)));
   }
@@ -236,10 +236,10 @@ void Definiteness() {
   std::printf(" thesis |\n|---|");
   for (size_t i = 0; i <= cases.size(); ++i) std::printf("---|");
   std::printf("\n");
-  for (OperatorKind kind : kKinds) {
+  for (LaplacianKind kind : kKinds) {
     std::printf("| %s |", KindLabel(kind).c_str());
     for (const Case& c : cases) {
-      const bool dd = kind == OperatorKind::kDd || kind == OperatorKind::kDdAsymmetric;
+      const bool dd = kind == LaplacianKind::kDd || kind == LaplacianKind::kDdAsymmetric;
       if (c.frames && !dd) {
         std::printf(" (as frame 0) |");
         continue;
@@ -346,7 +346,7 @@ void CurvatureCorrelation() {
     normals.row(b) += n;
     normals.row(c) += n;
   }
-  for (OperatorKind kind : kKinds) {
+  for (LaplacianKind kind : kKinds) {
     const auto h = OrDie(ddc::EstimateMeanCurvature(mesh, Options(kind)), "curvature");
     const Eigen::MatrixXd delta = OperatorOf(mesh, Options(kind)).L * x;
     std::vector<double> estimate, projected;
@@ -403,7 +403,7 @@ void Parameterization() {
     std::printf("**%s**: %u vertices, %zu triangles\n\n", c.name.c_str(), c.mesh.num_vertices,
                 c.mesh.num_triangles());
     std::printf("| operator | sum | max | mean | flipped | thesis |\n|---|---|---|---|---|---|\n");
-    for (OperatorKind kind : kKinds) {
+    for (LaplacianKind kind : kKinds) {
       const auto p = ddc::ParameterizeDisk(c.mesh, Options(kind));
       if (!p.ok()) {
         std::printf("| %s | %s | | | | |\n", KindLabel(kind).c_str(),
@@ -466,7 +466,7 @@ void LsMeshesAndEditing() {
     std::printf(
         "| operator | LS mesh Δangle | LS ΔA/A | LS RMS | edit Δangle | edit ΔA/A | thesis |\n"
         "|---|---|---|---|---|---|---|\n");
-    for (OperatorKind kind : kKinds) {
+    for (LaplacianKind kind : kKinds) {
       ddc::LsMeshOptions ls;
       ls.laplacian = Options(kind);
       ls.controls = controls;
@@ -529,18 +529,18 @@ void Conditioning() {
   Eigen::MatrixXd all(n, 3 * seq->frames.size());
   for (size_t f = 0; f < seq->frames.size(); ++f) all.middleCols(3 * f, 3) = seq->frames[f];
   std::vector<Row> rows;
-  for (OperatorKind kind :
-       {OperatorKind::kKirchhoff, OperatorKind::kTutte, OperatorKind::kCotan,
-        OperatorKind::kCotanArea, OperatorKind::kSymCotan, OperatorKind::kMeanValue}) {
+  for (LaplacianKind kind :
+       {LaplacianKind::kKirchhoff, LaplacianKind::kTutte, LaplacianKind::kCotan,
+        LaplacianKind::kCotanArea, LaplacianKind::kSymCotan, LaplacianKind::kMeanValue}) {
     rows.push_back({KindLabel(kind), Options(kind), nullptr});
   }
   for (double ridge : {0.0, 1e-4}) {
     const std::string r = ridge == 0.0 ? "ridge 0 (thesis DD)" : "ridge 1e-4";
-    rows.push_back({"dd, PCA r=55, " + r, Options(OperatorKind::kDd, ridge), &pca.coefficients});
-    rows.push_back({"dd-asym, PCA r=55, " + r, Options(OperatorKind::kDdAsymmetric, ridge),
+    rows.push_back({"dd, PCA r=55, " + r, Options(LaplacianKind::kDd, ridge), &pca.coefficients});
+    rows.push_back({"dd-asym, PCA r=55, " + r, Options(LaplacianKind::kDdAsymmetric, ridge),
                     &pca.coefficients});
   }
-  rows.push_back({"dd, all frames, ridge 1e-4", Options(OperatorKind::kDd), &all});
+  rows.push_back({"dd, all frames, ridge 1e-4", Options(LaplacianKind::kDd), &all});
   for (const Row& row : rows) {
     const auto op = OperatorOf(frame0, row.options, row.data);
     const SpMat N = OrDie(ddc::laplacian::NormalMatrix(op.L, anchors, op.scale), "normal matrix");

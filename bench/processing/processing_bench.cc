@@ -16,7 +16,7 @@
 
 namespace {
 
-using ddc::OperatorKind;
+using ddc::LaplacianKind;
 
 const ddc::TriangleMesh& Mesh() {
   static const ddc::TriangleMesh mesh = [] {
@@ -39,24 +39,24 @@ const ddc::TriangleMesh& Disk() {
   return disk;
 }
 
-constexpr OperatorKind kKinds[] = {OperatorKind::kTutte, OperatorKind::kCotan,
-                                    OperatorKind::kMeanValue, OperatorKind::kDd,
-                                    OperatorKind::kDdAsymmetric};
+constexpr LaplacianKind kKinds[] = {LaplacianKind::kTutte, LaplacianKind::kCotan,
+                                    LaplacianKind::kMeanValue, LaplacianKind::kDd,
+                                    LaplacianKind::kDdAsymmetric};
 
 void Args(benchmark::internal::Benchmark* b) {
-  for (OperatorKind kind : kKinds) b->Arg(static_cast<int>(kind));
+  for (LaplacianKind kind : kKinds) b->Arg(static_cast<int>(kind));
   b->Unit(benchmark::kMillisecond);
 }
 
 ddc::LaplacianOptions Kind(const benchmark::State& state) {
   ddc::LaplacianOptions o;
-  o.kind = static_cast<OperatorKind>(state.range(0));
+  o.kind = static_cast<LaplacianKind>(state.range(0));
   return o;
 }
 
 template <typename F>
 void Run(benchmark::State& state, F&& body) {
-  state.SetLabel(ddc::OperatorKindName(static_cast<OperatorKind>(state.range(0))));
+  state.SetLabel(ddc::LaplacianKindName(static_cast<LaplacianKind>(state.range(0))));
   for (auto _ : state) {
     auto result = body();
     if (!result.ok()) {

@@ -33,28 +33,16 @@
 
 #include "ddcodec/animation.h"
 #include "ddcodec/export.h"
+#include "ddcodec/laplacian_kind.h"
 #include "ddcodec/status.h"
 
 namespace ddc {
 
-// Names (OperatorKindName): "kirchhoff", "tutte", "cotan", "cotan-area", "sym-cotan",
-// "mean-value", "dd", "dd-asym". Append only.
-enum class OperatorKind : int {
-  kKirchhoff = 0,     // w = 1 (graph Laplacian)
-  kTutte = 1,         // w = 1 / deg(i)
-  kCotan = 2,         // cotangent weights normalized to unit row sums
-  kCotanArea = 3,     // (cot a + cot b) / (2 A_i), A_i Meyer's mixed area: Laplace-Beltrami
-  kSymCotan = 4,      // (cot a + cot b) / 2 (FEM stiffness, symmetric)
-  kMeanValue = 5,     // Floater's mean value weights, unit row sums
-  kDd = 6,            // Data Dependent, symmetric (thesis §5.2), unit row sums
-  kDdAsymmetric = 7,  // Data Dependent, one weight per (vertex, neighbour) (§6.3.4)
-};
-DDC_EXPORT const char* OperatorKindName(OperatorKind kind);  // never null
-// Inverse of OperatorKindName; also accepts "dd-symmetric" and "dd-asymmetric".
-// kInvalidArgument for anything else (the message lists the names).
-DDC_EXPORT Result<OperatorKind> ParseOperatorKind(const std::string& name);
-// True for kirchhoff, sym-cotan and dd.
-DDC_EXPORT bool IsSymmetricLaplacian(OperatorKind kind);
+// The kinds processing accepts (LaplacianOptions::kind): every LaplacianKind except the
+// stream kinds mv-average and cotan-average, which name the codec's choice of frame (use
+// mean-value or cotan). Every function fails with kInvalidArgument, listing these names, for
+// any other value.
+DDC_EXPORT bool IsProcessingLaplacian(LaplacianKind kind);
 
 // A static triangle mesh (one frame).
 struct TriangleMesh {
@@ -76,7 +64,7 @@ DDC_EXPORT TriangleMesh MeshFromFrame(const AnimatedMesh& animation, uint32_t f)
 DDC_EXPORT AnimatedMesh AnimationFromMesh(const TriangleMesh& mesh);
 
 struct LaplacianOptions {
-  OperatorKind kind = OperatorKind::kCotan;
+  LaplacianKind kind = LaplacianKind::kCotan;
   // Ridge rho of the DD fit toward 1/deg weights (laplacian/dd_fit.h; the library's
   // recommended 1e-4 by default, 0 = the thesis's unregularized DD). >= 0.
   double dd_ridge = 1e-4;
@@ -113,7 +101,7 @@ DDC_EXPORT Result<SmoothingMethod> ParseSmoothingMethod(const std::string& name)
 
 struct SmoothingOptions {
   SmoothingMethod method = SmoothingMethod::kTaubin;
-  LaplacianOptions laplacian = {OperatorKind::kTutte, 1e-4, {}};
+  LaplacianOptions laplacian = {LaplacianKind::kTutte, 1e-4, {}};
   // lambda' = lambda / s, mu' = mu / s with s = mean_i |L(i, i)| (file comment) when
   // rescale is true, else lambda' = lambda, mu' = mu.
   double lambda = 0.5;  // > 0 (explicit methods: <= 1 for stability with unit sums)
@@ -227,7 +215,7 @@ DDC_EXPORT Result<TriangleMesh> Morph(const TriangleMesh& source, const Triangle
 // control points, x minimizes |L x|^2 + sum_c (w_c s)^2 |x_c - p_c|^2. L is built on the
 // reference mesh's geometry (tutte and kirchhoff use only its connectivity; the default).
 struct LsMeshOptions {
-  LaplacianOptions laplacian = {OperatorKind::kTutte, 1e-4, {}};
+  LaplacianOptions laplacian = {LaplacianKind::kTutte, 1e-4, {}};
   std::vector<uint32_t> controls;         // control vertices
   std::vector<double> control_positions;  // controls.size() x 3; empty = reference positions
   std::vector<double> control_weights;    // controls.size() values > 0; empty = all 1

@@ -151,6 +151,15 @@ TEST(CodecTest, RejectsInvalidAnimationAndOptions) {
   EncoderOptions options;
   options.basis_bits = 40;
   EXPECT_EQ(Encode(animation, options).status().code(), StatusCode::kInvalidArgument);
+  for (LaplacianKind kind : kAllLaplacianKinds) {
+    if (IsStreamLaplacian(kind)) continue;
+    EncoderOptions processing_kind;
+    processing_kind.laplacian = kind;  // a processing operator no stream can carry
+    const Status refused = Encode(animation, processing_kind).status();
+    EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument) << LaplacianKindName(kind);
+    EXPECT_NE(refused.message().find(LaplacianKindNames(IsStreamLaplacian)), std::string::npos)
+        << refused.message();
+  }
   animation.positions[5] = std::numeric_limits<float>::quiet_NaN();
   EXPECT_EQ(Encode(animation, EncoderOptions()).status().code(), StatusCode::kInvalidArgument);
 }

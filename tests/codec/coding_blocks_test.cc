@@ -114,6 +114,12 @@ TEST(StreamParametersTest, RoundTripsAndRejectsBadFields) {
             LaplacianKind::kCotanAverage);
   EXPECT_FALSE(LaplacianKindFromHeaderFlags(1u << 20).ok());
   EXPECT_FALSE(LaplacianKindFromHeaderFlags(200u << kHeaderLaplacianShift).ok());
+  // The first value after the stream kinds belongs to a processing operator, not to a stream.
+  EXPECT_EQ(LaplacianKindFromHeaderFlags(uint32_t{static_cast<uint8_t>(LaplacianKind::kCotan)}
+                                         << kHeaderLaplacianShift)
+                .status()
+                .code(),
+            StatusCode::kCorruptData);
 }
 
 TEST(StreamParametersTest, MeanOriginIsReadFromVersion3AndAbsentBefore) {

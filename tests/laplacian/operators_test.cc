@@ -66,7 +66,7 @@ TEST_P(OperatorKindTest, IsSymmetricExactlyWhereClaimed) {
   for (const TestMesh& mesh : Meshes()) {
     const MeshTopology topo = Topology(mesh);
     const SpMat L = Build(GetParam(), topo, mesh.positions);
-    if (IsSymmetricKind(GetParam())) {
+    if (IsSymmetricLaplacian(GetParam())) {
       EXPECT_EQ(SymmetryError(L), 0.0);
     } else {
       EXPECT_GT(SymmetryError(L), 1e-6) << "irregular meshes make these operators asymmetric";
@@ -189,7 +189,7 @@ TEST(OperatorsTest, AssemblyRoundTripsSlotAndEdgeWeights) {
 TEST(OperatorsTest, RejectsDdKindsAndBadPositions) {
   const TestMesh sphere = testing::Icosphere(1);
   const MeshTopology topo = Topology(sphere);
-  EXPECT_EQ(BuildLaplacian(LaplacianKind::kDdSymmetric, topo, sphere.positions).status().code(),
+  EXPECT_EQ(BuildLaplacian(LaplacianKind::kDd, topo, sphere.positions).status().code(),
             StatusCode::kInvalidArgument);
   EXPECT_EQ(
       BuildLaplacian(LaplacianKind::kCotan, topo, sphere.positions.leftCols(2)).status().code(),
@@ -200,6 +200,19 @@ TEST(OperatorsTest, RejectsDdKindsAndBadPositions) {
             StatusCode::kInvalidArgument);
   EXPECT_EQ(BuildCombinatorialLaplacian(LaplacianKind::kCotan, topo).status().code(),
             StatusCode::kInvalidArgument);
+}
+
+TEST(OperatorsTest, RejectsStreamAverageKindsAndUnknownValues) {
+  // mv-average and cotan-average are the codec's mean-value and cotan on its average frame:
+  // the frame is the caller's to pass with the plain kind.
+  const TestMesh sphere = testing::Icosphere(1);
+  const MeshTopology topo = Topology(sphere);
+  for (LaplacianKind kind : {LaplacianKind::kMeanValueAverage, LaplacianKind::kCotanAverage,
+                             static_cast<LaplacianKind>(200)}) {
+    EXPECT_EQ(BuildLaplacian(kind, topo, sphere.positions).status().code(),
+              StatusCode::kInvalidArgument)
+        << LaplacianKindName(kind);
+  }
 }
 
 TEST(OperatorsTest, SymmetricPositiveOperatorsAreDefiniteModuloConstants) {

@@ -15,7 +15,7 @@ using ddc::testing::GeodesicSphere;
 using ddc::testing::Grid;
 using ddc::testing::GridDiagonal;
 
-LaplacianOptions Kind(OperatorKind kind) {
+LaplacianOptions Kind(LaplacianKind kind) {
   LaplacianOptions o;
   o.kind = kind;
   return o;
@@ -25,7 +25,7 @@ TEST(CurvatureTest, CotanAreaOnFineSphereIsWithinTwoPercentOfInverseRadius) {
   constexpr double kRadius = 2.0;
   const TriangleMesh sphere = GeodesicSphere(16, kRadius);  // 2562 vertices
   const Result<std::vector<double>> h =
-      EstimateMeanCurvature(sphere, Kind(OperatorKind::kCotanArea));
+      EstimateMeanCurvature(sphere, Kind(LaplacianKind::kCotanArea));
   ASSERT_TRUE(h.ok()) << h.status().ToString();
   ASSERT_EQ(h.value().size(), sphere.num_vertices);
   double worst = 0.0;
@@ -44,7 +44,7 @@ TEST(CurvatureTest, CotanAreaStaysNearInverseRadiusOnAnIrregularSphere) {
       const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
       for (int k = 0; k < 3; ++k) p[k] *= kRadius / r;
     }
-    const auto h = EstimateMeanCurvature(sphere, Kind(OperatorKind::kCotanArea));
+    const auto h = EstimateMeanCurvature(sphere, Kind(LaplacianKind::kCotanArea));
     ASSERT_TRUE(h.ok());
     double worst = 0.0, mean = 0.0;
     for (double value : h.value()) {
@@ -61,8 +61,8 @@ TEST(CurvatureTest, CotanAreaStaysNearInverseRadiusOnAnIrregularSphere) {
 TEST(CurvatureTest, SignFollowsTheOrientation) {
   const TriangleMesh sphere = GeodesicSphere(8, 1.0);
   const TriangleMesh inside_out = processing::testing::Flipped(sphere);
-  const auto out = EstimateMeanCurvature(sphere, Kind(OperatorKind::kCotanArea));
-  const auto in = EstimateMeanCurvature(inside_out, Kind(OperatorKind::kCotanArea));
+  const auto out = EstimateMeanCurvature(sphere, Kind(LaplacianKind::kCotanArea));
+  const auto in = EstimateMeanCurvature(inside_out, Kind(LaplacianKind::kCotanArea));
   ASSERT_TRUE(out.ok() && in.ok());
   for (uint32_t v = 0; v < sphere.num_vertices; ++v) {
     ASSERT_GT(out.value()[v], 0.0) << v;
@@ -74,17 +74,17 @@ TEST(CurvatureTest, GeometricKindsAgreeOnAFineSphere) {
   // Every geometric operator's normalized delta approximates 2H on a near-regular mesh
   // (exactly on a regular equilateral one).
   const TriangleMesh sphere = GeodesicSphere(16, 1.0);
-  for (OperatorKind kind :
-       {OperatorKind::kKirchhoff, OperatorKind::kTutte, OperatorKind::kCotan,
-        OperatorKind::kSymCotan, OperatorKind::kMeanValue}) {
+  for (LaplacianKind kind :
+       {LaplacianKind::kKirchhoff, LaplacianKind::kTutte, LaplacianKind::kCotan,
+        LaplacianKind::kSymCotan, LaplacianKind::kMeanValue}) {
     const auto h = EstimateMeanCurvature(sphere, Kind(kind));
-    ASSERT_TRUE(h.ok()) << OperatorKindName(kind);
+    ASSERT_TRUE(h.ok()) << LaplacianKindName(kind);
     double mean = 0.0;
     for (double value : h.value()) mean += value;
     mean /= sphere.num_vertices;
     // The combinatorial kinds do not see the icosphere's unequal edge lengths: ~19 % high.
-    const bool combinatorial = kind == OperatorKind::kKirchhoff || kind == OperatorKind::kTutte;
-    EXPECT_NEAR(mean, 1.0, combinatorial ? 0.25 : 0.05) << OperatorKindName(kind);
+    const bool combinatorial = kind == LaplacianKind::kKirchhoff || kind == LaplacianKind::kTutte;
+    EXPECT_NEAR(mean, 1.0, combinatorial ? 0.25 : 0.05) << LaplacianKindName(kind);
   }
 }
 
@@ -92,12 +92,12 @@ TEST(CurvatureTest, PlaneHasZeroCurvatureInsideForLinearPrecisionKinds) {
   TriangleMesh plane = Grid(12, 10, GridDiagonal::kAlternating, 3.0, 2.0);
   processing::testing::AddNoise(&plane, 0.05, 7, false);
   for (uint32_t v = 0; v < plane.num_vertices; ++v) plane.positions[3 * v + 2] = 0.0;
-  for (OperatorKind kind : {OperatorKind::kCotanArea, OperatorKind::kMeanValue}) {
+  for (LaplacianKind kind : {LaplacianKind::kCotanArea, LaplacianKind::kMeanValue}) {
     const auto h = EstimateMeanCurvature(plane, Kind(kind));
     ASSERT_TRUE(h.ok());
     for (uint32_t j = 1; j < 10; ++j) {
       for (uint32_t i = 1; i < 12; ++i) {
-        EXPECT_NEAR(h.value()[j * 13 + i], 0.0, 1e-9) << OperatorKindName(kind);
+        EXPECT_NEAR(h.value()[j * 13 + i], 0.0, 1e-9) << LaplacianKindName(kind);
       }
     }
   }
@@ -105,7 +105,7 @@ TEST(CurvatureTest, PlaneHasZeroCurvatureInsideForLinearPrecisionKinds) {
 
 TEST(CurvatureTest, DdKindsGiveFiniteValues) {
   const TriangleMesh sphere = GeodesicSphere(6, 1.0);
-  for (OperatorKind kind : {OperatorKind::kDd, OperatorKind::kDdAsymmetric}) {
+  for (LaplacianKind kind : {LaplacianKind::kDd, LaplacianKind::kDdAsymmetric}) {
     const auto h = EstimateMeanCurvature(sphere, Kind(kind));
     ASSERT_TRUE(h.ok()) << h.status().ToString();
     for (double value : h.value()) ASSERT_TRUE(std::isfinite(value));
@@ -119,29 +119,38 @@ TEST(CurvatureTest, RejectsInvalidMeshes) {
   mesh = GeodesicSphere(2, 1.0);
   mesh.positions[5] = std::nan("");
   EXPECT_EQ(EstimateMeanCurvature(mesh, {}).status().code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(EstimateMeanCurvature(GeodesicSphere(2, 1.0), Kind(static_cast<OperatorKind>(42)))
+  EXPECT_EQ(EstimateMeanCurvature(GeodesicSphere(2, 1.0), Kind(static_cast<LaplacianKind>(42)))
                 .status()
                 .code(),
             StatusCode::kInvalidArgument);
-  LaplacianOptions negative_ridge = Kind(OperatorKind::kDd);
+  LaplacianOptions negative_ridge = Kind(LaplacianKind::kDd);
   negative_ridge.dd_ridge = -1.0;
   EXPECT_EQ(EstimateMeanCurvature(GeodesicSphere(2, 1.0), negative_ridge).status().code(),
             StatusCode::kInvalidArgument);
-  LaplacianOptions bad = Kind(OperatorKind::kDd);
+  LaplacianOptions bad = Kind(LaplacianKind::kDd);
   bad.dd_training_frames = {1.0, 2.0};
   EXPECT_EQ(EstimateMeanCurvature(GeodesicSphere(2, 1.0), bad).status().code(),
             StatusCode::kInvalidArgument);
 }
 
-TEST(CurvatureTest, KindNamesRoundTrip) {
-  for (int i = 0; i < 8; ++i) {
-    const auto kind = static_cast<OperatorKind>(i);
-    const auto parsed = ParseOperatorKind(OperatorKindName(kind));
-    ASSERT_TRUE(parsed.ok());
-    EXPECT_EQ(parsed.value(), kind);
+TEST(CurvatureTest, AcceptsEveryKindButTheStreamAverages) {
+  int accepted = 0;
+  for (LaplacianKind kind : kAllLaplacianKinds) {
+    const bool stream_average =
+        kind == LaplacianKind::kMeanValueAverage || kind == LaplacianKind::kCotanAverage;
+    EXPECT_EQ(IsProcessingLaplacian(kind), !stream_average) << LaplacianKindName(kind);
+    accepted += IsProcessingLaplacian(kind) ? 1 : 0;
   }
-  EXPECT_EQ(ParseOperatorKind("dd-asymmetric").value(), OperatorKind::kDdAsymmetric);
-  EXPECT_FALSE(ParseOperatorKind("umbrella").ok());
+  EXPECT_EQ(accepted, 8);
+  EXPECT_FALSE(IsProcessingLaplacian(static_cast<LaplacianKind>(42)));
+  const auto refused =
+      EstimateMeanCurvature(GeodesicSphere(2, 1.0), Kind(LaplacianKind::kMeanValueAverage));
+  ASSERT_EQ(refused.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(refused.status().message().find(LaplacianKindNames(IsProcessingLaplacian)),
+            std::string::npos)
+      << refused.status().message();
+  EXPECT_EQ(LaplacianKindNames(IsProcessingLaplacian),
+            "dd, dd-asym, tutte, kirchhoff, cotan, cotan-area, sym-cotan, mean-value");
 }
 
 }  // namespace

@@ -32,8 +32,8 @@ std::vector<double> PositionsOf(const TriangleMesh& mesh, const std::vector<uint
 
 TEST(EditingTest, UnmovedHandlesReturnTheInput) {
   const TriangleMesh mesh = Surface();
-  for (int i = 0; i < 8; ++i) {
-    const auto kind = static_cast<OperatorKind>(i);
+  for (LaplacianKind kind : kAllLaplacianKinds) {
+    if (!IsProcessingLaplacian(kind)) continue;
     for (double handle_weight : {0.0, 1.0}) {
       EditOptions o;
       o.laplacian.kind = kind;
@@ -43,8 +43,8 @@ TEST(EditingTest, UnmovedHandlesReturnTheInput) {
       o.fixed = {0, 1, 2, 14};
       o.soft_anchors = {194, 30};
       const Result<TriangleMesh> edited = EditMesh(mesh, o);
-      ASSERT_TRUE(edited.ok()) << OperatorKindName(kind) << ": " << edited.status().ToString();
-      EXPECT_LT(MaxDifference(edited.value(), mesh), 1e-8) << OperatorKindName(kind);
+      ASSERT_TRUE(edited.ok()) << LaplacianKindName(kind) << ": " << edited.status().ToString();
+      EXPECT_LT(MaxDifference(edited.value(), mesh), 1e-8) << LaplacianKindName(kind);
     }
   }
 }
@@ -52,7 +52,7 @@ TEST(EditingTest, UnmovedHandlesReturnTheInput) {
 TEST(EditingTest, HardHandlesAndFixedVerticesLandExactly) {
   const TriangleMesh mesh = Surface();
   EditOptions o;
-  o.laplacian.kind = OperatorKind::kCotan;
+  o.laplacian.kind = LaplacianKind::kCotan;
   o.handles = {100};
   o.handle_positions = PositionsOf(mesh, o.handles);
   o.handle_positions[2] += 0.5;                             // lift the handle

@@ -18,7 +18,7 @@ TEST(LeastSquaresMeshTest, ControlsAtOnePointGiveThatPoint) {
   // Constants are in every Laplacian's null space: the least-squares mesh of controls all
   // at p is every vertex at p.
   const TriangleMesh mesh = GeodesicSphere(4, 1.0);
-  for (OperatorKind kind : {OperatorKind::kTutte, OperatorKind::kCotan, OperatorKind::kDd}) {
+  for (LaplacianKind kind : {LaplacianKind::kTutte, LaplacianKind::kCotan, LaplacianKind::kDd}) {
     LsMeshOptions o;
     o.laplacian.kind = kind;
     o.controls = {0, 50, 100};

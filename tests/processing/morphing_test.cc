@@ -32,9 +32,9 @@ void Pair(TriangleMesh* source, TriangleMesh* target) {
 TEST(MorphingTest, EndpointsReturnTheInputs) {
   TriangleMesh source, target;
   Pair(&source, &target);
-  for (OperatorKind kind :
-       {OperatorKind::kTutte, OperatorKind::kCotan, OperatorKind::kMeanValue, OperatorKind::kDd,
-        OperatorKind::kDdAsymmetric}) {
+  for (LaplacianKind kind :
+       {LaplacianKind::kTutte, LaplacianKind::kCotan, LaplacianKind::kMeanValue, LaplacianKind::kDd,
+        LaplacianKind::kDdAsymmetric}) {
     for (DeltaInterpolation interpolation :
          {DeltaInterpolation::kLinear, DeltaInterpolation::kRotation}) {
       MorphOptions o;
@@ -42,9 +42,9 @@ TEST(MorphingTest, EndpointsReturnTheInputs) {
       o.interpolation = interpolation;
       const auto at0 = Morph(source, target, 0.0, o);
       const auto at1 = Morph(source, target, 1.0, o);
-      ASSERT_TRUE(at0.ok() && at1.ok()) << OperatorKindName(kind) << at0.status().ToString();
-      EXPECT_LT(MaxDifference(at0.value(), source), 1e-8) << OperatorKindName(kind);
-      EXPECT_LT(MaxDifference(at1.value(), target), 1e-8) << OperatorKindName(kind);
+      ASSERT_TRUE(at0.ok() && at1.ok()) << LaplacianKindName(kind) << at0.status().ToString();
+      EXPECT_LT(MaxDifference(at0.value(), source), 1e-8) << LaplacianKindName(kind);
+      EXPECT_LT(MaxDifference(at1.value(), target), 1e-8) << LaplacianKindName(kind);
     }
   }
 }
@@ -81,7 +81,7 @@ TEST(MorphingTest, RotationKeepsARigidlyTurnedShapeItsSize) {
     p[1] = x;
   }
   MorphOptions o;
-  o.laplacian.kind = OperatorKind::kTutte;
+  o.laplacian.kind = LaplacianKind::kTutte;
   o.anchors = {0};
   auto radius = [](const TriangleMesh& m) {
     double c[3] = {0, 0, 0};

@@ -16,7 +16,7 @@ using ddc::testing::GridDiagonal;
 
 using namespace processing::testing;  // NOLINT: test helpers
 
-LaplacianOptions Kind(OperatorKind kind) {
+LaplacianOptions Kind(LaplacianKind kind) {
   LaplacianOptions o;
   o.kind = kind;
   return o;
@@ -40,10 +40,10 @@ TriangleMesh SphereCap() {
 
 TEST(ParameterizationTest, TutteAndMeanValueFlipNoTriangleOfADisk) {
   for (const TriangleMesh& disk : {BumpyDisk(), SphereCap()}) {
-    for (OperatorKind kind : {OperatorKind::kTutte, OperatorKind::kMeanValue}) {
+    for (LaplacianKind kind : {LaplacianKind::kTutte, LaplacianKind::kMeanValue}) {
       const Result<Parameterization> p = ParameterizeDisk(disk, Kind(kind));
       ASSERT_TRUE(p.ok()) << p.status().ToString();
-      EXPECT_EQ(p.value().flipped_triangles, 0u) << OperatorKindName(kind);
+      EXPECT_EQ(p.value().flipped_triangles, 0u) << LaplacianKindName(kind);
       EXPECT_GT(p.value().angle_distortion.mean, 0.0);
       EXPECT_LE(p.value().angle_distortion.mean, p.value().angle_distortion.max);
     }
@@ -52,7 +52,7 @@ TEST(ParameterizationTest, TutteAndMeanValueFlipNoTriangleOfADisk) {
 
 TEST(ParameterizationTest, BoundaryLiesOnTheUnitCircleByArcLength) {
   const TriangleMesh disk = BumpyDisk();
-  const auto p = ParameterizeDisk(disk, Kind(OperatorKind::kTutte));
+  const auto p = ParameterizeDisk(disk, Kind(LaplacianKind::kTutte));
   ASSERT_TRUE(p.ok());
   const auto& loop = p.value().boundary_loop;
   ASSERT_EQ(loop.size(), 2u * (16 + 14));
@@ -81,24 +81,24 @@ TEST(ParameterizationTest, LinearPrecisionReproducesAPlanarCircularDisk) {
   // back on itself up to a rotation; operators with linear precision then reproduce every
   // interior vertex (angle distortion ~0), Tutte does not.
   const TriangleMesh disk = PolarDisk(8, 24);
-  for (OperatorKind kind : {OperatorKind::kCotan, OperatorKind::kCotanArea,
-                             OperatorKind::kSymCotan, OperatorKind::kMeanValue}) {
+  for (LaplacianKind kind : {LaplacianKind::kCotan, LaplacianKind::kCotanArea,
+                             LaplacianKind::kSymCotan, LaplacianKind::kMeanValue}) {
     const auto p = ParameterizeDisk(disk, Kind(kind));
     ASSERT_TRUE(p.ok()) << p.status().ToString();
-    EXPECT_LT(p.value().angle_distortion.max, 1e-9) << OperatorKindName(kind);
+    EXPECT_LT(p.value().angle_distortion.max, 1e-9) << LaplacianKindName(kind);
     EXPECT_EQ(p.value().flipped_triangles, 0u);
   }
-  const auto tutte = ParameterizeDisk(disk, Kind(OperatorKind::kTutte));
+  const auto tutte = ParameterizeDisk(disk, Kind(LaplacianKind::kTutte));
   ASSERT_TRUE(tutte.ok());
   EXPECT_GT(tutte.value().angle_distortion.max, 1e-3);
 }
 
 TEST(ParameterizationTest, EveryKindMapsTheDisk) {
   const TriangleMesh disk = BumpyDisk();
-  for (int i = 0; i < 8; ++i) {
-    const auto kind = static_cast<OperatorKind>(i);
+  for (LaplacianKind kind : kAllLaplacianKinds) {
+    if (!IsProcessingLaplacian(kind)) continue;
     const auto p = ParameterizeDisk(disk, Kind(kind));
-    ASSERT_TRUE(p.ok()) << OperatorKindName(kind) << ": " << p.status().ToString();
+    ASSERT_TRUE(p.ok()) << LaplacianKindName(kind) << ": " << p.status().ToString();
     for (double value : p.value().uv) ASSERT_TRUE(std::isfinite(value));
   }
 }

@@ -16,16 +16,16 @@ using ddc::testing::GridDiagonal;
 
 using namespace processing::testing;  // NOLINT: test helpers
 
-constexpr OperatorKind kAllKinds[] = {OperatorKind::kKirchhoff, OperatorKind::kTutte,
-                                       OperatorKind::kCotan,     OperatorKind::kCotanArea,
-                                       OperatorKind::kSymCotan,  OperatorKind::kMeanValue,
-                                       OperatorKind::kDd,        OperatorKind::kDdAsymmetric};
+constexpr LaplacianKind kAllKinds[] = {LaplacianKind::kKirchhoff, LaplacianKind::kTutte,
+                                       LaplacianKind::kCotan,     LaplacianKind::kCotanArea,
+                                       LaplacianKind::kSymCotan,  LaplacianKind::kMeanValue,
+                                       LaplacianKind::kDd,        LaplacianKind::kDdAsymmetric};
 
 TEST(SmoothingTest, ImplicitFairingLowersHeightVarianceOfNoisyPlane) {
   TriangleMesh plane = Grid(20, 20, GridDiagonal::kAlternating, 1.0, 1.0);
   AddNoise(&plane, 0.02, 3, /*z_only=*/true);
   const double before = HeightVariance(plane);
-  for (OperatorKind kind : kAllKinds) {
+  for (LaplacianKind kind : kAllKinds) {
     SmoothingOptions o;
     o.method = SmoothingMethod::kImplicit;
     o.laplacian.kind = kind;
@@ -33,9 +33,9 @@ TEST(SmoothingTest, ImplicitFairingLowersHeightVarianceOfNoisyPlane) {
     o.time_step = 1.0;
     o.iterations = 3;
     const Result<TriangleMesh> smoothed = SmoothMesh(plane, o);
-    ASSERT_TRUE(smoothed.ok()) << OperatorKindName(kind) << ": " << smoothed.status().ToString();
+    ASSERT_TRUE(smoothed.ok()) << LaplacianKindName(kind) << ": " << smoothed.status().ToString();
     const double after = HeightVariance(smoothed.value());
-    EXPECT_LT(after, 0.5 * before) << OperatorKindName(kind);
+    EXPECT_LT(after, 0.5 * before) << LaplacianKindName(kind);
   }
 }
 
@@ -74,7 +74,7 @@ TEST(SmoothingTest, RescalingMakesKirchhoffStepsComparableToTutte) {
   SmoothingOptions o;
   o.method = SmoothingMethod::kIterative;
   o.iterations = 5;
-  o.laplacian.kind = OperatorKind::kKirchhoff;
+  o.laplacian.kind = LaplacianKind::kKirchhoff;
   const auto k = SmoothMesh(plane, o);
   ASSERT_TRUE(k.ok());
   EXPECT_TRUE(std::isfinite(HeightVariance(k.value())));
@@ -95,7 +95,7 @@ TEST(SmoothingTest, AnimationFramesShareOneOperator) {
   animation.num_frames = 2;
   animation.positions.insert(animation.positions.end(), other.positions.begin(),
                              other.positions.end());
-  for (OperatorKind kind : {OperatorKind::kCotan, OperatorKind::kDd}) {
+  for (LaplacianKind kind : {LaplacianKind::kCotan, LaplacianKind::kDd}) {
     SmoothingOptions o;
     o.method = SmoothingMethod::kImplicit;
     o.laplacian.kind = kind;
@@ -109,7 +109,7 @@ TEST(SmoothingTest, AnimationFramesShareOneOperator) {
     // The same as smoothing frame 0 alone with the operator built on frame 0 (geometric)
     // or fitted on both frames (DD).
     SmoothingOptions single = o;
-    if (kind == OperatorKind::kDd) {
+    if (kind == LaplacianKind::kDd) {
       for (uint32_t f = 0; f < 2; ++f) {
         const TriangleMesh frame = MeshFromFrame(animation, f);
         single.laplacian.dd_training_frames.insert(single.laplacian.dd_training_frames.end(),
