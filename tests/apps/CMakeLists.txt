@@ -13,6 +13,14 @@ if(TARGET ddgen AND TARGET ddmeshinfo AND TARGET ddmesh)
       ${CMAKE_CURRENT_BINARY_DIR}/ddmesh_work)
   set_tests_properties(ddmesh_cli PROPERTIES LABELS cli TIMEOUT 120)
 endif()
+if(TARGET ddgen AND TARGET ddenc AND TARGET ddmesh)
+  # One vocabulary: ddenc and ddmesh read --laplacian from the same name table.
+  add_test(NAME laplacian_names_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/laplacian_names_test.sh
+      $<TARGET_FILE:ddgen> $<TARGET_FILE:ddenc> $<TARGET_FILE:ddmesh>
+      ${CMAKE_CURRENT_BINARY_DIR}/laplacian_names_work)
+  set_tests_properties(laplacian_names_cli PROPERTIES LABELS cli TIMEOUT 120)
+endif()
 if(TARGET ddenc AND TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
   add_test(NAME ddtools_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ddtools_test.sh
