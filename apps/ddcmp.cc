@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // ddcmp: compares a decoded (or otherwise distorted) animation with its original: KG error,
 // STED, RMSE and maximum vertex error (ddc::CompareAnimations).
+#include <CLI/CLI.hpp>
 #include <cinttypes>
 #include <cstdio>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"
@@ -24,7 +23,8 @@ using ddc::cli::ExitCode;
 using ddc::cli::Phase;
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // A folder of frames, or a .ddm stream (decoded in memory).
@@ -34,8 +34,10 @@ ddc::Result<ddc::AnimatedMesh> Load(const std::string& path, unsigned threads, P
     ddc::Result<std::vector<uint8_t>> bytes = ddc::cli::ReadFileBytes(path);
     if (!bytes.ok()) return bytes.status();
     *phase = Phase::kReadStream;
-    ddc::Result<ddc::AnimatedMesh> decoded = ddc::Decode(bytes.value().data(), bytes.value().size());
-    if (!decoded.ok()) return ddc::Status(decoded.status().code(), path + ": " + decoded.status().message());
+    ddc::Result<ddc::AnimatedMesh> decoded =
+        ddc::Decode(bytes.value().data(), bytes.value().size());
+    if (!decoded.ok())
+      return ddc::Status(decoded.status().code(), path + ": " + decoded.status().message());
     return decoded;
   }
   *phase = Phase::kReadInput;
@@ -66,7 +68,8 @@ int Main(int argc, char** argv) {
   app.add_option("TEST_DIR", test_path, "animation to compare (folder or .ddm)")->required();
   app.add_flag("--json", json, "print one JSON object");
   app.add_flag("--per-frame", per_frame, "also print the per-frame KG, RMSE and max error");
-  app.add_option("--threads", threads, "reader and metric threads; 0 = all cores")->capture_default_str();
+  app.add_option("--threads", threads, "reader and metric threads; 0 = all cores")
+      ->capture_default_str();
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
 
   Phase phase = Phase::kReadInput;
@@ -84,20 +87,23 @@ int Main(int argc, char** argv) {
                               " has " + std::to_string(x) + ", " + test_path + " has " +
                               std::to_string(y));
   };
-  if (a.num_vertices != b.num_vertices) return differ("vertex counts", a.num_vertices, b.num_vertices);
+  if (a.num_vertices != b.num_vertices)
+    return differ("vertex counts", a.num_vertices, b.num_vertices);
   if (a.num_triangles() != b.num_triangles()) {
     return differ("triangle counts", a.num_triangles(), b.num_triangles());
   }
   if (a.num_frames != b.num_frames) return differ("frame counts", a.num_frames, b.num_frames);
   for (size_t t = 0; t < a.num_triangles(); ++t) {
-    if (a.triangles[3 * t] != b.triangles[3 * t] || a.triangles[3 * t + 1] != b.triangles[3 * t + 1] ||
+    if (a.triangles[3 * t] != b.triangles[3 * t] ||
+        a.triangles[3 * t + 1] != b.triangles[3 * t + 1] ||
         a.triangles[3 * t + 2] != b.triangles[3 * t + 2]) {
       char text[256];
-      std::snprintf(text, sizeof text,
-                    "cannot compare: the triangles differ (first at triangle %zu: %u %u %u vs %u %u "
-                    "%u); was TEST encoded with --no-keep-order?",
-                    t, a.triangles[3 * t], a.triangles[3 * t + 1], a.triangles[3 * t + 2],
-                    b.triangles[3 * t], b.triangles[3 * t + 1], b.triangles[3 * t + 2]);
+      std::snprintf(
+          text, sizeof text,
+          "cannot compare: the triangles differ (first at triangle %zu: %u %u %u vs %u %u "
+          "%u); was TEST encoded with --no-keep-order?",
+          t, a.triangles[3 * t], a.triangles[3 * t + 1], a.triangles[3 * t + 2], b.triangles[3 * t],
+          b.triangles[3 * t + 1], b.triangles[3 * t + 2]);
       return ddc::cli::Fail(kTool, ExitCode::kInput, text);
     }
   }
@@ -115,7 +121,9 @@ int Main(int argc, char** argv) {
     j.Integer("frames", a.num_frames).Integer("vertices", a.num_vertices);
     j.Integer("triangles", a.num_triangles());
     j.Number("kg", q.kg).Number("sted", q.sted).Number("sted_spatial", q.sted_spatial);
-    j.Number("sted_temporal", q.sted_temporal).Number("rmse", q.rmse).Number("max_error", q.max_error);
+    j.Number("sted_temporal", q.sted_temporal)
+        .Number("rmse", q.rmse)
+        .Number("max_error", q.max_error);
     j.Number("bbox_diagonal", q.bbox_diagonal).Number("diameter", q.diameter);
     j.Bool("diameter_exact", q.diameter_exact);
     if (per_frame) {
@@ -136,13 +144,15 @@ int Main(int argc, char** argv) {
   std::printf("%s vs %s: %u frames x %u vertices, %zu triangles\n", original_path.c_str(),
               test_path.c_str(), a.num_frames, a.num_vertices, a.num_triangles());
   std::printf("  KG         %.6f %%\n", q.kg);
-  std::printf("  STED       %.6f (spatial %.6f, temporal %.6f)\n", q.sted, q.sted_spatial, q.sted_temporal);
+  std::printf("  STED       %.6f (spatial %.6f, temporal %.6f)\n", q.sted, q.sted_spatial,
+              q.sted_temporal);
   std::printf("  RMSE       %.6g of the bbox diagonal (%.6g)\n", q.rmse, q.bbox_diagonal);
   std::printf("  max error  %.6g of the bbox diagonal\n", q.max_error);
   if (per_frame) {
     std::printf("  %6s %12s %12s %12s\n", "frame", "KG %", "RMSE", "max");
     for (uint32_t f = 0; f < a.num_frames; ++f) {
-      std::printf("  %6u %12.6f %12.6g %12.6g\n", f, q.frame_kg[f], q.frame_rmse[f], q.frame_max_error[f]);
+      std::printf("  %6u %12.6f %12.6g %12.6g\n", f, q.frame_kg[f], q.frame_rmse[f],
+                  q.frame_max_error[f]);
     }
   }
   return 0;

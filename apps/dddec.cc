@@ -26,8 +26,8 @@ using ddc::cli::Phase;
 // An end B past the stream is clamped to it, with a note in *note (a range taken from another,
 // longer take still decodes what exists). Returns false on a malformed range or one that
 // selects no frame of the stream.
-bool ParseFrameRange(const std::string& text, uint32_t num_frames, uint32_t* first,
-                     uint32_t* count, std::string* error, std::string* note) {
+bool ParseFrameRange(const std::string& text, uint32_t num_frames, uint32_t* first, uint32_t* count,
+                     std::string* error, std::string* note) {
   auto parse = [](const std::string& s, uint64_t* out) {
     if (s.empty() || s.size() > 10) return false;
     uint64_t v = 0;
@@ -53,13 +53,16 @@ bool ParseFrameRange(const std::string& text, uint32_t num_frames, uint32_t* fir
     return false;
   }
   if (a >= b || a >= num_frames) {
-    *error = "--frames " + text + " selects no frames of the stream's " + std::to_string(num_frames) +
-             " (valid: A:B with 0 <= A < B <= " + std::to_string(num_frames) + ", 0-based, end exclusive)";
+    *error = "--frames " + text + " selects no frames of the stream's " +
+             std::to_string(num_frames) +
+             " (valid: A:B with 0 <= A < B <= " + std::to_string(num_frames) +
+             ", 0-based, end exclusive)";
     return false;
   }
   if (b > num_frames) {
-    *note = "--frames " + text + " clamped to " + std::to_string(a) + ":" + std::to_string(num_frames) +
-            " (the stream has " + std::to_string(num_frames) + " frames)";
+    *note = "--frames " + text + " clamped to " + std::to_string(a) + ":" +
+            std::to_string(num_frames) + " (the stream has " + std::to_string(num_frames) +
+            " frames)";
     b = num_frames;
   }
   *first = static_cast<uint32_t>(a);
@@ -84,7 +87,8 @@ int Main(int argc, char** argv) {
   bool quiet = false;
   unsigned threads = 0;
   app.add_option("IN", input, ".ddm stream")->required();
-  app.add_option("-o,--output", output, "output folder (must not exist or be empty, unless --force)")
+  app.add_option("-o,--output", output,
+                 "output folder (must not exist or be empty, unless --force)")
       ->required();
   app.add_option("--format", format_name, "obj, ply (binary LE), ply-ascii, ply-be or off")
       ->capture_default_str();
@@ -130,9 +134,11 @@ int Main(int argc, char** argv) {
   // by the writer threads, so the whole animation is never held in memory.
   std::optional<ddc::Result<ddc::FrameDecoder>> decoded;
   ddc::cli::RunWithProgress(&progress, "decoding", nullptr, [&] {
-    decoded.emplace(ddc::FrameDecoder::Open(data.data(), data.size(), ddc::cli::ToDecoderLimits(limit_options)));
+    decoded.emplace(ddc::FrameDecoder::Open(data.data(), data.size(),
+                                            ddc::cli::ToDecoderLimits(limit_options)));
   });
-  if (!decoded->ok()) return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded->status()), Phase::kReadStream);
+  if (!decoded->ok())
+    return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded->status()), Phase::kReadStream);
   const ddc::FrameDecoder& decoder = decoded->value();
   const double decode_seconds = ddc::cli::SecondsSince(start);
   progress.Done("decoding", std::to_string(count) + " frames in " +
@@ -149,7 +155,8 @@ int Main(int argc, char** argv) {
       frame_names.push_back(name);
     }
   } else {
-    frame_names.assign(decoder.frame_names().begin() + first, decoder.frame_names().begin() + first + count);
+    frame_names.assign(decoder.frame_names().begin() + first,
+                       decoder.frame_names().begin() + first + count);
   }
 
   start = std::chrono::steady_clock::now();
@@ -163,18 +170,19 @@ int Main(int argc, char** argv) {
   // an interrupt meanwhile removes it and leaves any old output as it was.
   ddc::cli::RunWithProgress(&progress, "writing", nullptr, [&] {
     written = ddc::cli::WriteFolderAtomically(output, force, [&](const std::string& temp) {
-      return ddc::WriteAnimationFolder(decoder.num_vertices(), count, decoder.triangles(), frame_names,
-                                       produce, temp, format.value(), write_options);
+      return ddc::WriteAnimationFolder(decoder.num_vertices(), count, decoder.triangles(),
+                                       frame_names, produce, temp, format.value(), write_options);
     });
   });
   if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
   progress.Done("writing", output);
   if (!quiet) {
-    std::printf("%s: %s -> %s: %u frames (%u..%u of %u) x %u vertices, %zu triangles, as %s "
-                "(decode %.2f s, synthesize and write %.2f s)\n",
-                kTool, input.c_str(), output.c_str(), count, first, first + count - 1,
-                info.value().num_frames, decoder.num_vertices(), decoder.triangles().size() / 3,
-                ddc::MeshFormatName(format.value()), decode_seconds, ddc::cli::SecondsSince(start));
+    std::printf(
+        "%s: %s -> %s: %u frames (%u..%u of %u) x %u vertices, %zu triangles, as %s "
+        "(decode %.2f s, synthesize and write %.2f s)\n",
+        kTool, input.c_str(), output.c_str(), count, first, first + count - 1,
+        info.value().num_frames, decoder.num_vertices(), decoder.triangles().size() / 3,
+        ddc::MeshFormatName(format.value()), decode_seconds, ddc::cli::SecondsSince(start));
   }
   return 0;
 }

@@ -3,11 +3,10 @@
 //   ddgen OUT_DIR --kind tube|cloth|two-component|sphere [--frames 60] [--resolution N]
 //         [--seed S] [--format obj|ply|ply-ascii|ply-be|off] [--force]
 // Exit status: the ddcodec tools' table (apps/README.md, docs/ERRORS.md).
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"

@@ -2,14 +2,13 @@
 // ddinfo: what a .ddm stream holds: its header, the encoder options stored in it, and the
 // bytes and bits per frame and vertex of every chunk. Verifies the container (framing and
 // every checksum) without decoding the payloads; --verify also decodes.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/arguments.h"
 #include "cli/decode_limits.h"
@@ -32,7 +31,8 @@ constexpr const char* kFrameNamesKey = "frame_names";
 
 // Decodes every frame, a block at a time, so that verifying needs the model but never the
 // whole animation; DecodeFrames also checks that every coordinate is finite.
-ddc::Status VerifyDecodes(const std::vector<uint8_t>& data, const ddc::cli::DecodeLimitOptions& limit_options) {
+ddc::Status VerifyDecodes(const std::vector<uint8_t>& data,
+                          const ddc::cli::DecodeLimitOptions& limit_options) {
   const ddc::Result<ddc::StreamInfo> info = ddc::PeekStreamInfo(data.data(), data.size());
   if (!info.ok()) return info.status();
   if (ddc::Status s = ddc::cli::CheckModelMemory(info.value(), limit_options); !s.ok()) return s;
@@ -42,8 +42,8 @@ ddc::Status VerifyDecodes(const std::vector<uint8_t>& data, const ddc::cli::Deco
   const ddc::FrameDecoder& d = decoder.value();
   const size_t frame_floats = size_t{d.num_vertices()} * 3;
   constexpr size_t kBlockFloats = size_t{1} << 21;  // 8 MiB of positions at a time
-  const uint32_t per_block =
-      static_cast<uint32_t>(std::max<size_t>(1, std::min<size_t>(d.num_frames(), kBlockFloats / frame_floats)));
+  const uint32_t per_block = static_cast<uint32_t>(
+      std::max<size_t>(1, std::min<size_t>(d.num_frames(), kBlockFloats / frame_floats)));
   std::vector<float> block(per_block * frame_floats);
   for (uint32_t first = 0; first < d.num_frames(); first += per_block) {
     const uint32_t count = std::min(per_block, d.num_frames() - first);
@@ -94,7 +94,8 @@ int Main(int argc, char** argv) {
   if (verify) {
     const auto start = std::chrono::steady_clock::now();
     const ddc::Status decoded = VerifyDecodes(data, limit_options);
-    if (!decoded.ok()) return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded), Phase::kReadStream);
+    if (!decoded.ok())
+      return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded), Phase::kReadStream);
     decode_seconds = ddc::cli::SecondsSince(start);
   }
 
@@ -150,13 +151,15 @@ int Main(int argc, char** argv) {
 
   std::printf("%s: %" PRIu64 " bytes, %.4f bpfv, format version %u\n", input.c_str(), l.total_bytes,
               bpfv(l.total_bytes), info.format_version);
-  std::printf("  vertices %u, triangles %u, frames %u, basis size %u, laplacian %s, vertex order %s\n",
-              info.num_vertices, info.num_triangles, info.num_frames, info.basis_size,
-              ddc::LaplacianKindName(info.laplacian), info.vertex_order_kept ? "kept" : "not kept");
+  std::printf(
+      "  vertices %u, triangles %u, frames %u, basis size %u, laplacian %s, vertex order %s\n",
+      info.num_vertices, info.num_triangles, info.num_frames, info.basis_size,
+      ddc::LaplacianKindName(info.laplacian), info.vertex_order_kept ? "kept" : "not kept");
   if (!options.empty()) {
     std::printf("  stored metadata:\n");
     for (const auto& [key, value] : options) {
-      std::printf("    %-26s %s\n", ddc::cli::DisplayText(key).c_str(), ddc::cli::DisplayText(value).c_str());
+      std::printf("    %-26s %s\n", ddc::cli::DisplayText(key).c_str(),
+                  ddc::cli::DisplayText(value).c_str());
     }
   }
   if (!frame_names.empty()) {
@@ -169,17 +172,18 @@ int Main(int argc, char** argv) {
   std::printf("  %-14s %10d %10s %10" PRIu64 " %9.4f\n", "header", 0, "-", l.header_bytes,
               bpfv(l.header_bytes));
   for (const ddc::StreamChunk& c : l.chunks) {
-    std::printf("  %-14s %10" PRIu64 " %10" PRIu64 " %10" PRIu64 " %9.4f\n", c.name.c_str(), c.offset,
-                c.payload_bytes, c.total_bytes, bpfv(c.total_bytes));
+    std::printf("  %-14s %10" PRIu64 " %10" PRIu64 " %10" PRIu64 " %9.4f\n", c.name.c_str(),
+                c.offset, c.payload_bytes, c.total_bytes, bpfv(c.total_bytes));
   }
   if (l.unknown_chunk_bytes > 0) {
-    std::printf("  %-14s %10s %10s %10" PRIu64 " %9.4f\n", "unknown", "-", "-", l.unknown_chunk_bytes,
-                bpfv(l.unknown_chunk_bytes));
+    std::printf("  %-14s %10s %10s %10" PRIu64 " %9.4f\n", "unknown", "-", "-",
+                l.unknown_chunk_bytes, bpfv(l.unknown_chunk_bytes));
   }
-  std::printf("  %-14s %10" PRIu64 " %10s %10" PRIu64 " %9.4f\n", "end", l.total_bytes - l.end_chunk_bytes,
-              "-", l.end_chunk_bytes, bpfv(l.end_chunk_bytes));
-  std::printf("  container verified (checksums)%s\n",
-              verify ? (", decoded in " + std::to_string(decode_seconds).substr(0, 5) + " s").c_str() : "");
+  std::printf("  %-14s %10" PRIu64 " %10s %10" PRIu64 " %9.4f\n", "end",
+              l.total_bytes - l.end_chunk_bytes, "-", l.end_chunk_bytes, bpfv(l.end_chunk_bytes));
+  std::printf(
+      "  container verified (checksums)%s\n",
+      verify ? (", decoded in " + std::to_string(decode_seconds).substr(0, 5) + " s").c_str() : "");
   return 0;
 }
 

@@ -6,6 +6,7 @@
 // indices) is equal for two reads exactly when they hold the same data: it shows a
 // write-and-read-back round trip is bit-exact.
 // Exit status: the ddcodec tools' table (apps/README.md, docs/ERRORS.md).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cinttypes>
 #include <cstdint>
@@ -13,8 +14,6 @@
 #include <cstring>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"

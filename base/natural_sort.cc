@@ -55,6 +55,8 @@ int NaturalCompare(std::string_view a, std::string_view b) {
 
 namespace ddc {
 
-bool NaturalLess(const std::string& a, const std::string& b) { return base::NaturalCompare(a, b) < 0; }
+bool NaturalLess(const std::string& a, const std::string& b) {
+  return base::NaturalCompare(a, b) < 0;
+}
 
 }  // namespace ddc

@@ -13,9 +13,9 @@
 #define DDC_STATUS_CONCAT_(a, b) DDC_STATUS_CONCAT_INNER_(a, b)
 
 // Evaluates expr (a Status); returns it from the enclosing function when not OK.
-#define DDC_RETURN_IF_ERROR(expr)                 \
-  do {                                            \
-    ::ddc::Status ddc_status_tmp_ = (expr);       \
+#define DDC_RETURN_IF_ERROR(expr)                      \
+  do {                                                 \
+    ::ddc::Status ddc_status_tmp_ = (expr);            \
     if (!ddc_status_tmp_.ok()) return ddc_status_tmp_; \
   } while (0)
 
@@ -30,17 +30,17 @@
 // Returns Status(code, msg) when cond holds. In debug builds the message also names the
 // source line and the condition, to find the check that fired.
 #ifdef NDEBUG
-#define DDC_FAIL_IF(cond, code, msg) \
-  do {                               \
+#define DDC_FAIL_IF(cond, code, msg)                                \
+  do {                                                              \
     if (cond) return ::ddc::Status(::ddc::StatusCode::code, (msg)); \
   } while (0)
 #else
-#define DDC_FAIL_IF(cond, code, msg)                                                    \
-  do {                                                                                  \
-    if (cond)                                                                           \
-      return ::ddc::Status(::ddc::StatusCode::code,                                     \
-                           std::string(msg) + " [" __FILE__ ":" +                       \
-                               std::to_string(__LINE__) + ": " #cond "]");              \
+#define DDC_FAIL_IF(cond, code, msg)                                                         \
+  do {                                                                                       \
+    if (cond)                                                                                \
+      return ::ddc::Status(                                                                  \
+          ::ddc::StatusCode::code,                                                           \
+          std::string(msg) + " [" __FILE__ ":" + std::to_string(__LINE__) + ": " #cond "]"); \
   } while (0)
 #endif
 

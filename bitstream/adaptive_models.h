@@ -67,7 +67,7 @@ class AdaptiveBitModel {
   }
 
   inline void Encode(RangeEncoder& enc, uint32_t bit);  // bit: 0 or nonzero (= 1)
-  inline uint32_t Decode(RangeDecoder& dec);           // returns 0 or 1
+  inline uint32_t Decode(RangeDecoder& dec);            // returns 0 or 1
 
  private:
   uint32_t p_ = 1u << 31;  // P(0) = 1/2; invariant 1 <= p_ <= 2^32 - 1

@@ -129,8 +129,8 @@ Result<ByteSpan> ByteReader::ReadBlob() {
   if (!n.ok()) return n.status();
   if (n.value() > remaining()) {
     Status s(StatusCode::kTruncated, "blob at offset " + std::to_string(start - begin_) +
-                                         " declares " + std::to_string(n.value()) +
-                                         " bytes, " + std::to_string(remaining()) + " left");
+                                         " declares " + std::to_string(n.value()) + " bytes, " +
+                                         std::to_string(remaining()) + " left");
     pos_ = start;
     return s;
   }

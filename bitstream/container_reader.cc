@@ -48,10 +48,10 @@ Result<ContainerHeader> ReadContainerHeader(const uint8_t* data, size_t size) {
     return Status(StatusCode::kCorruptData, "format version 0 does not exist");
   }
   if (h.format_version > kContainerFormatVersion) {
-    return Status(StatusCode::kUnsupportedVersion,
-                  "format version " + std::to_string(h.format_version) +
-                      " is newer than the newest supported, " +
-                      std::to_string(kContainerFormatVersion));
+    return Status(StatusCode::kUnsupportedVersion, "format version " +
+                                                       std::to_string(h.format_version) +
+                                                       " is newer than the newest supported, " +
+                                                       std::to_string(kContainerFormatVersion));
   }
   if (size < kContainerHeaderBytes) {
     return Status(StatusCode::kTruncated, "stream shorter than the container header");
@@ -73,8 +73,7 @@ Result<ContainerView> ReadContainer(const uint8_t* data, size_t size, const Cont
   ContainerView view;
   DDC_ASSIGN_OR_RETURN(view.header, ReadContainerHeader(data, size));
   DDC_RETURN_IF_ERROR(CheckLimit("num_vertices", view.header.num_vertices, limits.max_vertices));
-  DDC_RETURN_IF_ERROR(
-      CheckLimit("num_triangles", view.header.num_triangles, limits.max_triangles));
+  DDC_RETURN_IF_ERROR(CheckLimit("num_triangles", view.header.num_triangles, limits.max_triangles));
   DDC_RETURN_IF_ERROR(CheckLimit("num_frames", view.header.num_frames, limits.max_frames));
   DDC_RETURN_IF_ERROR(CheckLimit("basis_size", view.header.basis_size, limits.max_basis_size));
 
@@ -88,9 +87,9 @@ Result<ContainerView> ReadContainer(const uint8_t* data, size_t size, const Cont
     }
     const uint8_t* const head = in.current();
     if (static_cast<uint32_t>(XXH64(head, 12, 0)) != LoadLe32(head + 12)) {
-      return Status(StatusCode::kCorruptData,
-                    ChunkName(index) + " at offset " + std::to_string(offset) +
-                        ": chunk header checksum mismatch");
+      return Status(StatusCode::kCorruptData, ChunkName(index) + " at offset " +
+                                                  std::to_string(offset) +
+                                                  ": chunk header checksum mismatch");
     }
     ChunkView chunk;
     chunk.id = LoadLe32(head);

@@ -32,14 +32,14 @@ struct ChunkView {
   uint32_t flags = 0;
   const uint8_t* data = nullptr;  // payload, inside the caller's buffer
   size_t size = 0;
-  size_t offset = 0;  // of the chunk (its id field) from the start of the stream
+  size_t offset = 0;   // of the chunk (its id field) from the start of the stream
   uint32_t index = 0;  // position among all chunks of the stream, from 0
   bool required() const { return (flags & kChunkRequired) != 0; }
 };
 
 struct ContainerView {
   ContainerHeader header;
-  std::vector<ChunkView> chunks;           // known chunks, in stream order
+  std::vector<ChunkView> chunks;            // known chunks, in stream order
   std::vector<uint32_t> skipped_chunk_ids;  // unknown skippable chunks, in stream order
   // First known chunk with this id, or null.
   const ChunkView* Find(uint32_t id) const;

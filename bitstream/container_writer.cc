@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "bitstream/container_writer.h"
 
-#include <cassert>
-
 #include <xxhash.h>
+
+#include <cassert>
 
 namespace ddc::bitstream {
 

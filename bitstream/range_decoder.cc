@@ -11,7 +11,9 @@ RangeDecoder::RangeDecoder(const uint8_t* data, size_t size)
 }
 
 RangeDecoder::RangeDecoder(ByteReader* in)
-    : begin_(in->current()), pos_(in->current()), end_(in->current() + in->remaining()),
+    : begin_(in->current()),
+      pos_(in->current()),
+      end_(in->current() + in->remaining()),
       reader_(in) {
   Init();
 }

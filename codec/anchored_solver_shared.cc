@@ -30,10 +30,11 @@ Result<AnchoredSolver> AnchoredSolver::Factor(Eigen::SparseMatrix<double> L,
   return AnchoredSolver(std::move(L), anchors, anchor_weight, std::move(solver));
 }
 
-Status AnchoredSolver::SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
-                                  double step,
-                                  const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const {
-  DDC_FAIL_IF(deltas.rows() != L_.rows() || anchor_values.rows() != static_cast<Eigen::Index>(anchors_.size()) ||
+Status AnchoredSolver::SolveBlocks(
+    const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values, double step,
+    const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const {
+  DDC_FAIL_IF(deltas.rows() != L_.rows() ||
+                  anchor_values.rows() != static_cast<Eigen::Index>(anchors_.size()) ||
                   anchor_values.cols() != deltas.cols(),
               kInvalidArgument, "anchored solve: deltas or anchor values of the wrong shape");
   const double w2 = anchor_weight_ * anchor_weight_;
@@ -55,12 +56,14 @@ Status AnchoredSolver::SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::M
   return OkStatus();
 }
 
-Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
+Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXi& deltas,
+                                              const Eigen::MatrixXi& anchor_values,
                                               double step) const {
   Eigen::MatrixXd coefficients(deltas.rows(), deltas.cols());
-  DDC_RETURN_IF_ERROR(SolveBlocks(deltas, anchor_values, step, [&](Eigen::Index c0, const Eigen::MatrixXd& block) {
-    coefficients.middleCols(c0, block.cols()) = block;
-  }));
+  DDC_RETURN_IF_ERROR(
+      SolveBlocks(deltas, anchor_values, step, [&](Eigen::Index c0, const Eigen::MatrixXd& block) {
+        coefficients.middleCols(c0, block.cols()) = block;
+      }));
   return coefficients;
 }
 

@@ -9,12 +9,11 @@
 #ifndef DDC_CODEC_ANCHORED_SOLVER_SHARED_H_
 #define DDC_CODEC_ANCHORED_SOLVER_SHARED_H_
 
-#include <cstdint>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "ddcodec/status.h"
 #include "laplacian/sparse_solver.h"
@@ -26,9 +25,9 @@ class AnchoredSolver {
   // L: V x V (any sign convention; rows with zero sums); anchors: distinct, < V.
   // Errors: kNumericalFailure when N is not positive definite (a component without an
   // anchor, or a degenerate operator).
-  static Result<AnchoredSolver> Factor(Eigen::SparseMatrix<double> L,
-                                       const std::vector<uint32_t>& anchors, double anchor_weight,
-                                       laplacian::SolverBackend backend = laplacian::SolverBackend::kDefault);
+  static Result<AnchoredSolver> Factor(
+      Eigen::SparseMatrix<double> L, const std::vector<uint32_t>& anchors, double anchor_weight,
+      laplacian::SolverBackend backend = laplacian::SolverBackend::kDefault);
 
   // deltas: V x r and anchor_values: A x r, quantized, in units of `step` (the decoder's
   // δ̃ = step · deltas). Returns C = N⁻¹ (Lᵀ δ̃ + ω² Pᵀ ã), V x r. kInvalidArgument for
@@ -40,13 +39,16 @@ class AnchoredSolver {
   // V x n, for callers that consume C block by block (the encoder's self-check). Errors as
   // Solve's; a failed block stops before its visit.
   static constexpr Eigen::Index kColumnsPerSolve = 8;
-  Status SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values, double step,
+  Status SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
+                     double step,
                      const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const;
 
  private:
   AnchoredSolver(Eigen::SparseMatrix<double> L, std::vector<uint32_t> anchors, double anchor_weight,
                  laplacian::SparseSpdSolver solver)
-      : L_(std::move(L)), anchors_(std::move(anchors)), anchor_weight_(anchor_weight),
+      : L_(std::move(L)),
+        anchors_(std::move(anchors)),
+        anchor_weight_(anchor_weight),
         solver_(std::move(solver)) {}
 
   Eigen::SparseMatrix<double> L_;

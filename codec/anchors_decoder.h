@@ -2,17 +2,16 @@
 #ifndef DDC_CODEC_ANCHORS_DECODER_H_
 #define DDC_CODEC_ANCHORS_DECODER_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ddcodec/status.h"
 
 namespace ddc::codec {
 
 struct DecodedAnchors {
-  std::vector<uint32_t> indices;         // strictly increasing, < num_vertices
+  std::vector<uint32_t> indices;           // strictly increasing, < num_vertices
   Eigen::MatrixXi quantized_coefficients;  // num_anchors x basis_size
 };
 

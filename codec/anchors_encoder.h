@@ -2,10 +2,9 @@
 #ifndef DDC_CODEC_ANCHORS_ENCODER_H_
 #define DDC_CODEC_ANCHORS_ENCODER_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "bitstream/byte_io.h"
 

@@ -10,7 +10,7 @@
 
 namespace ddc::codec {
 Result<AverageFrameGridded> DecodeAverageFrame(const laplacian::MeshTopology& topology,
-                                           bitstream::ByteReader* in) {
+                                               bitstream::ByteReader* in) {
   AverageFrameGrid spec;
   DDC_ASSIGN_OR_RETURN(const uint8_t bits, in->ReadU8());
   DDC_FAIL_IF(bits < 4 || bits > 24, kCorruptData, "average frame: grid bits out of range");

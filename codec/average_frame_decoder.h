@@ -15,7 +15,7 @@ namespace ddc::codec {
 // grid parameters out of range (bits outside 4..24, non-finite or non-positive cell) or
 // damaged coded data; kTruncated when bytes run out. Safe on untrusted input.
 Result<AverageFrameGridded> DecodeAverageFrame(const laplacian::MeshTopology& topology,
-                                           bitstream::ByteReader* in);
+                                               bitstream::ByteReader* in);
 
 }  // namespace ddc::codec
 

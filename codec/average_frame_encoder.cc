@@ -25,7 +25,8 @@ Eigen::MatrixXd EncodeAverageFrame(const laplacian::MeshTopology& topology,
   std::vector<std::array<int32_t, 3>> grid(n);
   for (size_t v = 0; v < n; ++v) {
     for (int k = 0; k < 3; ++k) {
-      const double q = std::round((positions(static_cast<Eigen::Index>(v), k) - spec.origin[k]) / spec.cell);
+      const double q =
+          std::round((positions(static_cast<Eigen::Index>(v), k) - spec.origin[k]) / spec.cell);
       grid[v][k] = static_cast<int32_t>(std::clamp(q, 0.0, max_q));
     }
   }

@@ -85,7 +85,8 @@ Eigen::MatrixXd DequantizeAverageFrame(const AverageFrameGrid& grid_spec,
   Eigen::MatrixXd positions(static_cast<Eigen::Index>(grid.size()), 3);
   for (size_t v = 0; v < grid.size(); ++v) {
     for (int k = 0; k < 3; ++k) {
-      positions(static_cast<Eigen::Index>(v), k) = grid_spec.origin[k] + grid[v][k] * grid_spec.cell;
+      positions(static_cast<Eigen::Index>(v), k) =
+          grid_spec.origin[k] + grid[v][k] * grid_spec.cell;
     }
   }
   return positions;

@@ -5,11 +5,10 @@
 #ifndef DDC_CODEC_AVERAGE_FRAME_SHARED_H_
 #define DDC_CODEC_AVERAGE_FRAME_SHARED_H_
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "laplacian/mesh_topology.h"
 

@@ -74,15 +74,17 @@ Status CheckChunkTable(const bitstream::ContainerView& view) {
     DDC_FAIL_IF(known == nullptr, kInternal, Describe(chunk) + " listed as known");
     DDC_FAIL_IF(chunk.required() != known->required, kCorruptData,
                 Describe(chunk) + ": required flag " + (chunk.required() ? "set" : "clear") +
-                    ", the format gives this chunk " + (known->required ? "required" : "skippable"));
+                    ", the format gives this chunk " +
+                    (known->required ? "required" : "skippable"));
   }
   return OkStatus();
 }
 
 Result<bitstream::ContainerView> ReadCodecContainer(const uint8_t* data, size_t size,
                                                     const DecoderLimits& limits) {
-  DDC_ASSIGN_OR_RETURN(bitstream::ContainerView view,
-                       bitstream::ReadContainer(data, size, ToContainerLimits(limits), KnownChunkIds()));
+  DDC_ASSIGN_OR_RETURN(
+      bitstream::ContainerView view,
+      bitstream::ReadContainer(data, size, ToContainerLimits(limits), KnownChunkIds()));
   DDC_RETURN_IF_ERROR(CheckChunkTable(view));
   return view;
 }

@@ -19,8 +19,8 @@ namespace ddc::codec {
 struct IncidentEdges {
   uint32_t num_vertices = 0;
   std::vector<std::pair<uint32_t, uint32_t>> edges;
-  std::vector<uint32_t> offsets;  // num_vertices + 1
-  std::vector<uint32_t> edge_ids; // incident edge ids of vertex v: [offsets[v], offsets[v+1])
+  std::vector<uint32_t> offsets;   // num_vertices + 1
+  std::vector<uint32_t> edge_ids;  // incident edge ids of vertex v: [offsets[v], offsets[v+1])
 };
 
 // Builds the CSR from an edge list (edge ids are indices into `edges`).
@@ -72,7 +72,8 @@ void TraverseSymmetricWeights(const IncidentEdges& graph, int32_t weight_bits,
       known[e] = 1;
       known_sum += value;
       --unknown;
-      const uint32_t other = graph.edges[e].first == v ? graph.edges[e].second : graph.edges[e].first;
+      const uint32_t other =
+          graph.edges[e].first == v ? graph.edges[e].second : graph.edges[e].first;
       if (!visited[other]) {
         queue.erase({-static_cast<int64_t>(known_count[other]), other});
         ++known_count[other];

@@ -31,7 +31,8 @@ Result<std::vector<int32_t>> DecodeWeights(const IncidentEdges& graph, WeightLay
   std::vector<int32_t> weights;
   TraverseWeights(layout, graph, weight_bits, &weights,
                   [&](uint32_t, int32_t prediction, uint32_t unknown_left) {
-                    return DecodeWeight(decoder, models.For(unknown_left), prediction, &out_of_range);
+                    return DecodeWeight(decoder, models.For(unknown_left), prediction,
+                                        &out_of_range);
                   });
   DDC_FAIL_IF(out_of_range, kCorruptData, "DD weight out of range");
   DDC_RETURN_IF_ERROR(decoder.Finish());

@@ -21,7 +21,7 @@ std::vector<int32_t> QuantizeWeights(const std::vector<double>& weights, int32_t
 // residual against its unit-sum prediction does not fit 32 bits (weights near the clamp of an
 // ill-conditioned fit; the decoder could not rebuild them).
 Status EncodeWeights(const IncidentEdges& graph, WeightLayout layout, int32_t weight_bits,
-                   const std::vector<int32_t>& weights, bitstream::ByteWriter* out);
+                     const std::vector<int32_t>& weights, bitstream::ByteWriter* out);
 
 }  // namespace ddc::codec
 

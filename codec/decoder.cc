@@ -3,13 +3,13 @@
 // normal equations (L̃ᵀL̃)C = L̃ᵀD̃ solved once for all r columns, then frames.
 #include "ddcodec/decoder.h"
 
+#include <xxhash.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <new>
-
-#include <xxhash.h>
 #include <string>
 
 #include "base/status_builders.h"
@@ -41,7 +41,8 @@ const char* ChunkName(ChunkId id) { return KnownChunkName(static_cast<uint32_t>(
 Result<const bitstream::ChunkView*> RequireChunk(const bitstream::ContainerView& view, ChunkId id) {
   const bitstream::ChunkView* chunk = view.Find(static_cast<uint32_t>(id));
   if (chunk == nullptr) {
-    return Status(StatusCode::kCorruptData, std::string("stream has no ") + ChunkName(id) + " chunk");
+    return Status(StatusCode::kCorruptData,
+                  std::string("stream has no ") + ChunkName(id) + " chunk");
   }
   return chunk;
 }
@@ -63,7 +64,8 @@ Status CheckHeader(const bitstream::ContainerHeader& header, const DecoderLimits
               kCorruptData, "header: zero vertices, triangles, frames or basis size");
   DDC_FAIL_IF(header.basis_size > 3 * uint64_t{header.num_frames}, kCorruptData,
               "header: basis larger than 3 x frames");
-  const uint64_t output_bytes = uint64_t{header.num_frames} * header.num_vertices * 3 * sizeof(float);
+  const uint64_t output_bytes =
+      uint64_t{header.num_frames} * header.num_vertices * 3 * sizeof(float);
   DDC_FAIL_IF(output_bytes > limits.max_output_bytes, kLimitExceeded,
               "header: " + std::to_string(output_bytes) + " bytes of positions exceed the limit");
   // Working matrices: trajectories' coefficients V x r and basis 3F x r, doubles.
@@ -73,7 +75,6 @@ Status CheckHeader(const bitstream::ContainerHeader& header, const DecoderLimits
               "header: basis and coefficients exceed the memory limit");
   return OkStatus();
 }
-
 
 // Reads the laplacian chunk's integers (weights or the average frame) into `symbols`.
 Status DecodeLaplacianSymbols(const bitstream::ContainerView& view, DecodedSymbols* symbols) {
@@ -92,47 +93,54 @@ Status DecodeLaplacianSymbols(const bitstream::ContainerView& view, DecodedSymbo
   } else {
     const IncidentEdges graph = IncidentEdgesOf(topology);
     const int32_t bits = symbols->parameters.weight_bits;
-    DDC_ASSIGN_OR_RETURN(symbols->weights,
-                         InChunk(ChunkId::kLaplacian,
-                                 DecodeWeights(graph,
-                                               kind == LaplacianKind::kDd ? WeightLayout::kSymmetricPerEdge
-                                                                          : WeightLayout::kAsymmetricPerSlot,
-                                               bits, &in)));
+    DDC_ASSIGN_OR_RETURN(
+        symbols->weights,
+        InChunk(ChunkId::kLaplacian,
+                DecodeWeights(graph,
+                              kind == LaplacianKind::kDd ? WeightLayout::kSymmetricPerEdge
+                                                         : WeightLayout::kAsymmetricPerSlot,
+                              bits, &in)));
   }
   DDC_FAIL_IF(!in.AtEnd(), kCorruptData, "laplacian chunk: trailing bytes");
   return OkStatus();
 }
 
-Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const DecoderLimits& limits) {
+Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size,
+                                         const DecoderLimits& limits) {
   DDC_FAIL_IF(data == nullptr && size > 0, kInvalidArgument, "null data with nonzero size");
   DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view, ReadCodecContainer(data, size, limits));
   DecodedSymbols model;
   model.header = view.header;
   const bitstream::ContainerHeader& header = view.header;
-  DDC_FAIL_IF(header.format_version < 2, kUnsupportedVersion,
-              "format version " + std::to_string(header.format_version) + " streams carry no animation");
+  DDC_FAIL_IF(
+      header.format_version < 2, kUnsupportedVersion,
+      "format version " + std::to_string(header.format_version) + " streams carry no animation");
   DDC_RETURN_IF_ERROR(CheckHeader(header, limits));
   const uint32_t V = header.num_vertices;
   const uint32_t F = header.num_frames;
   const uint32_t r = header.basis_size;
 
-  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* parameter_chunk, RequireChunk(view, ChunkId::kParameters));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* parameter_chunk,
+                       RequireChunk(view, ChunkId::kParameters));
   DDC_ASSIGN_OR_RETURN(const LaplacianKind kind, LaplacianKindFromHeaderFlags(header.flags));
   DDC_ASSIGN_OR_RETURN(model.parameters,
                        InChunk(ChunkId::kParameters,
-                               ParseStreamParameters(parameter_chunk->data, parameter_chunk->size, kind, V,
-                                                     header.format_version)));
+                               ParseStreamParameters(parameter_chunk->data, parameter_chunk->size,
+                                                     kind, V, header.format_version)));
   const StreamParameters& parameters = model.parameters;
 
-  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* connectivity_chunk, RequireChunk(view, ChunkId::kConnectivity));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* connectivity_chunk,
+                       RequireChunk(view, ChunkId::kConnectivity));
   connectivity::ConnectivityLimits connectivity_limits;
   connectivity_limits.max_vertices = limits.max_vertices;
   connectivity_limits.max_faces = limits.max_triangles;
-  DDC_ASSIGN_OR_RETURN(connectivity::DecodedConnectivity connectivity,
-                       InChunk(ChunkId::kConnectivity,
-                               connectivity::DecodeConnectivity(connectivity_chunk->data,
-                                                                connectivity_chunk->size, connectivity_limits)));
-  DDC_FAIL_IF(connectivity.num_vertices != V || connectivity.triangles.size() != 3 * size_t{header.num_triangles},
+  DDC_ASSIGN_OR_RETURN(
+      connectivity::DecodedConnectivity connectivity,
+      InChunk(ChunkId::kConnectivity,
+              connectivity::DecodeConnectivity(connectivity_chunk->data, connectivity_chunk->size,
+                                               connectivity_limits)));
+  DDC_FAIL_IF(connectivity.num_vertices != V ||
+                  connectivity.triangles.size() != 3 * size_t{header.num_triangles},
               kCorruptData, "connectivity chunk disagrees with the header's counts");
   DDC_FAIL_IF(connectivity.order_preserved != ((header.flags & kHeaderFlagVertexOrderKept) != 0),
               kCorruptData, "connectivity chunk disagrees with the header's vertex-order flag");
@@ -144,7 +152,8 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
                   std::to_string(busy.neighbours) + " neighbours, more than the " +
                   std::to_string(kMaxVertexNeighbours) + " a stream may hold");
 
-  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* basis_chunk, RequireChunk(view, ChunkId::kBasis));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* basis_chunk,
+                       RequireChunk(view, ChunkId::kBasis));
   pca::BasisLayout layout;
   layout.num_frames = F;
   layout.rank = r;
@@ -159,10 +168,11 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
   const laplacian::MeshTopology& topology = *model.topology;
   DDC_RETURN_IF_ERROR(DecodeLaplacianSymbols(view, &model));
 
-  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* anchor_chunk, RequireChunk(view, ChunkId::kAnchors));
-  DDC_ASSIGN_OR_RETURN(model.anchors,
-                       InChunk(ChunkId::kAnchors, DecodeAnchors(anchor_chunk->data, anchor_chunk->size,
-                                                                parameters.num_anchors, V, r)));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* anchor_chunk,
+                       RequireChunk(view, ChunkId::kAnchors));
+  DDC_ASSIGN_OR_RETURN(model.anchors, InChunk(ChunkId::kAnchors,
+                                              DecodeAnchors(anchor_chunk->data, anchor_chunk->size,
+                                                            parameters.num_anchors, V, r)));
   std::vector<uint8_t> anchored_component(topology.num_components(), 0);
   for (uint32_t a : model.anchors.indices) anchored_component[topology.component(a)] = 1;
   for (uint32_t c = 0; c < topology.num_components(); ++c) {
@@ -170,14 +180,21 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
                 "anchors chunk: connected component " + std::to_string(c) + " has no anchor");
   }
 
-  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* delta_chunk, RequireChunk(view, ChunkId::kDeltas));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ChunkView* delta_chunk,
+                       RequireChunk(view, ChunkId::kDeltas));
   bitstream::ByteReader delta_in(delta_chunk->data, delta_chunk->size);
-  DDC_ASSIGN_OR_RETURN(model.deltas, InChunk(ChunkId::kDeltas, DecodeIntegerColumns(&delta_in, V, r, ColumnContexts::kPreviousColumn)));
+  DDC_ASSIGN_OR_RETURN(
+      model.deltas,
+      InChunk(ChunkId::kDeltas,
+              DecodeIntegerColumns(&delta_in, V, r, ColumnContexts::kPreviousColumn)));
   DDC_FAIL_IF(!delta_in.AtEnd(), kCorruptData, "deltas chunk: trailing bytes");
 
-  if (const bitstream::ChunkView* metadata_chunk = view.Find(static_cast<uint32_t>(ChunkId::kMetadata))) {
-    DDC_ASSIGN_OR_RETURN(const bitstream::Metadata metadata,
-                         InChunk(ChunkId::kMetadata, bitstream::DecodeMetadata(metadata_chunk->data, metadata_chunk->size)));
+  if (const bitstream::ChunkView* metadata_chunk =
+          view.Find(static_cast<uint32_t>(ChunkId::kMetadata))) {
+    DDC_ASSIGN_OR_RETURN(
+        const bitstream::Metadata metadata,
+        InChunk(ChunkId::kMetadata,
+                bitstream::DecodeMetadata(metadata_chunk->data, metadata_chunk->size)));
     DDC_ASSIGN_OR_RETURN(model.frame_names, FrameNamesFromMetadata(metadata, F));
   }
   return model;
@@ -186,10 +203,11 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size, const
 // kInvalidArgument unless [first_frame, first_frame + frame_count) is a non-empty range of
 // the stream's num_frames frames.
 Status CheckFrameRange(uint32_t first_frame, uint32_t frame_count, uint32_t num_frames) {
-  DDC_FAIL_IF(first_frame >= num_frames || frame_count == 0 || frame_count > num_frames - first_frame,
-              kInvalidArgument,
-              "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
-                  ") is outside the stream's " + std::to_string(num_frames) + " frames");
+  DDC_FAIL_IF(
+      first_frame >= num_frames || frame_count == 0 || frame_count > num_frames - first_frame,
+      kInvalidArgument,
+      "frame range [" + std::to_string(first_frame) + ", +" + std::to_string(frame_count) +
+          ") is outside the stream's " + std::to_string(num_frames) + " frames");
   return OkStatus();
 }
 
@@ -218,7 +236,8 @@ void SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t f
     block.noalias() = model.coefficients * rows_of_basis;
     for (uint32_t f = 0; f < count; ++f) {
       double mean[3];
-      for (int k = 0; k < 3; ++k) mean[k] = model.mean[Eigen::Index{k} * num_frames + first_frame + start + f];
+      for (int k = 0; k < 3; ++k)
+        mean[k] = model.mean[Eigen::Index{k} * num_frames + first_frame + start + f];
       float* dst = out + (size_t{start} + f) * static_cast<size_t>(V) * 3;
       for (Eigen::Index v = 0; v < V; ++v) {
         const double* row = block.row(v).data() + 3 * Eigen::Index{f};
@@ -247,7 +266,8 @@ Status CheckFramesFinite(const float* positions, uint32_t first_frame, uint32_t 
 
 }  // namespace
 
-Result<DecodedSymbols> DecodeSymbols(const uint8_t* data, size_t size, const DecoderLimits& limits) {
+Result<DecodedSymbols> DecodeSymbols(const uint8_t* data, size_t size,
+                                     const DecoderLimits& limits) {
   return DecodeSymbolsImpl(data, size, limits);
 }
 
@@ -292,18 +312,21 @@ class ReconstructClock {
 
 }  // namespace
 
-Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, ReconstructTimings* timings) {
+Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols,
+                                             ReconstructTimings* timings) {
   ReconstructClock clock(timings);
   const laplacian::MeshTopology& topology = *symbols.topology;
   const StreamParameters& parameters = symbols.parameters;
   Eigen::SparseMatrix<double> L;
   switch (parameters.laplacian) {
     case LaplacianKind::kDd: {
-      DDC_ASSIGN_OR_RETURN(L, SymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits));
+      DDC_ASSIGN_OR_RETURN(
+          L, SymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits));
       break;
     }
     case LaplacianKind::kDdAsymmetric: {
-      DDC_ASSIGN_OR_RETURN(L, AsymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits));
+      DDC_ASSIGN_OR_RETURN(
+          L, AsymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits));
       break;
     }
     case LaplacianKind::kMeanValueAverage:
@@ -315,7 +338,8 @@ Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, Reco
     }
     case LaplacianKind::kTutte:
     case LaplacianKind::kKirchhoff: {
-      DDC_ASSIGN_OR_RETURN(L, GeometricLaplacian(parameters.laplacian, topology, Eigen::MatrixXd()));
+      DDC_ASSIGN_OR_RETURN(L,
+                           GeometricLaplacian(parameters.laplacian, topology, Eigen::MatrixXd()));
       break;
     }
     case LaplacianKind::kCotan:
@@ -325,8 +349,9 @@ Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, Reco
       return Status(StatusCode::kInternal, "a stream parameter holds a kind no stream has");
   }
   clock.Record(&ReconstructTimings::operator_s);
-  DDC_ASSIGN_OR_RETURN(AnchoredSolver solver,
-                       AnchoredSolver::Factor(std::move(L), symbols.anchors.indices, parameters.anchor_weight));
+  DDC_ASSIGN_OR_RETURN(
+      AnchoredSolver solver,
+      AnchoredSolver::Factor(std::move(L), symbols.anchors.indices, parameters.anchor_weight));
   clock.Record(&ReconstructTimings::factor_s);
   return solver;
 }
@@ -350,7 +375,8 @@ Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimin
 
 Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size) {
   DDC_FAIL_IF(data == nullptr && size > 0, kInvalidArgument, "null data with nonzero size");
-  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerHeader header, bitstream::ReadContainerHeader(data, size));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerHeader header,
+                       bitstream::ReadContainerHeader(data, size));
   StreamInfo info;
   info.format_version = header.format_version;
   info.num_vertices = header.num_vertices;
@@ -365,10 +391,12 @@ Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size) {
 Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
     const uint8_t* data, size_t size, const DecoderLimits& limits) {
   DDC_FAIL_IF(data == nullptr && size > 0, kInvalidArgument, "null data with nonzero size");
-  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view, codec::ReadCodecContainer(data, size, limits));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view,
+                       codec::ReadCodecContainer(data, size, limits));
   const bitstream::ChunkView* chunk = view.Find(static_cast<uint32_t>(codec::ChunkId::kMetadata));
   if (chunk == nullptr) return std::vector<std::pair<std::string, std::string>>();
-  return codec::InChunk(codec::ChunkId::kMetadata, bitstream::DecodeMetadata(chunk->data, chunk->size));
+  return codec::InChunk(codec::ChunkId::kMetadata,
+                        bitstream::DecodeMetadata(chunk->data, chunk->size));
 }
 
 struct FrameDecoder::Model {
@@ -378,7 +406,8 @@ struct FrameDecoder::Model {
   codec::DecodedModel model;
 };
 
-Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size, const DecoderLimits& limits) {
+Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size,
+                                        const DecoderLimits& limits) {
   try {
     auto model = std::make_shared<Model>();
     {
@@ -388,7 +417,8 @@ Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size, const 
       // Every value Reconstruct sees came from the stream, already range-checked: an argument
       // the solver still refuses (a non-finite matrix entry) is the stream's fault.
       if (reconstructed.status().code() == StatusCode::kInvalidArgument) {
-        return Status(StatusCode::kCorruptData, "reconstruction: " + reconstructed.status().message());
+        return Status(StatusCode::kCorruptData,
+                      "reconstruction: " + reconstructed.status().message());
       }
       DDC_ASSIGN_OR_RETURN(model->model, std::move(reconstructed));
       model->num_frames = symbols.header.num_frames;
@@ -408,13 +438,15 @@ uint32_t FrameDecoder::num_frames() const { return model_->num_frames; }
 const std::vector<uint32_t>& FrameDecoder::triangles() const { return model_->triangles; }
 const std::vector<std::string>& FrameDecoder::frame_names() const { return model_->frame_names; }
 
-Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count, float* positions) const {
+Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count,
+                                  float* positions) const {
   const uint32_t F = model_->num_frames;
   DDC_RETURN_IF_ERROR(codec::CheckFrameRange(first_frame, frame_count, F));
   DDC_FAIL_IF(positions == nullptr, kInvalidArgument, "null output positions");
   try {
     codec::SynthesizeFrames(model_->model, F, first_frame, frame_count, positions);
-    DDC_RETURN_IF_ERROR(codec::CheckFramesFinite(positions, first_frame, frame_count, num_vertices()));
+    DDC_RETURN_IF_ERROR(
+        codec::CheckFramesFinite(positions, first_frame, frame_count, num_vertices()));
   } catch (const std::bad_alloc&) {
     return OutOfMemory("out of memory while synthesizing frames");
   }

@@ -14,8 +14,9 @@ Result<Eigen::MatrixXi> RoundToSteps(const Eigen::MatrixXd& values, double step,
   for (Eigen::Index c = 0; c < values.cols(); ++c) {
     for (Eigen::Index r = 0; r < values.rows(); ++r) {
       const double v = std::round(values(r, c) / step);
-      DDC_FAIL_IF(!(std::abs(v) <= kMaxQuantizedMagnitude), kInvalidArgument,
-                  std::string(what) + " do not fit the integer range at this step: use a larger step");
+      DDC_FAIL_IF(
+          !(std::abs(v) <= kMaxQuantizedMagnitude), kInvalidArgument,
+          std::string(what) + " do not fit the integer range at this step: use a larger step");
       q(r, c) = static_cast<int32_t>(v);
     }
   }

@@ -5,11 +5,10 @@
 #ifndef DDC_CODEC_DELTA_QUANTIZER_ENCODER_H_
 #define DDC_CODEC_DELTA_QUANTIZER_ENCODER_H_
 
-#include <cstdint>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <cstdint>
+#include <vector>
 
 #include "ddcodec/status.h"
 
@@ -18,12 +17,12 @@ namespace ddc::codec {
 // What a quantizer may look at. All matrices are those the decoder will rebuild (L from the
 // decoded weights or average frame).
 struct DeltaQuantizationInput {
-  const Eigen::SparseMatrix<double>& L;    // V x V
-  const std::vector<uint32_t>& anchors;    // sorted, distinct
-  double anchor_weight;                    // ω
-  double step;                             // > 0, input units
-  const Eigen::MatrixXd& deltas;           // D = L·C, V x r
-  const Eigen::MatrixXd& anchor_values;    // C at the anchors, A x r
+  const Eigen::SparseMatrix<double>& L;  // V x V
+  const std::vector<uint32_t>& anchors;  // sorted, distinct
+  double anchor_weight;                  // ω
+  double step;                           // > 0, input units
+  const Eigen::MatrixXd& deltas;         // D = L·C, V x r
+  const Eigen::MatrixXd& anchor_values;  // C at the anchors, A x r
 };
 
 struct QuantizedDeltas {

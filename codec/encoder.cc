@@ -3,10 +3,10 @@
 // anchors, quantized δ-trajectories, all in one .ddm container.
 #include "ddcodec/encoder.h"
 
-#include <chrono>
-#include <cmath>
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <cmath>
 #include <new>
 #include <optional>
 #include <string>
@@ -28,9 +28,9 @@
 #include "codec/integer_columns_encoder.h"
 #include "codec/pipeline_shared.h"
 #include "codec/reference_extent_encoder.h"
-#include "codec/stream_parameters_shared.h"
 #include "codec/stream_decoder.h"
 #include "codec/stream_metadata_encoder.h"
+#include "codec/stream_parameters_shared.h"
 #include "connectivity/connectivity_decoder.h"
 #include "connectivity/connectivity_encoder.h"
 #include "laplacian/dd_fit.h"
@@ -65,13 +65,13 @@ class StageTimer {
 Eigen::MatrixXd AverageFrame(const pca::TrajectoryRows& trajectories) {
   const uint32_t num_frames = trajectories.num_frames();
   Eigen::MatrixXd average(trajectories.rows(), 3);
-  pca::ForEachRowBlock(trajectories, 0, trajectories.rows(),
-                       [&](Eigen::Index first, const Eigen::MatrixXd& block) {
-                         for (int k = 0; k < 3; ++k) {
-                           average.block(first, k, block.rows(), 1) =
-                               block.middleCols(Eigen::Index{k} * num_frames, num_frames).rowwise().mean();
-                         }
-                       });
+  pca::ForEachRowBlock(
+      trajectories, 0, trajectories.rows(), [&](Eigen::Index first, const Eigen::MatrixXd& block) {
+        for (int k = 0; k < 3; ++k) {
+          average.block(first, k, block.rows(), 1) =
+              block.middleCols(Eigen::Index{k} * num_frames, num_frames).rowwise().mean();
+        }
+      });
   return average;
 }
 
@@ -81,7 +81,7 @@ void AddSection(EncodeStats* stats, StreamSection id, uint64_t bytes, double ver
 
 struct LaplacianChoice {
   Eigen::SparseMatrix<double> L;
-  std::vector<uint8_t> payload;  // kLaplacian chunk, empty for kinds that send nothing
+  std::vector<uint8_t> payload;          // kLaplacian chunk, empty for kinds that send nothing
   std::optional<StreamSection> section;  // none for kinds that send nothing
 };
 
@@ -100,8 +100,8 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
       stats->dd_ridge_used = fit.ridge_used;
       const std::vector<int32_t> q = QuantizeWeights(fit.edge_weights, weight_bits);
       bitstream::ByteWriter out;
-      DDC_RETURN_IF_ERROR(
-          EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kSymmetricPerEdge, weight_bits, q, &out));
+      DDC_RETURN_IF_ERROR(EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kSymmetricPerEdge,
+                                        weight_bits, q, &out));
       choice.payload = out.Take();
       choice.section = StreamSection::kWeights;
       DDC_ASSIGN_OR_RETURN(choice.L, SymmetricLaplacianFromWeights(topology, q, weight_bits));
@@ -112,8 +112,8 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
                            laplacian::FitAsymmetricDd(topology, coefficients, fit_options));
       const std::vector<int32_t> q = QuantizeWeights(fit.slot_weights, weight_bits);
       bitstream::ByteWriter out;
-      DDC_RETURN_IF_ERROR(
-          EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kAsymmetricPerSlot, weight_bits, q, &out));
+      DDC_RETURN_IF_ERROR(EncodeWeights(IncidentEdgesOf(topology), WeightLayout::kAsymmetricPerSlot,
+                                        weight_bits, q, &out));
       choice.payload = out.Take();
       choice.section = StreamSection::kWeights;
       DDC_ASSIGN_OR_RETURN(choice.L, AsymmetricLaplacianFromWeights(topology, q, weight_bits));
@@ -131,7 +131,8 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
     }
     case LaplacianKind::kTutte:
     case LaplacianKind::kKirchhoff: {
-      DDC_ASSIGN_OR_RETURN(choice.L, GeometricLaplacian(options.laplacian, topology, average_frame));
+      DDC_ASSIGN_OR_RETURN(choice.L,
+                           GeometricLaplacian(options.laplacian, topology, average_frame));
       return choice;
     }
     case LaplacianKind::kCotan:
@@ -149,7 +150,8 @@ Result<LaplacianChoice> ChooseLaplacian(const EncoderOptions& options,
 // stray point far away) would otherwise hold most of the energy KG is relative to, and the rule
 // would keep too few basis vectors for the mesh itself. KG over a subset of rows is KG ·
 // sqrt(total / subset) (pca::CentredEnergiesOf). triangles index the trajectories' rows.
-double PcaKgTargetOfReferencedRows(const pca::TrajectoryRows& trajectories, const std::vector<uint32_t>& triangles,
+double PcaKgTargetOfReferencedRows(const pca::TrajectoryRows& trajectories,
+                                   const std::vector<uint32_t>& triangles,
                                    const ReferenceExtent& extent, double target_kg) {
   if (extent.unreferenced_vertices == 0) return target_kg;
   std::vector<uint8_t> referenced(static_cast<size_t>(trajectories.rows()), 0);
@@ -165,8 +167,9 @@ double PcaKgTargetOfReferencedRows(const pca::TrajectoryRows& trajectories, cons
 Status CheckVertexNeighbourhoods(const AnimatedMesh& input) {
   const BusyVertex busy = FindVertexWithTooManyNeighbours(input.num_vertices, input.triangles);
   DDC_FAIL_IF(busy.neighbours > 0, kInvalidArgument,
-              "vertex " + std::to_string(busy.vertex) + " (0-based) has " + std::to_string(busy.neighbours) +
-                  " neighbours, more than the " + std::to_string(kMaxVertexNeighbours) +
+              "vertex " + std::to_string(busy.vertex) + " (0-based) has " +
+                  std::to_string(busy.neighbours) + " neighbours, more than the " +
+                  std::to_string(kMaxVertexNeighbours) +
                   " the Laplacian solve can take (its cost grows with the cube of that "
                   "number); a polygon of n corners, fan-triangulated, gives its first corner "
                   "n - 1 neighbours: split such polygons");
@@ -174,8 +177,8 @@ Status CheckVertexNeighbourhoods(const AnimatedMesh& input) {
 }
 
 // What the stages from the Laplacian on need of the input: the coded connectivity and basis,
-// the coefficients, the triangles (for the topology), the average frame and a few numbers. Once it is built, the
-// input's positions are no longer read (Encode(AnimatedMesh&&) releases them).
+// the coefficients, the triangles (for the topology), the average frame and a few numbers. Once it
+// is built, the input's positions are no longer read (Encode(AnimatedMesh&&) releases them).
 struct Model {
   EncodeStats stats;  // sections and timings so far
   std::vector<std::string> frame_names;
@@ -186,12 +189,12 @@ struct Model {
   uint64_t mean_bytes = 0;
   double mean_step = 0.0;
   std::array<int64_t, 3> mean_origin{};
-  Eigen::VectorXd mean_hat;    // 3F, dequantized: what the decoder adds
-  Eigen::MatrixXd basis_hat;   // 3F x r, dequantized: what the decoder multiplies with
-  Eigen::MatrixXd coefficients;  // V x r, least-squares projection on basis_hat
-  pca::KgSums pca_kg_sums;     // of the model mean_hat + C basis_hatᵀ against the input
+  Eigen::VectorXd mean_hat;         // 3F, dequantized: what the decoder adds
+  Eigen::MatrixXd basis_hat;        // 3F x r, dequantized: what the decoder multiplies with
+  Eigen::MatrixXd coefficients;     // V x r, least-squares projection on basis_hat
+  pca::KgSums pca_kg_sums;          // of the model mean_hat + C basis_hatᵀ against the input
   std::vector<uint32_t> triangles;  // in the decoder's vertex order
-  Eigen::MatrixXd average_frame;  // V x 3
+  Eigen::MatrixXd average_frame;    // V x 3
 };
 
 Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& options) {
@@ -212,20 +215,22 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   // 1. Connectivity, and the mesh exactly as the decoder will rebuild it.
   connectivity::ConnectivityOptions connectivity_options;
   connectivity_options.keep_order = options.keep_vertex_order;
-  DDC_ASSIGN_OR_RETURN(connectivity::ConnectivityEncoding connectivity,
-                       connectivity::EncodeConnectivity(input.num_vertices, input.triangles,
-                                                        connectivity_options));
+  DDC_ASSIGN_OR_RETURN(
+      connectivity::ConnectivityEncoding connectivity,
+      connectivity::EncodeConnectivity(input.num_vertices, input.triangles, connectivity_options));
   DDC_ASSIGN_OR_RETURN(connectivity::DecodedConnectivity view,
                        connectivity::DecodeConnectivity(connectivity.payload.data(),
                                                         connectivity.payload.size(), {}));
   // The mesh in the order the decoder will see it: the input itself when the order is kept,
   // otherwise the connectivity coder's order. Trajectories are gathered from the float input
   // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
-  const std::vector<uint32_t>& triangles = options.keep_vertex_order ? input.triangles : view.triangles;
+  const std::vector<uint32_t>& triangles =
+      options.keep_vertex_order ? input.triangles : view.triangles;
   model.triangles = triangles;
-  DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories,
-                       pca::TrajectoryRows::OfAnimation(
-                           input, options.keep_vertex_order ? std::vector<uint32_t>() : connectivity.vertex_order));
+  DDC_ASSIGN_OR_RETURN(
+      const pca::TrajectoryRows trajectories,
+      pca::TrajectoryRows::OfAnimation(
+          input, options.keep_vertex_order ? std::vector<uint32_t>() : connectivity.vertex_order));
   model.connectivity_payload = std::move(connectivity.payload);
   timer.Lap("connectivity");
 
@@ -240,10 +245,12 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   pca_options.compute_coefficients = false;  // projected below, on the dequantized basis
   DDC_ASSIGN_OR_RETURN(const pca::PcaResult pca_result, pca::ComputePca(trajectories, pca_options));
   const auto basis_size = static_cast<uint32_t>(pca_result.rank());
-  DDC_FAIL_IF(basis_size == 0, kInvalidArgument, "the animation has no motion to encode (PCA rank 0)");
+  DDC_FAIL_IF(basis_size == 0, kInvalidArgument,
+              "the animation has no motion to encode (PCA rank 0)");
   // The mean is coded around its own centroid (pca/basis_shared.h), so only its motion, not its
   // distance from the origin, must fit the integers at this step.
-  model.mean_step = pca::MeanStepForMotion(pca_result.mean, pca::MeanStepOfDiagonal(model.stats.reference_diagonal));
+  model.mean_step = pca::MeanStepForMotion(pca_result.mean,
+                                           pca::MeanStepOfDiagonal(model.stats.reference_diagonal));
   DDC_ASSIGN_OR_RETURN(const pca::QuantizedBasis quantized_basis,
                        pca::QuantizeBasis(pca_result.mean, pca_result.basis,
                                           static_cast<int>(options.basis_bits), model.mean_step));
@@ -255,11 +262,12 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   model.mean_bytes = basis_stats.mean_bytes;
   model.mean_hat = pca::DequantizeMean(quantized_basis);
   model.basis_hat = pca::DequantizeBasis(quantized_basis);
-  DDC_ASSIGN_OR_RETURN(model.coefficients, pca::ProjectOnBasis(trajectories, model.mean_hat, model.basis_hat));
+  DDC_ASSIGN_OR_RETURN(model.coefficients,
+                       pca::ProjectOnBasis(trajectories, model.mean_hat, model.basis_hat));
   model.stats.basis_size = basis_size;
   // The PCA's mean is the trajectories' centroid the KG measures spread around.
-  model.pca_kg_sums =
-      pca::KgSumsOfModel(trajectories, pca_result.mean, model.mean_hat, model.basis_hat, model.coefficients);
+  model.pca_kg_sums = pca::KgSumsOfModel(trajectories, pca_result.mean, model.mean_hat,
+                                         model.basis_hat, model.coefficients);
   model.stats.pca_kg = pca::KgFromSums(model.pca_kg_sums);
   model.average_frame = AverageFrame(trajectories);
   timer.Lap("pca");
@@ -275,23 +283,28 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
 // failure leaves the model as it was (*consumed stays false), for a retry.
 Result<double> VerifyStream(const std::vector<uint8_t>& bytes, Model* model, bool* consumed) {
   const auto symbols = DecodeSymbols(bytes.data(), bytes.size(), DecoderLimits());
-  DDC_FAIL_IF(!symbols.ok(), kInternal, "the encoded stream does not decode: " + symbols.status().ToString());
+  DDC_FAIL_IF(!symbols.ok(), kInternal,
+              "the encoded stream does not decode: " + symbols.status().ToString());
   const DecodedSymbols& decoded = symbols.value();
   DDC_FAIL_IF(pca::DequantizeMean(decoded.basis) != model->mean_hat ||
                   pca::DequantizeBasis(decoded.basis) != model->basis_hat,
               kInternal, "the decoder rebuilt another mean or basis than the encoder coded");
   const Result<AnchoredSolver> solver = FactorNormalEquations(decoded);
-  if (!solver.ok() && solver.status().code() != StatusCode::kNumericalFailure) return solver.status();
+  if (!solver.ok() && solver.status().code() != StatusCode::kNumericalFailure)
+    return solver.status();
   if (!solver.ok()) {
     return Status(StatusCode::kNumericalFailure,
                   std::string("the decoder could not solve this stream's normal equations (") +
-                      solver.status().message() + "); try more anchors, a larger dd_ridge or another Laplacian");
+                      solver.status().message() +
+                      "); try more anchors, a larger dd_ridge or another Laplacian");
   }
   *consumed = true;
   Eigen::MatrixXd& difference = model->coefficients;  // becomes C - C̃
   DDC_RETURN_IF_ERROR(solver.value().SolveBlocks(
       decoded.deltas, decoded.anchors.quantized_coefficients, decoded.parameters.delta_step,
-      [&](Eigen::Index c0, const Eigen::MatrixXd& block) { difference.middleCols(c0, block.cols()) -= block; }));
+      [&](Eigen::Index c0, const Eigen::MatrixXd& block) {
+        difference.middleCols(c0, block.cols()) -= block;
+      }));
   const Eigen::MatrixXd basis_gram = model->basis_hat.transpose() * model->basis_hat;
   pca::KgSums sums = model->pca_kg_sums;
   for (Eigen::Index b = 0; b < difference.rows(); b += pca::kTrajectoryBlockRows) {
@@ -319,15 +332,16 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   const double vertex_frames = static_cast<double>(num_vertices) * model.num_frames;
 
   // 3. Laplacian.
-  DDC_ASSIGN_OR_RETURN(LaplacianChoice laplacian_choice,
-                       ChooseLaplacian(options, topology, coefficients, model.average_frame, &stats));
+  DDC_ASSIGN_OR_RETURN(
+      LaplacianChoice laplacian_choice,
+      ChooseLaplacian(options, topology, coefficients, model.average_frame, &stats));
   timer.Lap("laplacian");
 
   // 4. Anchors: one per component first, then farthest points on the average frame.
   const uint32_t requested_anchors =
       options.anchor_count > 0 ? options.anchor_count : std::max(1u, num_vertices / 50);
-  const std::vector<uint32_t> anchors = SelectAnchors(
-      model.average_frame, topology.components(), topology.num_components(), requested_anchors);
+  const std::vector<uint32_t> anchors = SelectAnchors(model.average_frame, topology.components(),
+                                                      topology.num_components(), requested_anchors);
   stats.anchor_count = static_cast<uint32_t>(anchors.size());
   stats.weight_bits = KindSendsWeights(options.laplacian) ? options.weight_bits : 0;
   stats.num_components = topology.num_components();
@@ -335,18 +349,21 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   // 5. δ-trajectories D = L·C with the decoder's L, one uniform step for every column: the
   // basis is orthonormal, so a step in coefficient space is the same step in trajectory
   // space for every column, and equal steps balance the distortion among them.
-  const double step = options.delta_step > 0
-                          ? options.delta_step
-                          : model.stats.reference_diagonal * std::ldexp(1.0, -static_cast<int>(options.delta_bits));
+  const double step =
+      options.delta_step > 0
+          ? options.delta_step
+          : model.stats.reference_diagonal * std::ldexp(1.0, -static_cast<int>(options.delta_bits));
   DDC_FAIL_IF(!(step > 0) || !std::isfinite(step), kInvalidArgument,
               "the first frame has no extent: give an absolute delta_step");
   stats.delta_step = step;
   Eigen::MatrixXd deltas = laplacian_choice.L * coefficients;
   Eigen::MatrixXd anchor_values(static_cast<Eigen::Index>(anchors.size()), coefficients.cols());
-  for (size_t a = 0; a < anchors.size(); ++a) anchor_values.row(static_cast<Eigen::Index>(a)) = coefficients.row(anchors[a]);
+  for (size_t a = 0; a < anchors.size(); ++a)
+    anchor_values.row(static_cast<Eigen::Index>(a)) = coefficients.row(anchors[a]);
   UniformDeltaQuantizer quantizer;
   DDC_ASSIGN_OR_RETURN(QuantizedDeltas quantized,
-                       quantizer.Quantize({laplacian_choice.L, anchors, kAnchorWeight, step, deltas, anchor_values}));
+                       quantizer.Quantize({laplacian_choice.L, anchors, kAnchorWeight, step, deltas,
+                                           anchor_values}));
   // δ is done with; free it before the self-check decodes the stream.
   deltas.resize(0, 0);
   timer.Lap("quantize");
@@ -362,13 +379,15 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   parameters.basis_bits = static_cast<uint8_t>(options.basis_bits);
   parameters.mean_step = model.mean_step;
   parameters.mean_origin = model.mean_origin;
-  parameters.weight_bits = KindSendsWeights(options.laplacian) ? static_cast<uint8_t>(options.weight_bits) : 0;
+  parameters.weight_bits =
+      KindSendsWeights(options.laplacian) ? static_cast<uint8_t>(options.weight_bits) : 0;
   parameters.delta_step = step;
   parameters.anchor_weight = kAnchorWeight;
   parameters.num_anchors = static_cast<uint32_t>(anchors.size());
   if (const Status bounds = CheckParameterBounds(parameters); !bounds.ok()) {
     // Only an absurd extent or an absolute --delta-step gets here; the decoder would refuse it.
-    return Status(StatusCode::kInvalidArgument, "cannot encode with these steps: " + bounds.message());
+    return Status(StatusCode::kInvalidArgument,
+                  "cannot encode with these steps: " + bounds.message());
   }
   const std::vector<uint8_t> parameter_payload = SerializeStreamParameters(parameters);
   const std::vector<uint8_t> metadata_payload =
@@ -382,15 +401,22 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   header.basis_size = stats.basis_size;
   bitstream::ContainerWriter writer(header);
   const uint32_t required = bitstream::kChunkRequired;
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kParameters), required, parameter_payload));
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kConnectivity), required, model.connectivity_payload));
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kBasis), required, model.basis_payload));
+  DDC_RETURN_IF_ERROR(
+      writer.AddChunk(static_cast<uint32_t>(ChunkId::kParameters), required, parameter_payload));
+  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kConnectivity), required,
+                                      model.connectivity_payload));
+  DDC_RETURN_IF_ERROR(
+      writer.AddChunk(static_cast<uint32_t>(ChunkId::kBasis), required, model.basis_payload));
   if (!laplacian_choice.payload.empty()) {
-    DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kLaplacian), required, laplacian_choice.payload));
+    DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kLaplacian), required,
+                                        laplacian_choice.payload));
   }
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kAnchors), required, anchor_payload));
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kDeltas), required, delta_payload));
-  DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kMetadata), 0, metadata_payload));
+  DDC_RETURN_IF_ERROR(
+      writer.AddChunk(static_cast<uint32_t>(ChunkId::kAnchors), required, anchor_payload));
+  DDC_RETURN_IF_ERROR(
+      writer.AddChunk(static_cast<uint32_t>(ChunkId::kDeltas), required, delta_payload));
+  DDC_RETURN_IF_ERROR(
+      writer.AddChunk(static_cast<uint32_t>(ChunkId::kMetadata), 0, metadata_payload));
   result.bytes = writer.Finish();
   timer.Lap("entropy_coding");
 
@@ -429,11 +455,13 @@ Result<EncodedStream> FinishStream(Model* model, const EncoderOptions& options, 
 // PCA included, does not depend on the weights.
 Result<EncodedStream> FinishWithWeightBits(Model* model, const EncoderOptions& options) {
   bool consumed = false;
-  if (options.weight_bits != 0 || !KindSendsWeights(options.laplacian)) return FinishStream(model, options, &consumed);
+  if (options.weight_bits != 0 || !KindSendsWeights(options.laplacian))
+    return FinishStream(model, options, &consumed);
   EncoderOptions resolved = options;
   resolved.weight_bits = kAutoWeightBits;
   Result<EncodedStream> stream = FinishStream(model, resolved, &consumed);
-  if (stream.ok() || stream.status().code() != StatusCode::kNumericalFailure || consumed) return stream;
+  if (stream.ok() || stream.status().code() != StatusCode::kNumericalFailure || consumed)
+    return stream;
   resolved.weight_bits = kFallbackWeightBits;
   return FinishStream(model, resolved, &consumed);
 }

@@ -26,7 +26,9 @@ Result<Eigen::MatrixXi> DecodeIntegerColumns(bitstream::ByteReader* in, Eigen::I
     const int32_t* previous = c == 0 ? nullptr : column - height;
     std::array<bitstream::AdaptiveIntegerModel, kColumnContexts> models;
     for (size_t r = 0; r < height; ++r) {
-      const int context = (previous == nullptr || contexts == ColumnContexts::kNone) ? 0 : ColumnContext(previous[r]);
+      const int context = (previous == nullptr || contexts == ColumnContexts::kNone)
+                              ? 0
+                              : ColumnContext(previous[r]);
       const int32_t v = models[context].Decode(decoder);
       DDC_FAIL_IF(v > kMaxQuantizedMagnitude || v < -kMaxQuantizedMagnitude, kCorruptData,
                   "quantized value out of range");

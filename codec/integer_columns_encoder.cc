@@ -14,7 +14,8 @@ void EncodeIntegerColumns(const Eigen::MatrixXi& values, ColumnContexts contexts
   for (Eigen::Index c = 0; c < values.cols(); ++c) {
     std::array<bitstream::AdaptiveIntegerModel, kColumnContexts> models;
     for (Eigen::Index r = 0; r < values.rows(); ++r) {
-      const int context = (c == 0 || contexts == ColumnContexts::kNone) ? 0 : ColumnContext(values(r, c - 1));
+      const int context =
+          (c == 0 || contexts == ColumnContexts::kNone) ? 0 : ColumnContext(values(r, c - 1));
       models[context].Encode(encoder, values(r, c));
     }
   }

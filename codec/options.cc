@@ -15,15 +15,24 @@ Status OutOfRange(const std::string& field, const std::string& range) {
 
 const char* StreamSectionName(StreamSection section) {
   switch (section) {
-    case StreamSection::kConnectivity: return "connectivity";
-    case StreamSection::kMean: return "mean";
-    case StreamSection::kBasis: return "basis";
-    case StreamSection::kWeights: return "weights";
-    case StreamSection::kAverageFrame: return "average_frame";
-    case StreamSection::kAnchors: return "anchors";
-    case StreamSection::kDeltas: return "deltas";
-    case StreamSection::kMetadata: return "metadata";
-    case StreamSection::kContainer: return "container";
+    case StreamSection::kConnectivity:
+      return "connectivity";
+    case StreamSection::kMean:
+      return "mean";
+    case StreamSection::kBasis:
+      return "basis";
+    case StreamSection::kWeights:
+      return "weights";
+    case StreamSection::kAverageFrame:
+      return "average_frame";
+    case StreamSection::kAnchors:
+      return "anchors";
+    case StreamSection::kDeltas:
+      return "deltas";
+    case StreamSection::kMetadata:
+      return "metadata";
+    case StreamSection::kContainer:
+      return "container";
   }
   return "unknown";
 }

@@ -8,7 +8,8 @@
 
 namespace ddc::codec {
 
-BusyVertex FindVertexWithTooManyNeighbours(uint32_t num_vertices, const std::vector<uint32_t>& triangles) {
+BusyVertex FindVertexWithTooManyNeighbours(uint32_t num_vertices,
+                                           const std::vector<uint32_t>& triangles) {
   std::vector<uint32_t> corners(num_vertices, 0);
   for (const uint32_t v : triangles) ++corners[v];
   std::vector<uint64_t> pairs;  // (vertex, neighbour) of busy vertices
@@ -55,7 +56,8 @@ IncidentEdges IncidentEdgesOf(const laplacian::MeshTopology& topology) {
 }
 
 Result<Eigen::SparseMatrix<double>> SymmetricLaplacianFromWeights(
-    const laplacian::MeshTopology& topology, const std::vector<int32_t>& weights, int32_t weight_bits) {
+    const laplacian::MeshTopology& topology, const std::vector<int32_t>& weights,
+    int32_t weight_bits) {
   return laplacian::AssembleSymmetric(topology, ToWeights(weights, weight_bits));
 }
 

@@ -4,11 +4,10 @@
 #ifndef DDC_CODEC_PIPELINE_SHARED_H_
 #define DDC_CODEC_PIPELINE_SHARED_H_
 
-#include <cstdint>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <cstdint>
+#include <vector>
 
 #include "codec/dd_weight_coding_shared.h"
 #include "ddcodec/options.h"
@@ -36,7 +35,8 @@ struct BusyVertex {
   uint32_t vertex = laplacian::MeshTopology::kNone;
   size_t neighbours = 0;
 };
-BusyVertex FindVertexWithTooManyNeighbours(uint32_t num_vertices, const std::vector<uint32_t>& triangles);
+BusyVertex FindVertexWithTooManyNeighbours(uint32_t num_vertices,
+                                           const std::vector<uint32_t>& triangles);
 
 // The incident-edge graph of the weight coder, with edge ids and CSR slots exactly those of
 // `topology` (so slot weights line up with laplacian::AssembleAsymmetric).
@@ -44,7 +44,8 @@ IncidentEdges IncidentEdgesOf(const laplacian::MeshTopology& topology);
 
 // L from integer weights: weight = q / 2^weight_bits; diagonal = -Σ of the row's weights.
 Result<Eigen::SparseMatrix<double>> SymmetricLaplacianFromWeights(
-    const laplacian::MeshTopology& topology, const std::vector<int32_t>& weights, int32_t weight_bits);
+    const laplacian::MeshTopology& topology, const std::vector<int32_t>& weights,
+    int32_t weight_bits);
 Result<Eigen::SparseMatrix<double>> AsymmetricLaplacianFromWeights(
     const laplacian::MeshTopology& topology, const std::vector<int32_t>& slot_weights,
     int32_t weight_bits);

@@ -50,9 +50,9 @@ constexpr double kDefaultDistortionSlope = 0.30;
 constexpr double kStartDeltaBits = 10.0;
 constexpr double kMinDeltaBits = 0.0;
 constexpr double kMaxDeltaBits = 26.0;
-constexpr double kMaxStepMove = 4.0;      // bits per secant move before a bracket exists
-constexpr uint32_t kMaxInnerTrials = 8;   // per step search
-constexpr double kMoveGain = 0.005;       // a shape must be 0.5 % better to be taken
+constexpr double kMaxStepMove = 4.0;     // bits per secant move before a bracket exists
+constexpr uint32_t kMaxInnerTrials = 8;  // per step search
+constexpr double kMoveGain = 0.005;      // a shape must be 0.5 % better to be taken
 
 struct Evaluated {
   TrialShape shape;  // the shape the trial encoded
@@ -63,11 +63,11 @@ struct Evaluated {
 };
 
 struct Candidate {
-  bool valid = false;    // false: the trial budget ran out before any trial of the shape
+  bool valid = false;  // false: the trial budget ran out before any trial of the shape
   TrialShape shape;
   Evaluated best;
-  bool met = false;      // within the target's tolerance
-  double score = 0;      // lower is better, comparable among candidates with equal `met`
+  bool met = false;  // within the target's tolerance
+  double score = 0;  // lower is better, comparable among candidates with equal `met`
 };
 
 class Searcher {
@@ -121,8 +121,8 @@ class Searcher {
   const EncoderOptions base_;
   const RateControlOptions rc_;
   double diagonal_ = 0;
-  std::vector<double> pca_kg_;  // KG of the PCA alone at r = 0 .. rank
-  double rate_slope_ = kDefaultRateSlope;           // g-units (ln) per δ bit
+  std::vector<double> pca_kg_;             // KG of the PCA alone at r = 0 .. rank
+  double rate_slope_ = kDefaultRateSlope;  // g-units (ln) per δ bit
   double distortion_slope_ = kDefaultDistortionSlope;
   std::vector<RateControlTrial> trials_;
   std::map<TrialShape, bool>
@@ -143,7 +143,8 @@ uint32_t Searcher::BasisBits(double delta_bits) const {
   if (!rc_.search_basis_bits) return base_.basis_bits;
   // Basis quantization errors are smooth and global (they raise KG, hardly STED); δ errors
   // are local. The best b at a given rate tracks x with an offset that depends on the measure.
-  const bool kg_like = RateTarget() ? rc_.minimize == RateMeasure::kKg : rc_.target == RateMeasure::kKg;
+  const bool kg_like =
+      RateTarget() ? rc_.minimize == RateMeasure::kKg : rc_.target == RateMeasure::kKg;
   const double bits =
       delta_bits + (kg_like ? kKgBasisBitsOffset : kStedBasisBitsOffset) + bits_offset_;
   return static_cast<uint32_t>(std::clamp(std::lround(bits), 8L, 24L));
@@ -253,7 +254,8 @@ Result<Candidate> Searcher::Evaluate(const TrialShape& shape, double start_bits,
   // Preference among this shape's trials: rate: closest rate; distortion: feasible
   // (D <= Y) with the least rate, else the least distortion.
   auto prefer = [&](const Evaluated& a, const Evaluated& b) {
-    if (rate) return std::abs(std::log(a.trial.bpfv / goal)) < std::abs(std::log(b.trial.bpfv / goal));
+    if (rate)
+      return std::abs(std::log(a.trial.bpfv / goal)) < std::abs(std::log(b.trial.bpfv / goal));
     const bool fa = Distortion(a, measure) <= rc_.value, fb = Distortion(b, measure) <= rc_.value;
     if (fa != fb) return fa;
     return fa ? a.trial.bpfv < b.trial.bpfv : Distortion(a, measure) < Distortion(b, measure);
@@ -317,7 +319,7 @@ void Searcher::Score(Candidate* c) const {
     const double d = Distortion(c->best, rc_.target);
     c->met = d <= rc_.value;
     c->score = c->met ? t.bpfv * (d / rc_.value)  // rate brought to the target, D ∝ 1/rate
-                      : d;                         // infeasible candidates rank by distortion
+                      : d;                        // infeasible candidates rank by distortion
   }
 }
 
@@ -332,7 +334,8 @@ Result<bool> Searcher::TryShape(const TrialShape& shape, const Evaluated* refere
   tried_[shape] = true;
   const Evaluated* seed = reference != nullptr && reference->shape == shape ? reference : nullptr;
   DDC_ASSIGN_OR_RETURN(
-      Candidate c, Evaluate(shape, reference ? StartBits(shape, *reference) : kStartDeltaBits, seed));
+      Candidate c,
+      Evaluate(shape, reference ? StartBits(shape, *reference) : kStartDeltaBits, seed));
   if (!c.valid) return false;
   if (follow_rule && rc_.search_basis_bits && BudgetLeft()) {
     TrialShape fixed = shape;
@@ -388,7 +391,8 @@ Status Searcher::Run() {
   DDC_FAIL_IF(!(diagonal_ > 0) || !std::isfinite(diagonal_), kInvalidArgument,
               "the first frame has no extent: rate control needs a nonzero bounding box");
   {
-    DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories, pca::TrajectoryRows::OfAnimation(animation_));
+    DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories,
+                         pca::TrajectoryRows::OfAnimation(animation_));
     pca::PcaOptions pca_options;
     pca_options.rank = pca::RankChoice::Explicit(0);
     pca_options.threads = base_.threads;
@@ -403,7 +407,8 @@ Status Searcher::Run() {
               "the animation has no motion to encode (PCA rank 0)");
 
   const uint32_t V = animation_.num_vertices;
-  const bool kg_like = RateTarget() ? rc_.minimize == RateMeasure::kKg : rc_.target == RateMeasure::kKg;
+  const bool kg_like =
+      RateTarget() ? rc_.minimize == RateMeasure::kKg : rc_.target == RateMeasure::kKg;
   uint32_t basis_size = base_.basis_size;
   uint32_t anchor_count = base_.anchor_count;
   if (rc_.search_anchors) {
@@ -430,7 +435,8 @@ Status Searcher::Run() {
             variable += s.bpfv;
           }
         }
-        const double budget = std::max(rc_.value - (probe->trial.bpfv - variable), 0.05 * rc_.value);
+        const double budget =
+            std::max(rc_.value - (probe->trial.bpfv - variable), 0.05 * rc_.value);
         basis_size = static_cast<uint32_t>(std::clamp<long>(
             std::lround(kBasisVectorsPerBpfv * std::sqrt(budget) * V / 10000.0), 1, MaxRank()));
       } else {
@@ -443,7 +449,8 @@ Status Searcher::Run() {
   // targets), or from the probe itself when the shapes agree.
   const Evaluated* reference = probe ? &*probe : nullptr;
   DDC_RETURN_IF_ERROR(
-      TryShape(RuleShape(basis_size, anchor_count, reference), reference, /*follow_rule=*/true).status());
+      TryShape(RuleShape(basis_size, anchor_count, reference), reference, /*follow_rule=*/true)
+          .status());
   if (!best_) return Status(StatusCode::kInternal, "rate control ran no trial");
   if (rc_.effort == 0) return Finish();
 

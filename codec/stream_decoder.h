@@ -7,12 +7,11 @@
 #ifndef DDC_CODEC_STREAM_DECODER_H_
 #define DDC_CODEC_STREAM_DECODER_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "bitstream/container_shared.h"
 #include "codec/anchored_solver_shared.h"
@@ -31,7 +30,7 @@ struct DecodedSymbols {
   std::vector<uint32_t> triangles;
   std::optional<laplacian::MeshTopology> topology;  // of `triangles`; always set on success
   pca::QuantizedBasis basis;
-  std::vector<int32_t> weights;                     // dd: per edge; dd-asym: per ring slot
+  std::vector<int32_t> weights;                      // dd: per edge; dd-asym: per ring slot
   std::optional<AverageFrameGridded> average_frame;  // mv-average, cotan-average
   DecodedAnchors anchors;
   Eigen::MatrixXi deltas;  // V x r
@@ -58,10 +57,12 @@ struct ReconstructTimings {
   double solve_s = 0.0;     // the r right-hand sides
   double basis_s = 0.0;     // dequantizing the mean and the basis
 };
-Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings = nullptr);
+Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols,
+                                 ReconstructTimings* timings = nullptr);
 // Reconstruct's first half: the Laplacian from the symbols and the factored normal equations
 // (timings: operator_s, factor_s). Errors as Reconstruct's.
-Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols, ReconstructTimings* timings = nullptr);
+Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols,
+                                             ReconstructTimings* timings = nullptr);
 
 }  // namespace ddc::codec
 

@@ -12,7 +12,8 @@ namespace ddc {
 
 Result<StreamLayout> InspectStream(const uint8_t* data, size_t size, const DecoderLimits& limits) {
   DDC_FAIL_IF(data == nullptr && size > 0, kInvalidArgument, "null data with nonzero size");
-  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view, codec::ReadCodecContainer(data, size, limits));
+  DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view,
+                       codec::ReadCodecContainer(data, size, limits));
   StreamLayout layout;
   DDC_ASSIGN_OR_RETURN(layout.info, PeekStreamInfo(data, size));
   layout.total_bytes = size;

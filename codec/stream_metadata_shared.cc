@@ -12,14 +12,16 @@ Result<std::vector<std::string>> FrameNamesFromMetadata(const bitstream::Metadat
     size_t begin = 0;
     while (true) {
       const size_t end = value.find('\n', begin);
-      names.push_back(value.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+      names.push_back(
+          value.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
       if (names.size() > num_frames) break;
       if (end == std::string::npos) break;
       begin = end + 1;
     }
     if (names.size() != num_frames) {
       return Status(StatusCode::kCorruptData, "metadata: " + std::to_string(names.size()) +
-                                                  " frame names for " + std::to_string(num_frames) + " frames");
+                                                  " frame names for " + std::to_string(num_frames) +
+                                                  " frames");
     }
   }
   // Names become file names: one the writer would refuse ("../x", hidden, '/' or a control

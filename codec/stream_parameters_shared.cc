@@ -51,8 +51,10 @@ Status CheckInPowersOfTwo(const char* name, double value, int lo, int hi) {
 }  // namespace
 
 Status CheckParameterBounds(const StreamParameters& p) {
-  DDC_RETURN_IF_ERROR(CheckInPowersOfTwo("mean step", p.mean_step, kMinStepExponent, kMaxMeanStepExponent));
-  DDC_RETURN_IF_ERROR(CheckInPowersOfTwo("delta step", p.delta_step, kMinStepExponent, kMaxDeltaStepExponent));
+  DDC_RETURN_IF_ERROR(
+      CheckInPowersOfTwo("mean step", p.mean_step, kMinStepExponent, kMaxMeanStepExponent));
+  DDC_RETURN_IF_ERROR(
+      CheckInPowersOfTwo("delta step", p.delta_step, kMinStepExponent, kMaxDeltaStepExponent));
   return CheckInPowersOfTwo("anchor weight", p.anchor_weight, -kMaxAnchorWeightExponent,
                             kMaxAnchorWeightExponent);
 }
@@ -69,14 +71,14 @@ std::vector<uint8_t> SerializeStreamParameters(const StreamParameters& parameter
   return out.Take();
 }
 
-Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,
-                                               LaplacianKind kind, uint32_t num_vertices,
-                                               uint16_t format_version) {
+Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size, LaplacianKind kind,
+                                               uint32_t num_vertices, uint16_t format_version) {
   bitstream::ByteReader in(data, size);
   StreamParameters p;
   p.laplacian = kind;
   DDC_ASSIGN_OR_RETURN(p.basis_bits, in.ReadU8());
-  DDC_FAIL_IF(p.basis_bits < 8 || p.basis_bits > 24, kCorruptData, "parameters: basis bits out of range");
+  DDC_FAIL_IF(p.basis_bits < 8 || p.basis_bits > 24, kCorruptData,
+              "parameters: basis bits out of range");
   DDC_ASSIGN_OR_RETURN(const uint64_t mean_step_bits, in.ReadU64());
   p.mean_step = BitsToDouble(mean_step_bits);
   DDC_FAIL_IF(!std::isfinite(p.mean_step) || !(p.mean_step > 0), kCorruptData,
@@ -94,7 +96,8 @@ Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,
     DDC_FAIL_IF(p.weight_bits < 4 || p.weight_bits > 20, kCorruptData,
                 "parameters: weight bits out of range");
   } else {
-    DDC_FAIL_IF(p.weight_bits != 0, kCorruptData, "parameters: weight bits for a kind without weights");
+    DDC_FAIL_IF(p.weight_bits != 0, kCorruptData,
+                "parameters: weight bits for a kind without weights");
   }
   DDC_ASSIGN_OR_RETURN(const uint64_t step_bits, in.ReadU64());
   p.delta_step = BitsToDouble(step_bits);

@@ -16,7 +16,8 @@ namespace ddc::codec {
 // The container header's flags: bit 0 = vertex order kept, bits 8..15 = LaplacianKind.
 inline constexpr uint32_t kHeaderFlagVertexOrderKept = 1u << 0;
 inline constexpr int kHeaderLaplacianShift = 8;
-inline constexpr uint32_t kHeaderKnownFlags = kHeaderFlagVertexOrderKept | (0xFFu << kHeaderLaplacianShift);
+inline constexpr uint32_t kHeaderKnownFlags =
+    kHeaderFlagVertexOrderKept | (0xFFu << kHeaderLaplacianShift);
 
 uint32_t HeaderFlags(LaplacianKind kind, bool vertex_order_kept);
 // Errors: kCorruptData for unknown flag bits or an unknown Laplacian kind.
@@ -25,14 +26,14 @@ Result<LaplacianKind> LaplacianKindFromHeaderFlags(uint32_t flags);
 // The parameters chunk's fields (the Laplacian kind travels in the header flags).
 struct StreamParameters {
   LaplacianKind laplacian = LaplacianKind::kDd;  // from the header
-  uint8_t basis_bits = 16;     // basis quantizer (pca/basis_shared.h), 8..24
-  double mean_step = 0;        // mean trajectory quantization step, input units, > 0
+  uint8_t basis_bits = 16;                       // basis quantizer (pca/basis_shared.h), 8..24
+  double mean_step = 0;                  // mean trajectory quantization step, input units, > 0
   std::array<int64_t, 3> mean_origin{};  // per-axis origin of the mean integers, in mean steps
                                          // (format version >= 3; 0 in version 2)
-  uint8_t weight_bits = 0;     // DD kinds: 4..20; otherwise 0
-  double delta_step = 0;       // quantization step of δ and anchor coefficients, > 0
-  double anchor_weight = 1.0;  // ω of the anchor rows in the normal equations, > 0
-  uint32_t num_anchors = 0;    // 1..V
+  uint8_t weight_bits = 0;               // DD kinds: 4..20; otherwise 0
+  double delta_step = 0;                 // quantization step of δ and anchor coefficients, > 0
+  double anchor_weight = 1.0;            // ω of the anchor rows in the normal equations, > 0
+  uint32_t num_anchors = 0;              // 1..V
 };
 
 // Bounds of the f64 fields (docs/FORMAT.md, "Parameters chunk"), as powers of two. The steps
@@ -42,10 +43,10 @@ struct StreamParameters {
 // (a mean step of 1e35) would otherwise decode to infinite coordinates. (A version-3 mean
 // origin, up to 2^52 steps, can still carry the mean past FLT_MAX: the decoder's check of
 // the synthesized frames catches that.)
-inline constexpr int kMinStepExponent = -126;         // 2^-126: the smallest normal float32
-inline constexpr int kMaxMeanStepExponent = 99;       // 2^99 · 2^28 < FLT_MAX
-inline constexpr int kMaxDeltaStepExponent = 97;      // 2^97 · 2^30 < FLT_MAX
-inline constexpr int kMaxAnchorWeightExponent = 32;   // ω in [2^-32, 2^32]
+inline constexpr int kMinStepExponent = -126;        // 2^-126: the smallest normal float32
+inline constexpr int kMaxMeanStepExponent = 99;      // 2^99 · 2^28 < FLT_MAX
+inline constexpr int kMaxDeltaStepExponent = 97;     // 2^97 · 2^30 < FLT_MAX
+inline constexpr int kMaxAnchorWeightExponent = 32;  // ω in [2^-32, 2^32]
 
 // kCorruptData naming the field and its value when mean_step, delta_step or anchor_weight is
 // outside its bounds (NaN and infinities included). The encoder runs it too, so that it never
@@ -58,9 +59,8 @@ std::vector<uint8_t> SerializeStreamParameters(const StreamParameters& parameter
 // kTruncated.
 // num_vertices bounds num_anchors; format_version (>= 2) says whether the mean origin is
 // present (version 3 on). Safe on untrusted input.
-Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size,
-                                               LaplacianKind kind, uint32_t num_vertices,
-                                               uint16_t format_version);
+Result<StreamParameters> ParseStreamParameters(const uint8_t* data, size_t size, LaplacianKind kind,
+                                               uint32_t num_vertices, uint16_t format_version);
 
 bool KindSendsWeights(LaplacianKind kind);       // dd, dd-asym
 bool KindSendsAverageFrame(LaplacianKind kind);  // mv-average, cotan-average

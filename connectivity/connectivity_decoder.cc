@@ -255,8 +255,8 @@ Status DecodeSideFaces(const Header& h, std::vector<uint32_t>* corners) {
   const uint64_t num_corners = uint64_t{h.num_side_faces()} * 3;
   const uint64_t bits_per_corner = MinUniformBits(h.num_vertices);
   if (num_corners * bits_per_corner > 8 * uint64_t{h.side.size} + 64) {
-    return Status(StatusCode::kTruncated, "side stream too short for its " +
-                                              std::to_string(h.num_side_faces()) + " faces");
+    return Status(StatusCode::kTruncated,
+                  "side stream too short for its " + std::to_string(h.num_side_faces()) + " faces");
   }
   corners->resize(num_corners);
   if (corners->empty()) return OkStatus();

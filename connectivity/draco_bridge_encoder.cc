@@ -114,7 +114,7 @@ constexpr uint32_t kMaxFacesPerPoint = 256;
 // ones cost Draco nothing; the probe maps back to input indices anyway), a vertex getting a
 // further point each time its current one reaches kMaxFacesPerPoint faces.
 struct CompactMesh {
-  std::vector<uint32_t> faces;             // 3 point ids per triangle
+  std::vector<uint32_t> faces;  // 3 point ids per triangle
   std::vector<uint32_t> point_to_input;
 };
 CompactMesh CompactPoints(uint32_t num_vertices, const std::vector<uint32_t>& triangles) {

@@ -17,7 +17,8 @@ UnitSumConstraints UnitSumConstraints::Of(const MeshTopology& topology) {
   return c;
 }
 
-Eigen::VectorXd ApplyG(const MeshTopology& topology, const UnitSumConstraints& c, const Eigen::VectorXd& w) {
+Eigen::VectorXd ApplyG(const MeshTopology& topology, const UnitSumConstraints& c,
+                       const Eigen::VectorXd& w) {
   Eigen::VectorXd out = Eigen::VectorXd::Zero(c.rows());
   for (uint32_t e = 0; e < topology.num_edges(); ++e) {
     out[c.row_of_vertex[topology.edge(e)[0]]] += w[e];
@@ -26,7 +27,8 @@ Eigen::VectorXd ApplyG(const MeshTopology& topology, const UnitSumConstraints& c
   return out;
 }
 
-Eigen::VectorXd ApplyGt(const MeshTopology& topology, const UnitSumConstraints& c, const Eigen::VectorXd& mu) {
+Eigen::VectorXd ApplyGt(const MeshTopology& topology, const UnitSumConstraints& c,
+                        const Eigen::VectorXd& mu) {
   Eigen::VectorXd out(topology.num_edges());
   for (uint32_t e = 0; e < topology.num_edges(); ++e) {
     out[e] = mu[c.row_of_vertex[topology.edge(e)[0]]] + mu[c.row_of_vertex[topology.edge(e)[1]]];
@@ -34,7 +36,8 @@ Eigen::VectorXd ApplyGt(const MeshTopology& topology, const UnitSumConstraints& 
   return out;
 }
 
-double MaxUnitSumError(const MeshTopology& topology, const UnitSumConstraints& c, const Eigen::VectorXd& w) {
+double MaxUnitSumError(const MeshTopology& topology, const UnitSumConstraints& c,
+                       const Eigen::VectorXd& w) {
   const Eigen::VectorXd sums = ApplyG(topology, c, w);
   double worst = 0.0;
   for (Eigen::Index r = 0; r < sums.size(); ++r) worst = std::max(worst, std::abs(sums[r] - 1.0));
@@ -50,8 +53,8 @@ size_t DataHessianLowerEntries(const MeshTopology& topology) {
   return count;
 }
 
-Eigen::SparseMatrix<double> DataHessianLower(const MeshTopology& topology, const Eigen::MatrixXd& data,
-                                             double scale) {
+Eigen::SparseMatrix<double> DataHessianLower(const MeshTopology& topology,
+                                             const Eigen::MatrixXd& data, double scale) {
   using SpMat = Eigen::SparseMatrix<double>;
   const uint32_t E = topology.num_edges();
   const auto& off = topology.ring_offsets();
@@ -69,7 +72,8 @@ Eigen::SparseMatrix<double> DataHessianLower(const MeshTopology& topology, const
   std::vector<int> outer(size_t{E} + 1, 0);
   for (uint32_t e = 0; e < E; ++e) {
     const auto& [i, j] = topology.edge(e);
-    outer[e + 1] = outer[e] + 1 + static_cast<int>(later_edges_around(i, e) + later_edges_around(j, e));
+    outer[e + 1] =
+        outer[e] + 1 + static_cast<int>(later_edges_around(i, e) + later_edges_around(j, e));
   }
   h.resizeNonZeros(outer[E]);
   std::copy(outer.begin(), outer.end(), h.outerIndexPtr());
@@ -95,7 +99,8 @@ Eigen::SparseMatrix<double> DataHessianLower(const MeshTopology& topology, const
     const uint32_t deg = topology.degree(v);
     if (deg == 0) continue;
     d.resize(data.cols(), deg);
-    for (uint32_t a = 0; a < deg; ++a) d.col(a) = (data.row(nbr[off[v] + a]) - data.row(v)).transpose();
+    for (uint32_t a = 0; a < deg; ++a)
+      d.col(a) = (data.row(nbr[off[v] + a]) - data.row(v)).transpose();
     gram.noalias() = d.transpose() * d;
     for (uint32_t a = 0; a < deg; ++a) {
       for (uint32_t b = 0; b < deg; ++b) {

@@ -24,11 +24,14 @@ struct UnitSumConstraints {
 };
 
 // G w: per constraint row, the sum of the vertex's edge weights.
-Eigen::VectorXd ApplyG(const MeshTopology& topology, const UnitSumConstraints& c, const Eigen::VectorXd& w);
+Eigen::VectorXd ApplyG(const MeshTopology& topology, const UnitSumConstraints& c,
+                       const Eigen::VectorXd& w);
 // G^T mu: per edge, the sum of its two endpoints' multipliers.
-Eigen::VectorXd ApplyGt(const MeshTopology& topology, const UnitSumConstraints& c, const Eigen::VectorXd& mu);
+Eigen::VectorXd ApplyGt(const MeshTopology& topology, const UnitSumConstraints& c,
+                        const Eigen::VectorXd& mu);
 // max over rows of |(G w)_row - 1|.
-double MaxUnitSumError(const MeshTopology& topology, const UnitSumConstraints& c, const Eigen::VectorXd& w);
+double MaxUnitSumError(const MeshTopology& topology, const UnitSumConstraints& c,
+                       const Eigen::VectorXd& w);
 
 // Triangle entries of the data Hessian, sum_i deg_i (deg_i + 1) / 2: the bound the fit checks
 // against Eigen's int index before assembling.
@@ -40,8 +43,8 @@ size_t DataHessianLowerEntries(const MeshTopology& topology);
 // compressed, assembled in place: no triplet list and no copy of the data (the differences
 // make centring unnecessary). Two edges share at most one vertex, so off-diagonal entries
 // come from one vertex and diagonal entries from both endpoints.
-Eigen::SparseMatrix<double> DataHessianLower(const MeshTopology& topology, const Eigen::MatrixXd& data,
-                                             double scale);
+Eigen::SparseMatrix<double> DataHessianLower(const MeshTopology& topology,
+                                             const Eigen::MatrixXd& data, double scale);
 
 }  // namespace ddc::laplacian::internal
 

@@ -44,7 +44,8 @@ Status ValidateInputs(const MeshTopology& topology, const Eigen::MatrixXd& data,
   }
   if (!(options.tolerance > 0.0)) return InvalidArgument("tolerance must be > 0");
   // Eigen's int storage index bounds the Hessian's non-zeros.
-  if (internal::DataHessianLowerEntries(topology) > static_cast<size_t>(std::numeric_limits<int>::max() / 2)) {
+  if (internal::DataHessianLowerEntries(topology) >
+      static_cast<size_t>(std::numeric_limits<int>::max() / 2)) {
     return Status(StatusCode::kResourceExhausted, "mesh too large for the DD fit's index type");
   }
   return OkStatus();
@@ -93,14 +94,15 @@ struct Attempt {
 double SharedEndpoints(const MeshTopology& topology, Eigen::Index a, Eigen::Index b) {
   const auto& ea = topology.edge(static_cast<uint32_t>(a));
   const auto& eb = topology.edge(static_cast<uint32_t>(b));
-  return static_cast<double>((ea[0] == eb[0]) + (ea[0] == eb[1]) + (ea[1] == eb[0]) + (ea[1] == eb[1]));
+  return static_cast<double>((ea[0] == eb[0]) + (ea[0] == eb[1]) + (ea[1] == eb[0]) +
+                             (ea[1] == eb[1]));
 }
 
 // One solve of the KKT system for a fixed ridge, by the augmented Schur-complement CG.
 // hessian_lower: the data term's Hessian, lower triangle; shift: the ridge added to its
-// diagonal (normalized units); g: the linear term. The augmented matrix H + γ·GᵀG is made in one copy of
-// hessian_lower, in place: GᵀG's pattern (edges sharing a vertex) is the data Hessian's, and
-// the values are those of (H + shift·I) + γ·GᵀG evaluated as sparse sums would, so the fit is
+// diagonal (normalized units); g: the linear term. The augmented matrix H + γ·GᵀG is made in one
+// copy of hessian_lower, in place: GᵀG's pattern (edges sharing a vertex) is the data Hessian's,
+// and the values are those of (H + shift·I) + γ·GᵀG evaluated as sparse sums would, so the fit is
 // the same as with separate matrices, at a third of their memory. The copy dies once factored.
 Result<Attempt> SolveSchurCg(const MeshTopology& topology, const internal::UnitSumConstraints& c,
                              const SpMat& hessian_lower, double shift, const Eigen::VectorXd& g,
@@ -127,7 +129,8 @@ Result<Attempt> SolveSchurCg(const MeshTopology& topology, const internal::UnitS
       if (shared > 0.0) it.valueRef() += gamma * shared;
     }
   }
-  Result<SparseSpdSolver> factored = SparseSpdSolver::Factor(h_aug, options.backend, options.min_rcond);
+  Result<SparseSpdSolver> factored =
+      SparseSpdSolver::Factor(h_aug, options.backend, options.min_rcond);
   h_aug = SpMat();
   DDC_ASSIGN_OR_RETURN(SparseSpdSolver solver, std::move(factored));
   Attempt out;
@@ -310,8 +313,9 @@ Result<DdFit> FitSymmetricDd(const MeshTopology& topology, const Eigen::MatrixXd
         if (projected) {
           attempt = SolveProjected(topology, c, hessian_lower, shift, g, w0, options);
         }
-        const bool fall_back = options.method == DdKktMethod::kAuto &&
-                               (!projected || attempt.status().code() == StatusCode::kNumericalFailure);
+        const bool fall_back =
+            options.method == DdKktMethod::kAuto &&
+            (!projected || attempt.status().code() == StatusCode::kNumericalFailure);
         if (options.method == DdKktMethod::kSchurCg || fall_back) {
           attempt = SolveSchurCg(topology, c, hessian_lower, shift, g, options);
         } else if (options.method == DdKktMethod::kSparseLu) {

@@ -43,7 +43,8 @@ class ConstraintProjector {
   // residual update: same z, a residual without its range(G^T) part, which keeps r^T z
   // accurate as the iteration proceeds).
   Status ProjectResidual(Eigen::VectorXd* r, Eigen::VectorXd* z) const {
-    DDC_RETURN_IF_ERROR(solver_.Solve(ApplyG(topology_, c_, r->cwiseProduct(inverse_diagonal_)), &v_));
+    DDC_RETURN_IF_ERROR(
+        solver_.Solve(ApplyG(topology_, c_, r->cwiseProduct(inverse_diagonal_)), &v_));
     r->noalias() -= ApplyGt(topology_, c_, v_.col(0));
     *z = r->cwiseProduct(inverse_diagonal_);
     return OkStatus();
@@ -58,9 +59,12 @@ class ConstraintProjector {
   }
 
  private:
-  ConstraintProjector(const MeshTopology& topology, const UnitSumConstraints& c, Eigen::VectorXd inverse_diagonal,
-                      SparseSpdSolver solver)
-      : topology_(topology), c_(c), inverse_diagonal_(std::move(inverse_diagonal)), solver_(std::move(solver)) {}
+  ConstraintProjector(const MeshTopology& topology, const UnitSumConstraints& c,
+                      Eigen::VectorXd inverse_diagonal, SparseSpdSolver solver)
+      : topology_(topology),
+        c_(c),
+        inverse_diagonal_(std::move(inverse_diagonal)),
+        solver_(std::move(solver)) {}
 
   const MeshTopology& topology_;
   const UnitSumConstraints& c_;
@@ -71,14 +75,17 @@ class ConstraintProjector {
 
 }  // namespace
 
-Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology, const UnitSumConstraints& c,
-                                             const SpMat& hessian_lower, double shift, const Eigen::VectorXd& g,
-                                             const Eigen::VectorXd& start, const ProjectedCgOptions& options) {
+Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology,
+                                             const UnitSumConstraints& c,
+                                             const SpMat& hessian_lower, double shift,
+                                             const Eigen::VectorXd& g, const Eigen::VectorXd& start,
+                                             const ProjectedCgOptions& options) {
   const Eigen::Index E = topology.num_edges();
   DDC_FAIL_IF(!(shift > 0.0) || !std::isfinite(shift), kInvalidArgument,
               "projected CG needs a positive ridge (the objective must be strictly convex)");
-  DDC_FAIL_IF(hessian_lower.rows() != E || hessian_lower.cols() != E || g.size() != E || start.size() != E,
-              kInvalidArgument, "projected CG: sizes do not match the topology's edges");
+  DDC_FAIL_IF(
+      hessian_lower.rows() != E || hessian_lower.cols() != E || g.size() != E || start.size() != E,
+      kInvalidArgument, "projected CG: sizes do not match the topology's edges");
   // Jacobi preconditioner: the diagonal is each column's first stored entry.
   Eigen::VectorXd inverse_diagonal(E);
   for (Eigen::Index e = 0; e < E; ++e) {
@@ -88,8 +95,9 @@ Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology, const
       return NumericalFailure("DD fit: Hessian diagonal not positive");
     inverse_diagonal[e] = 1.0 / diagonal;
   }
-  DDC_ASSIGN_OR_RETURN(const ConstraintProjector projector,
-                       ConstraintProjector::Make(topology, c, std::move(inverse_diagonal), options.backend));
+  DDC_ASSIGN_OR_RETURN(
+      const ConstraintProjector projector,
+      ConstraintProjector::Make(topology, c, std::move(inverse_diagonal), options.backend));
   const auto hessian = hessian_lower.selfadjointView<Eigen::Lower>();
   auto multiply = [&](const Eigen::VectorXd& p, Eigen::VectorXd* out) {
     out->noalias() = hessian * p;
@@ -132,7 +140,8 @@ Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology, const
                             std::to_string(options.max_iterations) + " iterations");
   }
   // Rounding drifts the iterate off the constraint set by a few ulps per step; put it back.
-  for (int pass = 0; pass < 3 && MaxUnitSumError(topology, c, w) > options.unit_sum_tolerance; ++pass) {
+  for (int pass = 0; pass < 3 && MaxUnitSumError(topology, c, w) > options.unit_sum_tolerance;
+       ++pass) {
     DDC_RETURN_IF_ERROR(projector.RestoreFeasibility(&w));
   }
   if (!w.allFinite()) return NumericalFailure("DD fit produced non-finite weights");

@@ -44,9 +44,11 @@ struct ProjectedCgSolution {
 // (shift <= 0 or not finite, sizes), kNumericalFailure (M not SPD, a direction of
 // non-positive curvature, no convergence within max_iterations, unit sums not reached),
 // kResourceExhausted. Deterministic: a fixed sequence of floating-point operations.
-Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology, const UnitSumConstraints& c,
-                                             const Eigen::SparseMatrix<double>& hessian_lower, double shift,
-                                             const Eigen::VectorXd& g, const Eigen::VectorXd& start,
+Result<ProjectedCgSolution> SolveProjectedCg(const MeshTopology& topology,
+                                             const UnitSumConstraints& c,
+                                             const Eigen::SparseMatrix<double>& hessian_lower,
+                                             double shift, const Eigen::VectorXd& g,
+                                             const Eigen::VectorXd& start,
                                              const ProjectedCgOptions& options);
 
 }  // namespace ddc::laplacian::internal

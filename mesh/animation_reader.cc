@@ -75,12 +75,11 @@ Status ListFrameFiles(const std::string& dir, std::vector<FrameFile>* files, Fil
       *kind = entry_kind;
       first_name = name;
     } else if (entry_kind != *kind) {
-      return Status(StatusCode::kInvalidArgument,
-                    "mixed mesh file types in " + dir + ": '" + first_name + "' and '" + name +
-                        "' (all frames must have one extension)");
+      return Status(StatusCode::kInvalidArgument, "mixed mesh file types in " + dir + ": '" +
+                                                      first_name + "' and '" + name +
+                                                      "' (all frames must have one extension)");
     }
-    files->push_back(FrameFile{(fs::path(dir) / name).string(), name,
-                               entry.stem().string()});
+    files->push_back(FrameFile{(fs::path(dir) / name).string(), name, entry.stem().string()});
   }
   if (ec) return Status(StatusCode::kIoError, "cannot list folder " + dir + ": " + ec.message());
   if (!any_entry) return Status(StatusCode::kInvalidArgument, "folder " + dir + " is empty");
@@ -102,9 +101,12 @@ Status ParseBuffer(FileKind kind, const FileBuffer& buffer, const std::string& p
   const char* text = buffer.text();  // past a byte-order mark
   const size_t size = buffer.text_size();
   switch (kind) {
-    case FileKind::kObj: return ParseObj(text, size, path, positions, faces, info);
-    case FileKind::kPly: return ParsePly(text, size, path, positions, faces, info);
-    case FileKind::kOff: return ParseOff(text, size, path, positions, faces, info);
+    case FileKind::kObj:
+      return ParseObj(text, size, path, positions, faces, info);
+    case FileKind::kPly:
+      return ParsePly(text, size, path, positions, faces, info);
+    case FileKind::kOff:
+      return ParseOff(text, size, path, positions, faces, info);
   }
   return Status(StatusCode::kInternal, "unknown file kind");
 }
@@ -143,10 +145,11 @@ Status ReadReference(FileKind kind, const std::string& path, FileBuffer* buffer,
       if (index < num_vertices) continue;
       const uint32_t line = frame->faces.lines[p];
       const std::string where = line != 0 ? path + ":" + std::to_string(line) + ": "
-                                           : path + ": face " + std::to_string(p) + ": ";
+                                          : path + ": face " + std::to_string(p) + ": ";
       return Status(StatusCode::kInvalidArgument,
-                    where + "vertex index " + std::to_string(uint64_t{index} + (one_based ? 1 : 0)) +
-                        " out of range (" + std::to_string(num_vertices) + " vertices, indices " +
+                    where + "vertex index " +
+                        std::to_string(uint64_t{index} + (one_based ? 1 : 0)) + " out of range (" +
+                        std::to_string(num_vertices) + " vertices, indices " +
                         (one_based ? "1-based" : "0-based") + ")");
     }
   }
@@ -172,8 +175,8 @@ void Triangulate(const FaceList& faces, std::vector<uint32_t>* triangles, uint64
   }
 }
 
-void FillReport(const ReferenceFrame& reference, const AnimatedMesh& animation,
-                uint64_t num_split, uint64_t bytes, MeshReport* report) {
+void FillReport(const ReferenceFrame& reference, const AnimatedMesh& animation, uint64_t num_split,
+                uint64_t bytes, MeshReport* report) {
   report->format = reference.info.format;
   report->num_frames = animation.num_frames;
   report->num_input_faces = reference.faces.size();
@@ -201,7 +204,8 @@ Result<AnimationReadResult> ReadFolder(const std::string& dir, const ReadOptions
   }
   const uint32_t num_vertices = static_cast<uint32_t>(reference.positions.size() / 3);
   const size_t frame_floats = size_t{num_vertices} * 3;
-  if (frame_floats != 0 && num_frames > std::numeric_limits<size_t>::max() / sizeof(float) / frame_floats) {
+  if (frame_floats != 0 &&
+      num_frames > std::numeric_limits<size_t>::max() / sizeof(float) / frame_floats) {
     return Status(StatusCode::kResourceExhausted, "animation too large for memory: " + dir);
   }
 
@@ -263,15 +267,15 @@ Result<AnimationReadResult> ReadFolder(const std::string& dir, const ReadOptions
     frame_status = ParseBuffer(kind, s.buffer, file.path, &s.positions, &sink, &info);
     if (!frame_status.ok()) return WithPrefix(frame_status, prefix);
     if (s.positions.size() != frame_floats) {
-      return Status(StatusCode::kInvalidArgument,
-                    prefix + file.path + " has " + std::to_string(s.positions.size() / 3) +
-                        " vertices, frame 0 (" + files[0].file_name + ") has " +
-                        std::to_string(num_vertices));
+      return Status(StatusCode::kInvalidArgument, prefix + file.path + " has " +
+                                                      std::to_string(s.positions.size() / 3) +
+                                                      " vertices, frame 0 (" + files[0].file_name +
+                                                      ") has " + std::to_string(num_vertices));
     }
     const std::string count_mismatch = sink.CountMismatch();
     if (!count_mismatch.empty()) {
-      return Status(StatusCode::kInvalidArgument,
-                    prefix + file.path + " has " + count_mismatch + " (" + files[0].file_name + ")");
+      return Status(StatusCode::kInvalidArgument, prefix + file.path + " has " + count_mismatch +
+                                                      " (" + files[0].file_name + ")");
     }
     std::memcpy(animation.positions.data() + size_t{f} * frame_floats, s.positions.data(),
                 frame_floats * sizeof(float));
@@ -315,7 +319,8 @@ Result<AnimationReadResult> ReadFile(const std::string& path) {
 
 namespace ddc {
 
-Result<AnimationReadResult> ReadAnimationFolder(const std::string& dir, const ReadOptions& options) {
+Result<AnimationReadResult> ReadAnimationFolder(const std::string& dir,
+                                                const ReadOptions& options) {
   try {
     return mesh::ReadFolder(dir, options);
   } catch (const std::bad_alloc&) {

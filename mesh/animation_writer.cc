@@ -17,10 +17,10 @@
 #include <system_error>
 #include <vector>
 
+#include "base/frame_names.h"
 #include "base/parallel.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
-#include "base/frame_names.h"
 
 namespace ddc::mesh {
 namespace {
@@ -35,7 +35,9 @@ constexpr bool kHostLittleEndian =
 #endif
 
 // The system's text for an errno value (thread-safe, unlike std::strerror).
-std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+std::string ErrnoText(int error) {
+  return std::error_code(error, std::generic_category()).message();
+}
 
 // Shortest decimal that reads back to exactly this float (std::to_chars without precision).
 void AppendFloat(std::string* out, float value) {
@@ -166,11 +168,17 @@ void FormatPly(const AnimatedMesh& animation, uint32_t f, MeshFormat format, std
 void FormatFrame(const AnimatedMesh& animation, uint32_t f, MeshFormat format, std::string* out) {
   out->clear();
   switch (format) {
-    case MeshFormat::kObj: FormatObj(animation, f, out); break;
-    case MeshFormat::kOff: FormatOff(animation, f, out); break;
+    case MeshFormat::kObj:
+      FormatObj(animation, f, out);
+      break;
+    case MeshFormat::kOff:
+      FormatOff(animation, f, out);
+      break;
     case MeshFormat::kPlyAscii:
     case MeshFormat::kPlyBinaryLittleEndian:
-    case MeshFormat::kPlyBinaryBigEndian: FormatPly(animation, f, format, out); break;
+    case MeshFormat::kPlyBinaryBigEndian:
+      FormatPly(animation, f, format, out);
+      break;
   }
 }
 
@@ -256,11 +264,12 @@ struct FolderFrames {
 
 // The counts, triangles and names must make a valid animation: checked on a one-frame probe.
 Status CheckFolderFrames(const FolderFrames& frames) {
-  if (frames.num_frames == 0) return Status(StatusCode::kInvalidArgument, "animation has no frames");
+  if (frames.num_frames == 0)
+    return Status(StatusCode::kInvalidArgument, "animation has no frames");
   if (!frames.frame_names->empty() && frames.frame_names->size() != frames.num_frames) {
-    return Status(StatusCode::kInvalidArgument,
-                  std::to_string(frames.frame_names->size()) + " frame names for " +
-                      std::to_string(frames.num_frames) + " frames");
+    return Status(StatusCode::kInvalidArgument, std::to_string(frames.frame_names->size()) +
+                                                    " frame names for " +
+                                                    std::to_string(frames.num_frames) + " frames");
   }
   AnimatedMesh probe;
   probe.num_vertices = frames.num_vertices;
@@ -281,13 +290,16 @@ Status WriteFolder(const FolderFrames& frames, const std::string& dir, MeshForma
     case MeshFormat::kPlyAscii:
     case MeshFormat::kPlyBinaryLittleEndian:
     case MeshFormat::kPlyBinaryBigEndian:
-    case MeshFormat::kOff: break;
-    default: return Status(StatusCode::kInvalidArgument, "unknown mesh format");
+    case MeshFormat::kOff:
+      break;
+    default:
+      return Status(StatusCode::kInvalidArgument, "unknown mesh format");
   }
 
   std::error_code ec;
   fs::path target = fs::absolute(fs::path(dir), ec);
-  if (ec || dir.empty()) return Status(StatusCode::kInvalidArgument, "bad output folder '" + dir + "'");
+  if (ec || dir.empty())
+    return Status(StatusCode::kInvalidArgument, "bad output folder '" + dir + "'");
   target = target.lexically_normal();
   if (!target.has_filename()) target = target.parent_path();  // "out/" -> "out"
   if (!target.has_filename() || target.filename() == "." || target.filename() == ".." ||
@@ -332,15 +344,16 @@ Status WriteFolder(const FolderFrames& frames, const std::string& dir, MeshForma
   }
   status = ParallelFor(frames.num_frames, threads, [&](size_t item, unsigned worker) -> Status {
     const uint32_t f = static_cast<uint32_t>(item);
-    const std::string name = frames.frame_names->empty() ? NumberedName(f, frames.num_frames)
-                                                         : (*frames.frame_names)[f];
+    const std::string name =
+        frames.frame_names->empty() ? NumberedName(f, frames.num_frames) : (*frames.frame_names)[f];
     AnimatedMesh& one = scratch[worker];
     Status produced = (*frames.produce)(f, one.positions.data());
     if (!produced.ok()) return produced;
     for (size_t i = 0; i < one.positions.size(); ++i) {
       if (!std::isfinite(one.positions[i])) {
         return Status(StatusCode::kInvalidArgument, "frame " + std::to_string(f) + ", vertex " +
-                                                        std::to_string(i / 3) + ": coordinate is not finite");
+                                                        std::to_string(i / 3) +
+                                                        ": coordinate is not finite");
       }
     }
     FormatFrame(one, 0, format, &buffers[worker]);
@@ -390,7 +403,8 @@ Status WriteFolder(const FolderFrames& frames, const std::string& dir, MeshForma
   }
   fs::rename(temp, target, ec);
   if (ec) {
-    status = IoError("cannot rename " + temp.string() + " to " + target.string() + ": " + ec.message());
+    status =
+        IoError("cannot rename " + temp.string() + " to " + target.string() + ": " + ec.message());
     std::error_code restore_ec;
     if (!backup.empty()) fs::rename(backup, target, restore_ec);
     CleanUp(temp, created_parents);
@@ -409,7 +423,8 @@ Status WriteOneFile(const AnimatedMesh& animation, uint32_t frame, const std::st
     return InvalidArgument("frame " + std::to_string(frame) + " out of range (" +
                            std::to_string(animation.num_frames) + " frames)");
   }
-  const bool ply = format == MeshFormat::kPlyAscii || format == MeshFormat::kPlyBinaryLittleEndian ||
+  const bool ply = format == MeshFormat::kPlyAscii ||
+                   format == MeshFormat::kPlyBinaryLittleEndian ||
                    format == MeshFormat::kPlyBinaryBigEndian;
   if (!scalars.empty()) {
     if (!ply) return InvalidArgument("per-vertex scalars can only be written to PLY");
@@ -422,8 +437,8 @@ Status WriteOneFile(const AnimatedMesh& animation, uint32_t frame, const std::st
     }
     if (scalar_name.empty()) return InvalidArgument("empty PLY scalar property name");
     for (char c : scalar_name) {
-      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '_';
+      const bool ok =
+          (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
       if (!ok)
         return InvalidArgument("PLY scalar property name \"" + scalar_name +
                                "\" has a bad character");
@@ -485,8 +500,9 @@ Status WriteAnimationFolder(const AnimatedMesh& animation, const std::string& di
 
 Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,
                             const std::vector<uint32_t>& triangles,
-                            const std::vector<std::string>& frame_names, const FrameProducer& produce,
-                            const std::string& dir, MeshFormat format, const WriteOptions& options) {
+                            const std::vector<std::string>& frame_names,
+                            const FrameProducer& produce, const std::string& dir, MeshFormat format,
+                            const WriteOptions& options) {
   try {
     mesh::FolderFrames frames;
     frames.num_vertices = num_vertices;

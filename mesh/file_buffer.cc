@@ -15,7 +15,9 @@ namespace ddc::mesh {
 namespace {
 
 Status IoError(const std::string& what, const std::string& path, int error) {
-  return Status(StatusCode::kIoError, what + " " + path + ": " + std::error_code(error, std::generic_category()).message());
+  return Status(
+      StatusCode::kIoError,
+      what + " " + path + ": " + std::error_code(error, std::generic_category()).message());
 }
 
 // Closes the descriptor on every path out of Read().

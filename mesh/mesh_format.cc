@@ -7,11 +7,16 @@ namespace ddc {
 
 const char* MeshFormatName(MeshFormat format) {
   switch (format) {
-    case MeshFormat::kObj: return "obj";
-    case MeshFormat::kPlyBinaryLittleEndian: return "ply";
-    case MeshFormat::kPlyAscii: return "ply-ascii";
-    case MeshFormat::kPlyBinaryBigEndian: return "ply-be";
-    case MeshFormat::kOff: return "off";
+    case MeshFormat::kObj:
+      return "obj";
+    case MeshFormat::kPlyBinaryLittleEndian:
+      return "ply";
+    case MeshFormat::kPlyAscii:
+      return "ply-ascii";
+    case MeshFormat::kPlyBinaryBigEndian:
+      return "ply-be";
+    case MeshFormat::kOff:
+      return "off";
   }
   return "unknown";
 }
@@ -28,11 +33,14 @@ Result<MeshFormat> ParseMeshFormat(const std::string& name) {
 
 const char* MeshFormatExtension(MeshFormat format) {
   switch (format) {
-    case MeshFormat::kObj: return "obj";
+    case MeshFormat::kObj:
+      return "obj";
     case MeshFormat::kPlyBinaryLittleEndian:
     case MeshFormat::kPlyAscii:
-    case MeshFormat::kPlyBinaryBigEndian: return "ply";
-    case MeshFormat::kOff: return "off";
+    case MeshFormat::kPlyBinaryBigEndian:
+      return "ply";
+    case MeshFormat::kOff:
+      return "off";
   }
   return "obj";
 }

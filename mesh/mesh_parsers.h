@@ -17,9 +17,9 @@ namespace ddc::mesh {
 
 // Polygons exactly as read from one file, before triangulation.
 struct FaceList {
-  std::vector<uint32_t> corners;  // 0-based vertex indices of all polygons, back to back
+  std::vector<uint32_t> corners;     // 0-based vertex indices of all polygons, back to back
   std::vector<uint64_t> offsets{0};  // polygon p is corners[offsets[p] .. offsets[p + 1])
-  std::vector<uint32_t> lines;    // 1-based source line of each polygon; 0 in binary files
+  std::vector<uint32_t> lines;       // 1-based source line of each polygon; 0 in binary files
 
   size_t size() const { return offsets.size() - 1; }
   void Clear() {

@@ -36,9 +36,9 @@ Status ParseObj(const char* data, size_t size, const std::string& name,
         }
         const NumberError error = ParseFloat(p, end, &coordinate);
         if (error != NumberError::kOk) {
-          return LineError(name, line,
-                           std::string(NumberErrorText(error)) + ", found " +
-                               TokenForMessage(token, end));
+          return LineError(
+              name, line,
+              std::string(NumberErrorText(error)) + ", found " + TokenForMessage(token, end));
         }
       }
       positions->insert(positions->end(), xyz, xyz + 3);
@@ -62,7 +62,8 @@ Status ParseObj(const char* data, size_t size, const std::string& name,
         const char* token = p;
         int64_t index = 0;
         if (!ParseInteger(p, end, &index)) {
-          return LineError(name, line, "expected a vertex index, found " + TokenForMessage(token, end));
+          return LineError(name, line,
+                           "expected a vertex index, found " + TokenForMessage(token, end));
         }
         // "i/t", "i/t/n", "i//n": skip the texture and normal references.
         if (p < end && *p == '/') {
@@ -91,9 +92,9 @@ Status ParseObj(const char* data, size_t size, const std::string& name,
         polygon.push_back(static_cast<uint32_t>(resolved));
       }
       if (polygon.size() < 3) {
-        return LineError(name, line,
-                         "face has " + std::to_string(polygon.size()) +
-                             " vertices, at least 3 are needed");
+        return LineError(
+            name, line,
+            "face has " + std::to_string(polygon.size()) + " vertices, at least 3 are needed");
       }
       if (!faces->Add(polygon.data(), static_cast<uint32_t>(polygon.size()), line)) {
         return LineError(name, line, faces->Mismatch());

@@ -44,8 +44,8 @@ Status ParseOff(const char* data, size_t size, const std::string& name,
     p = SkipBlanks(p, end);
     const char* token = p;
     if (!ParseInteger(p, end, value) || (p < end && !EndsToken(*p))) {
-      return LineError(name, line, std::string("expected ") + what + ", found " +
-                                       TokenForMessage(token, end));
+      return LineError(name, line,
+                       std::string("expected ") + what + ", found " + TokenForMessage(token, end));
     }
     return OkStatus();
   };
@@ -58,12 +58,12 @@ Status ParseOff(const char* data, size_t size, const std::string& name,
     const char* word_end = p;
     while (word_end < end && !IsBlank(*word_end) && !IsLineEnd(*word_end)) ++word_end;
     const std::string_view word(p, static_cast<size_t>(word_end - p));
-    const bool is_off = word.size() >= 3 && word.substr(word.size() - 3) == "OFF" &&
-                        word.substr(0, word.size() - 3).find_first_not_of("STCNn4") ==
-                            std::string_view::npos;
+    const bool is_off =
+        word.size() >= 3 && word.substr(word.size() - 3) == "OFF" &&
+        word.substr(0, word.size() - 3).find_first_not_of("STCNn4") == std::string_view::npos;
     if (!is_off) {
-      return LineError(name, line, "not an OFF file (expected 'OFF', found " +
-                                       TokenForMessage(p, end) + ")");
+      return LineError(name, line,
+                       "not an OFF file (expected 'OFF', found " + TokenForMessage(p, end) + ")");
     }
     if (word.find_first_of("n4") != std::string_view::npos) {
       return LineError(name, line, "'" + std::string(word) + "': only 3-D OFF is supported");
@@ -102,8 +102,9 @@ Status ParseOff(const char* data, size_t size, const std::string& name,
   positions->reserve(static_cast<size_t>(num_vertices) * 3);
   for (int64_t v = 0; v < num_vertices; ++v) {
     if (!next_content_line()) {
-      return LineError(name, line, "file ends after " + std::to_string(v) + " of " +
-                                       std::to_string(num_vertices) + " vertices");
+      return LineError(name, line,
+                       "file ends after " + std::to_string(v) + " of " +
+                           std::to_string(num_vertices) + " vertices");
     }
     float xyz[3];
     for (float& coordinate : xyz) {
@@ -114,9 +115,9 @@ Status ParseOff(const char* data, size_t size, const std::string& name,
       }
       const NumberError error = ParseFloat(p, end, &coordinate);
       if (error != NumberError::kOk) {
-        return LineError(name, line,
-                         std::string(NumberErrorText(error)) + ", found " +
-                             TokenForMessage(token, end));
+        return LineError(
+            name, line,
+            std::string(NumberErrorText(error)) + ", found " + TokenForMessage(token, end));
       }
     }
     positions->insert(positions->end(), xyz, xyz + 3);
@@ -126,8 +127,9 @@ Status ParseOff(const char* data, size_t size, const std::string& name,
   std::vector<uint32_t> polygon;
   for (int64_t f = 0; f < num_faces; ++f) {
     if (!next_content_line()) {
-      return LineError(name, line, "file ends after " + std::to_string(f) + " of " +
-                                       std::to_string(num_faces) + " faces");
+      return LineError(
+          name, line,
+          "file ends after " + std::to_string(f) + " of " + std::to_string(num_faces) + " faces");
     }
     int64_t n = 0;
     status = read_count(&n, "the number of face vertices");
@@ -142,7 +144,8 @@ Status ParseOff(const char* data, size_t size, const std::string& name,
       const char* token = p;
       int64_t index = 0;
       if (!ParseInteger(p, end, &index) || (p < end && !EndsToken(*p))) {
-        return LineError(name, line, "expected a vertex index, found " + TokenForMessage(token, end));
+        return LineError(name, line,
+                         "expected a vertex index, found " + TokenForMessage(token, end));
       }
       if (index < 0 || index > UINT32_MAX - 1) {
         return LineError(name, line, "vertex index " + std::to_string(index) + " out of range");

@@ -24,11 +24,11 @@ bool ParseType(std::string_view name, PlyType* type) {
     PlyType type;
   };
   static constexpr Entry kTypes[] = {
-      {"char", PlyType::kInt8},     {"int8", PlyType::kInt8},       {"uchar", PlyType::kUint8},
-      {"uint8", PlyType::kUint8},   {"short", PlyType::kInt16},     {"int16", PlyType::kInt16},
-      {"ushort", PlyType::kUint16}, {"uint16", PlyType::kUint16},   {"int", PlyType::kInt32},
-      {"int32", PlyType::kInt32},   {"uint", PlyType::kUint32},     {"uint32", PlyType::kUint32},
-      {"float", PlyType::kFloat32}, {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
+      {"char", PlyType::kInt8},      {"int8", PlyType::kInt8},       {"uchar", PlyType::kUint8},
+      {"uint8", PlyType::kUint8},    {"short", PlyType::kInt16},     {"int16", PlyType::kInt16},
+      {"ushort", PlyType::kUint16},  {"uint16", PlyType::kUint16},   {"int", PlyType::kInt32},
+      {"int32", PlyType::kInt32},    {"uint", PlyType::kUint32},     {"uint32", PlyType::kUint32},
+      {"float", PlyType::kFloat32},  {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
       {"float64", PlyType::kFloat64}};
   for (const Entry& e : kTypes) {
     if (name == e.name) {
@@ -42,13 +42,17 @@ bool ParseType(std::string_view name, PlyType* type) {
 size_t TypeSize(PlyType type) {
   switch (type) {
     case PlyType::kInt8:
-    case PlyType::kUint8: return 1;
+    case PlyType::kUint8:
+      return 1;
     case PlyType::kInt16:
-    case PlyType::kUint16: return 2;
+    case PlyType::kUint16:
+      return 2;
     case PlyType::kInt32:
     case PlyType::kUint32:
-    case PlyType::kFloat32: return 4;
-    case PlyType::kFloat64: return 8;
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
   }
   return 1;
 }
@@ -100,9 +104,15 @@ class PlyParser {
     Status status = ParseHeader();
     if (!status.ok()) return status;
     switch (header_.encoding) {
-      case Encoding::kAscii: info->format = MeshFormat::kPlyAscii; break;
-      case Encoding::kBinaryLittle: info->format = MeshFormat::kPlyBinaryLittleEndian; break;
-      case Encoding::kBinaryBig: info->format = MeshFormat::kPlyBinaryBigEndian; break;
+      case Encoding::kAscii:
+        info->format = MeshFormat::kPlyAscii;
+        break;
+      case Encoding::kBinaryLittle:
+        info->format = MeshFormat::kPlyBinaryLittleEndian;
+        break;
+      case Encoding::kBinaryBig:
+        info->format = MeshFormat::kPlyBinaryBigEndian;
+        break;
     }
     if (header_.encoding == Encoding::kAscii) return ParseAsciiBody();
     return ParseBinaryBody();
@@ -220,7 +230,8 @@ class PlyParser {
         if (prop.name == "y") roles->y = index;
         if (prop.name == "z") roles->z = index;
       }
-      if (*is_face && prop.is_list && (prop.name == "vertex_indices" || prop.name == "vertex_index")) {
+      if (*is_face && prop.is_list &&
+          (prop.name == "vertex_indices" || prop.name == "vertex_index")) {
         if (!IsIntegerType(prop.type)) {
           return Status(StatusCode::kInvalidArgument,
                         name_ + ": face list '" + prop.name + "' has a non-integer type");
@@ -290,10 +301,12 @@ class PlyParser {
       return q;
     };
     auto read_integer = [&](int64_t* value, const char* what) -> Status {
-      if (!next_token()) return LineError(line, std::string("unexpected end of file, expected ") + what);
+      if (!next_token())
+        return LineError(line, std::string("unexpected end of file, expected ") + what);
       const char* token = p;
       if (!ParseInteger(p, end_, value) || (p < end_ && !IsBlank(*p) && !IsLineEnd(*p))) {
-        return LineError(line, std::string("expected ") + what + ", found " + TokenForMessage(token, end_));
+        return LineError(
+            line, std::string("expected ") + what + ", found " + TokenForMessage(token, end_));
       }
       return OkStatus();
     };
@@ -397,26 +410,41 @@ class PlyParser {
   // Reads one scalar at at (bounds checked by the caller) as double / as integer.
   double LoadAsDouble(PlyType type, const char* at) const {
     switch (type) {
-      case PlyType::kInt8: return static_cast<int8_t>(*at);
-      case PlyType::kUint8: return static_cast<uint8_t>(*at);
-      case PlyType::kInt16: return Load<int16_t>(at);
-      case PlyType::kUint16: return Load<uint16_t>(at);
-      case PlyType::kInt32: return Load<int32_t>(at);
-      case PlyType::kUint32: return Load<uint32_t>(at);
-      case PlyType::kFloat32: return Load<float>(at);
-      case PlyType::kFloat64: return Load<double>(at);
+      case PlyType::kInt8:
+        return static_cast<int8_t>(*at);
+      case PlyType::kUint8:
+        return static_cast<uint8_t>(*at);
+      case PlyType::kInt16:
+        return Load<int16_t>(at);
+      case PlyType::kUint16:
+        return Load<uint16_t>(at);
+      case PlyType::kInt32:
+        return Load<int32_t>(at);
+      case PlyType::kUint32:
+        return Load<uint32_t>(at);
+      case PlyType::kFloat32:
+        return Load<float>(at);
+      case PlyType::kFloat64:
+        return Load<double>(at);
     }
     return 0;
   }
   int64_t LoadAsInteger(PlyType type, const char* at) const {
     switch (type) {
-      case PlyType::kInt8: return static_cast<int8_t>(*at);
-      case PlyType::kUint8: return static_cast<uint8_t>(*at);
-      case PlyType::kInt16: return Load<int16_t>(at);
-      case PlyType::kUint16: return Load<uint16_t>(at);
-      case PlyType::kInt32: return Load<int32_t>(at);
-      case PlyType::kUint32: return Load<uint32_t>(at);
-      default: return -1;  // not reached: list counts and indices are integer types
+      case PlyType::kInt8:
+        return static_cast<int8_t>(*at);
+      case PlyType::kUint8:
+        return static_cast<uint8_t>(*at);
+      case PlyType::kInt16:
+        return Load<int16_t>(at);
+      case PlyType::kUint16:
+        return Load<uint16_t>(at);
+      case PlyType::kInt32:
+        return Load<int32_t>(at);
+      case PlyType::kUint32:
+        return Load<uint32_t>(at);
+      default:
+        return -1;  // not reached: list counts and indices are integer types
     }
   }
   // A coordinate as float32: float32 exactly, others rounded once to nearest.
@@ -464,7 +492,8 @@ class PlyParser {
             if (n < 0) return ByteError(p, "negative list length");
             const size_t value_size = TypeSize(prop.type);
             if (static_cast<uint64_t>(n) > static_cast<size_t>(end_ - p) / value_size) {
-              return ByteError(p, "unexpected end of data in a list of element '" + element.name + "'");
+              return ByteError(
+                  p, "unexpected end of data in a list of element '" + element.name + "'");
             }
             if (is_face && role == roles.indices) {
               for (int64_t i = 0; i < n; ++i, p += value_size) {
@@ -488,7 +517,7 @@ class PlyParser {
             if (std::isnan(value)) return ByteError(p, "coordinate is NaN");
             if (std::isinf(value)) {
               return ByteError(p, prop.type == PlyType::kFloat64 ? "coordinate out of float32 range"
-                                                                  : "coordinate is infinite");
+                                                                 : "coordinate is infinite");
             }
             xyz[role == roles.x ? 0 : (role == roles.y ? 1 : 2)] = value;
           }

@@ -3,6 +3,8 @@
 // per-vertex parameters) and a deformation evaluated per frame at time t = f / 30 (seconds at
 // 30 frames per second), so more frames make a longer animation, not a slower one. Seeded
 // values come from SplitMix64 (std:: distributions are implementation-defined).
+#include "ddcodec/procedural.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,7 +15,6 @@
 #include <vector>
 
 #include "base/status_builders.h"
-#include "ddcodec/procedural.h"
 
 namespace ddc::mesh {
 namespace {
@@ -188,7 +189,8 @@ Result<AnimatedMesh> MakeTube(uint32_t segments, uint32_t frames, Rng* rng) {
     for (uint32_t i = 0; i < segments; ++i) {
       const double theta = 2 * kPi * i / segments;
       double r = 1.0;
-      for (const Bump& b : bumps) r += b.amplitude * std::sin(b.around * theta + b.along * kPi * s + b.phase);
+      for (const Bump& b : bumps)
+        r += b.amplitude * std::sin(b.around * theta + b.along * kPi * s + b.phase);
       r += rng->Uniform(-0.004, 0.004);
       radius[size_t{j} * segments + i] = 0.3 * r;
     }
@@ -269,7 +271,8 @@ Result<AnimatedMesh> MakeCloth(uint32_t cells, uint32_t frames, Rng* rng) {
         }
         z *= reach;
         const double sag = -0.15 * u * u * (1.0 - 0.3 * std::cos(2 * kPi * t / 2.5));
-        Store(&mesh, f, j * side + i, {x - 0.05 * reach * slope * slope * u, y + sag * 0.3, z + sag});
+        Store(&mesh, f, j * side + i,
+              {x - 0.05 * reach * slope * slope * u, y + sag * 0.3, z + sag});
       }
     }
   }
@@ -279,7 +282,7 @@ Result<AnimatedMesh> MakeCloth(uint32_t cells, uint32_t frames, Rng* rng) {
 
 // ---- two components --------------------------------------------------------------------------
 Result<AnimatedMesh> MakeTwoComponent(uint32_t resolution, uint32_t frames, Rng* rng) {
-  const uint32_t around = resolution;                        // big circle of the torus
+  const uint32_t around = resolution;                             // big circle of the torus
   const uint32_t tube = resolution / 2 < 3 ? 3 : resolution / 2;  // small circle
   std::vector<Vec3> sphere_unit;
   std::vector<uint32_t> sphere_tris;
@@ -289,7 +292,7 @@ Result<AnimatedMesh> MakeTwoComponent(uint32_t resolution, uint32_t frames, Rng*
   Status status =
       Allocate(torus_vertices + static_cast<uint32_t>(sphere_unit.size()), frames, &mesh);
   if (!status.ok()) return status;
-  const double spin_rate = rng->Uniform(0.6, 1.2);   // turns per second about the torus axis
+  const double spin_rate = rng->Uniform(0.6, 1.2);  // turns per second about the torus axis
   const double tumble_rate = rng->Uniform(0.1, 0.3);
   const double orbit_phase = rng->Uniform(0.0, 2 * kPi);
   const double bounce_period = rng->Uniform(0.8, 1.4);
@@ -407,11 +410,13 @@ Result<ProceduralKind> ParseProceduralKind(const std::string& name) {
   for (const mesh::KindInfo& info : mesh::kKinds) {
     if (name == info.name) return info.kind;
   }
-  return Status(StatusCode::kInvalidArgument,
-                "unknown procedural kind '" + name + "' (expected tube, cloth, two-component or sphere)");
+  return Status(
+      StatusCode::kInvalidArgument,
+      "unknown procedural kind '" + name + "' (expected tube, cloth, two-component or sphere)");
 }
 
-Result<AnimatedMesh> MakeProceduralAnimation(ProceduralKind kind, const ProceduralOptions& options) {
+Result<AnimatedMesh> MakeProceduralAnimation(ProceduralKind kind,
+                                             const ProceduralOptions& options) {
   const mesh::KindInfo* info = mesh::FindKind(kind);
   if (info == nullptr) return Status(StatusCode::kInvalidArgument, "unknown procedural kind");
   if (options.frames == 0 || options.frames > 100000) {
@@ -429,14 +434,20 @@ Result<AnimatedMesh> MakeProceduralAnimation(ProceduralKind kind, const Procedur
   const uint64_t r = resolution;
   uint64_t num_vertices = 0;
   switch (kind) {
-    case ProceduralKind::kTube: num_vertices = r * (2 * r + 1) + 2; break;
-    case ProceduralKind::kCloth: num_vertices = (r + 1) * (r + 1); break;
+    case ProceduralKind::kTube:
+      num_vertices = r * (2 * r + 1) + 2;
+      break;
+    case ProceduralKind::kCloth:
+      num_vertices = (r + 1) * (r + 1);
+      break;
     case ProceduralKind::kTwoComponent: {
       const uint64_t frequency = std::max<uint64_t>(1, r / 3);
       num_vertices = r * std::max<uint64_t>(3, r / 2) + 10 * frequency * frequency + 2;
       break;
     }
-    case ProceduralKind::kSphere: num_vertices = 10 * r * r + 2; break;
+    case ProceduralKind::kSphere:
+      num_vertices = 10 * r * r + 2;
+      break;
   }
   if (num_vertices * 3 * options.frames > (uint64_t{1} << 28)) {
     return Status(StatusCode::kInvalidArgument,
@@ -447,11 +458,14 @@ Result<AnimatedMesh> MakeProceduralAnimation(ProceduralKind kind, const Procedur
   mesh::Rng rng(options.seed);
   try {
     switch (kind) {
-      case ProceduralKind::kTube: return mesh::MakeTube(resolution, options.frames, &rng);
-      case ProceduralKind::kCloth: return mesh::MakeCloth(resolution, options.frames, &rng);
+      case ProceduralKind::kTube:
+        return mesh::MakeTube(resolution, options.frames, &rng);
+      case ProceduralKind::kCloth:
+        return mesh::MakeCloth(resolution, options.frames, &rng);
       case ProceduralKind::kTwoComponent:
         return mesh::MakeTwoComponent(resolution, options.frames, &rng);
-      case ProceduralKind::kSphere: return mesh::MakeSphere(resolution, options.frames, &rng);
+      case ProceduralKind::kSphere:
+        return mesh::MakeSphere(resolution, options.frames, &rng);
     }
   } catch (const std::bad_alloc&) {
     return OutOfMemory("out of memory building a procedural animation");

@@ -125,11 +125,16 @@ inline std::string TokenForMessage(const char* p, const char* end) {
 
 inline const char* NumberErrorText(NumberError error) {
   switch (error) {
-    case NumberError::kOk: return "ok";
-    case NumberError::kNotANumber: return "expected a number";
-    case NumberError::kNaN: return "coordinate is NaN";
-    case NumberError::kInfinite: return "coordinate is infinite";
-    case NumberError::kTooLarge: return "coordinate out of float32 range";
+    case NumberError::kOk:
+      return "ok";
+    case NumberError::kNotANumber:
+      return "expected a number";
+    case NumberError::kNaN:
+      return "coordinate is NaN";
+    case NumberError::kInfinite:
+      return "coordinate is infinite";
+    case NumberError::kTooLarge:
+      return "coordinate out of float32 range";
   }
   return "bad number";
 }

@@ -44,7 +44,8 @@ void AnalyzeTopology(uint32_t num_vertices, const uint32_t* triangles, size_t nu
 
   DisjointSets sets(num_vertices);
   std::vector<bool> referenced(num_vertices, false);
-  std::vector<uint64_t> edges;  // (min << 32) | max, one per triangle side between distinct vertices
+  std::vector<uint64_t>
+      edges;  // (min << 32) | max, one per triangle side between distinct vertices
   edges.reserve(num_triangles * 3);
   uint64_t degenerate = 0;
   for (size_t t = 0; t < num_triangles; ++t) {

@@ -173,7 +173,8 @@ double DefaultMeanStep(const TrajectoryRows& trajectories) {
 }
 
 double MeanStepOfDiagonal(double diagonal) {
-  return (diagonal > 0.0 && std::isfinite(diagonal)) ? diagonal * kRelativeMeanStep : kRelativeMeanStep;
+  return (diagonal > 0.0 && std::isfinite(diagonal)) ? diagonal * kRelativeMeanStep
+                                                     : kRelativeMeanStep;
 }
 
 double BasisCodingStats::BitsPerBasisValue(const BasisLayout& layout) const {

@@ -6,9 +6,11 @@
 // Typical use (C against the *dequantized* basis, so encoder and decoder agree on what C means):
 //   DDC_ASSIGN_OR_RETURN(PcaResult pca, ComputePca(T, options));
 //   DDC_ASSIGN_OR_RETURN(QuantizedBasis q,
-//                        QuantizeBasis(pca.mean, pca.basis, /*basis_bits=*/16, DefaultMeanStep(T, F)));
+//                        QuantizeBasis(pca.mean, pca.basis, /*basis_bits=*/16, DefaultMeanStep(T,
+//                        F)));
 //   DDC_ASSIGN_OR_RETURN(BasisCodingStats stats, EncodeBasis(q, {}, &writer));
-//   DDC_ASSIGN_OR_RETURN(Eigen::MatrixXd C, ProjectOnBasis(T, DequantizeMean(q), DequantizeBasis(q)));
+//   DDC_ASSIGN_OR_RETURN(Eigen::MatrixXd C, ProjectOnBasis(T, DequantizeMean(q),
+//   DequantizeBasis(q)));
 #ifndef DDC_PCA_BASIS_ENCODER_H_
 #define DDC_PCA_BASIS_ENCODER_H_
 
@@ -52,8 +54,8 @@ double MeanStepForMotion(const Eigen::VectorXd& mean, double step);
 
 // How the temporal prediction order of each vector is chosen.
 enum class PredictionChoice {
-  kBest = 0,     // per vector: the order whose trial coding (same contexts) is shortest
-  kNone = 1,     // force one order for every vector (e.g. to measure what prediction saves)
+  kBest = 0,  // per vector: the order whose trial coding (same contexts) is shortest
+  kNone = 1,  // force one order for every vector (e.g. to measure what prediction saves)
   kFirstOrder = 2,
   kSecondOrder = 3,
 };
@@ -69,7 +71,7 @@ struct BasisCodingStats {
   size_t basis_bytes = 0;  // the basis's stream, order symbols included
   double order_bits = 0;   // of basis_bytes: the r order symbols (their ideal code length)
   TemporalPrediction mean_order = TemporalPrediction::kNone;
-  std::vector<TemporalPrediction> orders;  // per basis vector
+  std::vector<TemporalPrediction> orders;                   // per basis vector
   std::array<int, kNumTemporalPredictions> order_counts{};  // basis vectors per order
 
   size_t total_bytes() const { return mean_bytes + basis_bytes; }

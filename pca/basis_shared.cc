@@ -72,10 +72,9 @@ Status UndoPrediction(const int32_t* residuals, uint32_t num_frames, TemporalPre
     for (uint32_t f = 0; f < num_frames; ++f) {
       const int64_t value = in[f] + Predict(third, f, order);
       if (value < -int64_t{max_magnitude} || value > max_magnitude) {
-        return Status(StatusCode::kCorruptData,
-                      "basis value " + std::to_string(value) + " outside [-" +
-                          std::to_string(max_magnitude) + ", " + std::to_string(max_magnitude) +
-                          "]");
+        return Status(StatusCode::kCorruptData, "basis value " + std::to_string(value) +
+                                                    " outside [-" + std::to_string(max_magnitude) +
+                                                    ", " + std::to_string(max_magnitude) + "]");
       }
       third[f] = static_cast<int32_t>(value);
     }

@@ -54,10 +54,10 @@ inline constexpr int kNumTemporalPredictions = 3;
 // The sizes and parameters a decoder must know before reading the payload; the codec carries
 // them in its own header.
 struct BasisLayout {
-  uint32_t num_frames = 0;  // F >= 1: every vector has 3F entries
-  uint32_t rank = 0;        // r >= 0 basis vectors
-  int basis_bits = 0;       // in [kMinBasisBits, kMaxBasisBits]
-  double mean_step = 0.0;   // h: finite, > 0
+  uint32_t num_frames = 0;               // F >= 1: every vector has 3F entries
+  uint32_t rank = 0;                     // r >= 0 basis vectors
+  int basis_bits = 0;                    // in [kMinBasisBits, kMaxBasisBits]
+  double mean_step = 0.0;                // h: finite, > 0
   std::array<int64_t, 3> mean_origin{};  // o_k, in steps of h: |o_k| <= kMaxMeanOrigin
 };
 
@@ -72,7 +72,9 @@ struct QuantizedBasis {
   std::vector<int32_t> basis;  // r × 3F values: vector j at [j·3F, (j + 1)·3F), trajectory layout
 
   // Vector j's 3F values (j < layout.rank).
-  const int32_t* vector(uint32_t j) const { return basis.data() + size_t{j} * 3 * layout.num_frames; }
+  const int32_t* vector(uint32_t j) const {
+    return basis.data() + size_t{j} * 3 * layout.num_frames;
+  }
 };
 
 // Residuals of one 3F-vector (see the header comment). values and residuals hold 3F entries.
@@ -108,7 +110,8 @@ class BasisContexts {
   // Records a coded residual (updates the context of the next one).
   void Push(int32_t residual) {
     previous2_ = previous1_;
-    previous1_ = residual < 0 ? 0u - static_cast<uint32_t>(residual) : static_cast<uint32_t>(residual);
+    previous1_ =
+        residual < 0 ? 0u - static_cast<uint32_t>(residual) : static_cast<uint32_t>(residual);
   }
 
  private:

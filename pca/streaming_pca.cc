@@ -120,13 +120,16 @@ class BlockPass {
   Eigen::MatrixXd GatherRows(const Eigen::MatrixXd& m, uint32_t first, uint32_t n) const {
     Eigen::MatrixXd rows(3 * Eigen::Index{n}, m.cols());
     for (int k = 0; k < 3; ++k) {
-      rows.middleRows(Eigen::Index{k} * n, n) = m.middleRows(TrajectoryColumn(num_frames_, k, first), n);
+      rows.middleRows(Eigen::Index{k} * n, n) =
+          m.middleRows(TrajectoryColumn(num_frames_, k, first), n);
     }
     return rows;
   }
-  void ScatterRows(const Eigen::MatrixXd& rows, uint32_t first, uint32_t n, Eigen::MatrixXd* m) const {
+  void ScatterRows(const Eigen::MatrixXd& rows, uint32_t first, uint32_t n,
+                   Eigen::MatrixXd* m) const {
     for (int k = 0; k < 3; ++k) {
-      m->middleRows(TrajectoryColumn(num_frames_, k, first), n) = rows.middleRows(Eigen::Index{k} * n, n);
+      m->middleRows(TrajectoryColumn(num_frames_, k, first), n) =
+          rows.middleRows(Eigen::Index{k} * n, n);
     }
   }
 
@@ -149,8 +152,7 @@ Status MultiplyRight(BlockPass& pass, bool first_pass, const Eigen::MatrixXd& w,
                   [&](uint32_t first, uint32_t n, const Eigen::MatrixXd& block) {
                     const Eigen::MatrixXd wb = pass.GatherRows(w, first, n);
                     RunTwo(
-                        threads,
-                        [&] { y->topRows(half).noalias() += block.topRows(half) * wb; },
+                        threads, [&] { y->topRows(half).noalias() += block.topRows(half) * wb; },
                         [&] { y->bottomRows(rest).noalias() += block.bottomRows(rest) * wb; });
                   });
 }
@@ -161,19 +163,16 @@ Status MultiplyLeft(BlockPass& pass, const Eigen::MatrixXd& q, unsigned threads,
                     Eigen::VectorXd* mean, double* total_energy, Eigen::MatrixXd* z) {
   const Eigen::Index half = q.rows() / 2;
   const Eigen::Index rest = q.rows() - half;
-  return pass.Run(false, mean, total_energy,
-                  [&](uint32_t first, uint32_t n, const Eigen::MatrixXd& block) {
-                    Eigen::MatrixXd top(block.cols(), q.cols());
-                    Eigen::MatrixXd bottom(block.cols(), q.cols());
-                    RunTwo(
-                        threads,
-                        [&] { top.noalias() = block.topRows(half).transpose() * q.topRows(half); },
-                        [&] {
-                          bottom.noalias() = block.bottomRows(rest).transpose() * q.bottomRows(rest);
-                        });
-                    top += bottom;
-                    pass.ScatterRows(top, first, n, z);
-                  });
+  return pass.Run(
+      false, mean, total_energy, [&](uint32_t first, uint32_t n, const Eigen::MatrixXd& block) {
+        Eigen::MatrixXd top(block.cols(), q.cols());
+        Eigen::MatrixXd bottom(block.cols(), q.cols());
+        RunTwo(
+            threads, [&] { top.noalias() = block.topRows(half).transpose() * q.topRows(half); },
+            [&] { bottom.noalias() = block.bottomRows(rest).transpose() * q.bottomRows(rest); });
+        top += bottom;
+        pass.ScatterRows(top, first, n, z);
+      });
 }
 
 Result<PcaResult> StreamingPcaImpl(FrameSource& source, const StreamingPcaOptions& options,
@@ -215,9 +214,10 @@ Result<PcaResult> StreamingPcaImpl(FrameSource& source, const StreamingPcaOption
   }
   const Eigen::Index sketch =
       std::min<Eigen::Index>(Eigen::Index{sketch_rank} + options.oversampling, max_rank);
-  uint32_t frames_per_block = options.frames_per_block > 0
-                                  ? static_cast<uint32_t>(options.frames_per_block)
-                                  : static_cast<uint32_t>(std::max<Eigen::Index>(1, (sketch + 2) / 3));
+  uint32_t frames_per_block =
+      options.frames_per_block > 0
+          ? static_cast<uint32_t>(options.frames_per_block)
+          : static_cast<uint32_t>(std::max<Eigen::Index>(1, (sketch + 2) / 3));
   frames_per_block = std::min(frames_per_block, num_frames);
 
   PcaResult result;
@@ -297,8 +297,8 @@ Result<Eigen::MatrixXd> ProjectOnBasis(FrameSource& source, const Eigen::VectorX
                            " entries, basis of " + std::to_string(basis.rows()) + " rows");
   }
   try {
-    const uint32_t frames_per_block =
-        std::min<uint32_t>(num_frames, static_cast<uint32_t>(std::max<Eigen::Index>(1, (basis.cols() + 2) / 3)));
+    const uint32_t frames_per_block = std::min<uint32_t>(
+        num_frames, static_cast<uint32_t>(std::max<Eigen::Index>(1, (basis.cols() + 2) / 3)));
     BlockPass pass(source, frames_per_block);
     Eigen::VectorXd given_mean = mean;  // the pass centres with the caller's mean
     double unused_energy = 0.0;

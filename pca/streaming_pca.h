@@ -72,18 +72,18 @@ struct StreamingPcaOptions {
   // rank.max_rank vectors (required, > 0) and r <= max_rank is chosen from the sketch's
   // spectrum, which underestimates the retained energy, so r errs on the large side.
   RankChoice rank;
-  int oversampling = 10;     // p: sketch size ℓ = min(r + p, min(V, 3F))
-  int power_iterations = 1;  // q >= 0; each costs two passes over the frames
-  uint64_t seed = 0x5EEDu;   // for Ω (integer generator: same Ω on every platform)
-  int frames_per_block = 0;  // b; 0 = ceil(ℓ / 3)
+  int oversampling = 10;             // p: sketch size ℓ = min(r + p, min(V, 3F))
+  int power_iterations = 1;          // q >= 0; each costs two passes over the frames
+  uint64_t seed = 0x5EEDu;           // for Ω (integer generator: same Ω on every platform)
+  int frames_per_block = 0;          // b; 0 = ceil(ℓ / 3)
   bool compute_coefficients = true;  // one more pass for C = X·B
   unsigned threads = 0;              // as PcaOptions::threads (fixed two-way split)
 };
 
 // Statistics of a streaming run, for benchmarks.
 struct StreamingPcaStats {
-  int passes = 0;          // full passes over the frames
-  int sketch_size = 0;     // ℓ
+  int passes = 0;       // full passes over the frames
+  int sketch_size = 0;  // ℓ
   int frames_per_block = 0;
 };
 

@@ -57,9 +57,10 @@ Eigen::MatrixXd CentredTimesBasis(const TrajectoryRows& trajectories, const Eige
   const Eigen::Index half = num_vertices / 2;
   // Rows are processed in blocks, so that no V × 3F centred copy is ever made.
   auto rows = [&](Eigen::Index begin, Eigen::Index end) {
-    ForEachCentredRowBlock(trajectories, begin, end, mean, [&](Eigen::Index b, const Eigen::MatrixXd& centred) {
-      product.middleRows(b, centred.rows()).noalias() = centred * basis;
-    });
+    ForEachCentredRowBlock(trajectories, begin, end, mean,
+                           [&](Eigen::Index b, const Eigen::MatrixXd& centred) {
+                             product.middleRows(b, centred.rows()).noalias() = centred * basis;
+                           });
   };
   RunTwo(
       threads, [&] { rows(0, half); }, [&] { rows(half, num_vertices); });
@@ -94,9 +95,9 @@ Status CheckRankChoice(const RankChoice& choice, Eigen::Index max_rank) {
 }
 
 // Lower triangle of A = XᵀX (3F × 3F) and ‖X‖_F², X = T − 1·μᵀ, without a centred copy of T: each
-// half of the rows is centred block by block (kTrajectoryBlockRows rows) and accumulated by a symmetric
-// rank update; the halves' sums are added in a fixed order, so the result does not depend on
-// the thread count.
+// half of the rows is centred block by block (kTrajectoryBlockRows rows) and accumulated by a
+// symmetric rank update; the halves' sums are added in a fixed order, so the result does not depend
+// on the thread count.
 Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen::VectorXd& mean,
                                 unsigned threads, double* total_energy) {
   const Eigen::Index n = trajectories.cols();
@@ -106,10 +107,11 @@ Eigen::MatrixXd Autocorrelation(const TrajectoryRows& trajectories, const Eigen:
   Eigen::MatrixXd second = Eigen::MatrixXd::Zero(n, n);
   double first_energy = 0.0, second_energy = 0.0;
   auto rows = [&](Eigen::Index begin, Eigen::Index end, Eigen::MatrixXd* a, double* energy) {
-    ForEachCentredRowBlock(trajectories, begin, end, mean, [&](Eigen::Index, const Eigen::MatrixXd& centred) {
-      *energy += centred.squaredNorm();
-      a->selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
-    });
+    ForEachCentredRowBlock(trajectories, begin, end, mean,
+                           [&](Eigen::Index, const Eigen::MatrixXd& centred) {
+                             *energy += centred.squaredNorm();
+                             a->selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
+                           });
   };
   RunTwo(
       threads, [&] { rows(0, half, &first, &first_energy); },
@@ -126,8 +128,7 @@ Eigen::MatrixXd Gram(const Eigen::MatrixXd& centred, unsigned threads) {
   Eigen::MatrixXd first = Eigen::MatrixXd::Zero(n, n);
   Eigen::MatrixXd second = Eigen::MatrixXd::Zero(n, n);
   RunTwo(
-      threads,
-      [&] { first.selfadjointView<Eigen::Lower>().rankUpdate(centred.leftCols(half)); },
+      threads, [&] { first.selfadjointView<Eigen::Lower>().rankUpdate(centred.leftCols(half)); },
       [&] {
         second.selfadjointView<Eigen::Lower>().rankUpdate(centred.rightCols(centred.cols() - half));
       });
@@ -235,7 +236,8 @@ Result<PcaResult> ComputePca(const TrajectoryRows& trajectories, const PcaOption
   }
 }
 
-CentredEnergies CentredEnergiesOf(const TrajectoryRows& trajectories, const std::vector<uint8_t>& kept) {
+CentredEnergies CentredEnergiesOf(const TrajectoryRows& trajectories,
+                                  const std::vector<uint8_t>& kept) {
   assert(kept.size() == static_cast<size_t>(trajectories.rows()));
   bool finite = true;
   const Eigen::VectorXd mean = MeanTrajectory(trajectories, &finite);
@@ -314,8 +316,7 @@ int ChooseRank(const RankChoice& choice, const Eigen::VectorXd& spectrum, double
     case RankChoice::Rule::kExplicit:
       return std::clamp<int>(choice.rank, 0, static_cast<int>(spectrum.size()));
     case RankChoice::Rule::kEnergyFraction:
-      return RankForEnergyFraction(spectrum, total_energy, choice.energy_fraction,
-                                   choice.max_rank);
+      return RankForEnergyFraction(spectrum, total_energy, choice.energy_fraction, choice.max_rank);
     case RankChoice::Rule::kTargetKg:
       return RankForTargetKg(spectrum, total_energy, choice.target_kg, choice.max_rank);
   }

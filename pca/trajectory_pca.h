@@ -86,7 +86,7 @@ struct PcaResult {
   // λ_i, descending, clamped at 0. Exact routes: all min(V, 3F) eigenvalues (the others are 0).
   // Streaming route (pca/streaming_pca.h): the sketch's r + p leading estimates, lower bounds.
   Eigen::VectorXd spectrum;
-  double total_energy = 0.0;  // ‖X‖_F² = Σ_i λ_i, computed directly from X
+  double total_energy = 0.0;         // ‖X‖_F² = Σ_i λ_i, computed directly from X
   PcaRoute route = PcaRoute::kAuto;  // the exact route used (kAuto for the streaming path)
 
   int rank() const { return static_cast<int>(basis.cols()); }
@@ -111,7 +111,8 @@ struct CentredEnergies {
   double total = 0.0;
   double kept = 0.0;
 };
-CentredEnergies CentredEnergiesOf(const TrajectoryRows& trajectories, const std::vector<uint8_t>& kept);
+CentredEnergies CentredEnergiesOf(const TrajectoryRows& trajectories,
+                                  const std::vector<uint8_t>& kept);
 
 // --- Spectrum queries, for rate control. spectrum: λ descending; total_energy: Σ λ (= ‖X‖_F²).
 // Residual energy ‖X − X·B_r·B_rᵀ‖_F² = total − Σ_{i<=r} λ_i, clamped at 0. r is clamped to

@@ -36,9 +36,9 @@ Result<TrajectoryRows> TrajectoryRows::OfAnimation(const AnimatedMesh& animation
   }
   if (!order.empty()) {
     if (order.size() != num_vertices) {
-      return Status(StatusCode::kInvalidArgument, "vertex order has " + std::to_string(order.size()) +
-                                                      " entries for " + std::to_string(num_vertices) +
-                                                      " vertices");
+      return Status(StatusCode::kInvalidArgument,
+                    "vertex order has " + std::to_string(order.size()) + " entries for " +
+                        std::to_string(num_vertices) + " vertices");
     }
     std::vector<uint8_t> seen(num_vertices, 0);
     for (uint32_t v : order) {
@@ -56,7 +56,8 @@ Result<TrajectoryRows> TrajectoryRows::OfAnimation(const AnimatedMesh& animation
   return rows;
 }
 
-void TrajectoryRows::Gather(Eigen::Index first_row, Eigen::Index count, Eigen::MatrixXd* block) const {
+void TrajectoryRows::Gather(Eigen::Index first_row, Eigen::Index count,
+                            Eigen::MatrixXd* block) const {
   assert(first_row >= 0 && count >= 0 && first_row + count <= rows_);
   if (matrix_ != nullptr) {
     *block = matrix_->middleRows(first_row, count);
@@ -93,7 +94,8 @@ void TrajectoryRows::GatherColumn(Eigen::Index column, Eigen::VectorXd* out) con
   const float* frame = animation_->positions.data() + f * static_cast<size_t>(rows_) * 3;
   out->resize(rows_);
   for (Eigen::Index i = 0; i < rows_; ++i) {
-    const size_t v = order_.empty() ? static_cast<size_t>(i) : size_t{order_[static_cast<size_t>(i)]};
+    const size_t v =
+        order_.empty() ? static_cast<size_t>(i) : size_t{order_[static_cast<size_t>(i)]};
     (*out)[i] = frame[3 * v + k];
   }
 }
@@ -146,7 +148,8 @@ double KgFromSums(const KgSums& sums) {
 
 double KgErrorOfModel(const TrajectoryRows& original, const Eigen::VectorXd& mean,
                       const Eigen::MatrixXd& basis, const Eigen::MatrixXd& coefficients) {
-  return KgFromSums(KgSumsOfModel(original, MeanTrajectory(original, nullptr), mean, basis, coefficients));
+  return KgFromSums(
+      KgSumsOfModel(original, MeanTrajectory(original, nullptr), mean, basis, coefficients));
 }
 
 }  // namespace ddc::pca

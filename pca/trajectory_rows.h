@@ -72,7 +72,8 @@ inline constexpr Eigen::Index kTrajectoryBlockRows = 128;
 // Calls visit(first_row, block) for consecutive row blocks of at most kTrajectoryBlockRows
 // rows covering [begin, end), in increasing order, reusing one buffer.
 template <typename Visit>
-void ForEachRowBlock(const TrajectoryRows& rows, Eigen::Index begin, Eigen::Index end, Visit&& visit) {
+void ForEachRowBlock(const TrajectoryRows& rows, Eigen::Index begin, Eigen::Index end,
+                     Visit&& visit) {
   Eigen::MatrixXd block;
   for (Eigen::Index b = begin; b < end; b += kTrajectoryBlockRows) {
     const Eigen::Index count = std::min(kTrajectoryBlockRows, end - b);

@@ -16,8 +16,8 @@
 // The reconstruction is T' = 1 mean^T + (h Cq) B^T. The program also decodes what it wrote
 // (connectivity, basis, residuals; traversal from the decoded connectivity) and compares.
 //   coddyac DIR --basis-size 55 [--basis-bits 16] [--coef-bits 11]
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -25,8 +25,6 @@
 #include <deque>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "bench/baselines/bench_common.h"
 #include "bitstream/byte_io.h"
@@ -45,7 +43,8 @@ namespace {
 
 using ddc::laplacian::MeshTopology;
 constexpr uint32_t kNone = MeshTopology::kNone;
-constexpr uint64_t kHeaderBytes = 56;  // V, F, r, bits, steps, mean origin: what a container would hold
+constexpr uint64_t kHeaderBytes =
+    56;  // V, F, r, bits, steps, mean origin: what a container would hold
 
 // One vertex in coding order and its predictor: parallelogram ref[0] + ref[1] - ref[2], or
 // the floor of the mean of ref[0 .. count) (count 0: zero).
@@ -173,8 +172,10 @@ int main(int argc, char** argv) {
   int coef_bits = 11;
   app.add_option("dir", dir, "animation folder")->required();
   app.add_option("--basis-size", basis_size, "r")->check(CLI::Range(1, 4096));
-  app.add_option("--basis-bits", basis_bits)->check(CLI::Range(ddc::pca::kMinBasisBits, ddc::pca::kMaxBasisBits));
-  app.add_option("--coef-bits", coef_bits, "step = bbox diagonal * 2^-bits")->check(CLI::Range(1, 30));
+  app.add_option("--basis-bits", basis_bits)
+      ->check(CLI::Range(ddc::pca::kMinBasisBits, ddc::pca::kMaxBasisBits));
+  app.add_option("--coef-bits", coef_bits, "step = bbox diagonal * 2^-bits")
+      ->check(CLI::Range(1, 30));
   CLI11_PARSE(app, argc, argv);
 
   ddc::AnimatedMesh original;
@@ -188,7 +189,8 @@ int main(int argc, char** argv) {
 
   // ---- Encode.
   auto start = ddc::bench::Clock::now();
-  auto connectivity = ddc::connectivity::EncodeConnectivity(original.num_vertices, original.triangles);
+  auto connectivity =
+      ddc::connectivity::EncodeConnectivity(original.num_vertices, original.triangles);
   if (!connectivity.ok()) return ddc::bench::Fail("connectivity", connectivity.status());
   auto trajectories = ddc::pca::BuildTrajectoryMatrix(original);
   if (!trajectories.ok()) return ddc::bench::Fail("trajectories", trajectories.status());
@@ -200,7 +202,8 @@ int main(int argc, char** argv) {
   auto pca = ddc::pca::ComputePca(T, pca_options);
   if (!pca.ok()) return ddc::bench::Fail("pca", pca.status());
   const double mean_step = ddc::pca::DefaultMeanStep(T, F);
-  auto quantized_basis = ddc::pca::QuantizeBasis(pca.value().mean, pca.value().basis, basis_bits, mean_step);
+  auto quantized_basis =
+      ddc::pca::QuantizeBasis(pca.value().mean, pca.value().basis, basis_bits, mean_step);
   if (!quantized_basis.ok()) return ddc::bench::Fail("quantize basis", quantized_basis.status());
   ddc::bitstream::ByteWriter basis_out;
   auto basis_stats = ddc::pca::EncodeBasis(quantized_basis.value(), {}, &basis_out);
@@ -236,41 +239,47 @@ int main(int argc, char** argv) {
     return 1;
   }
   ddc::bitstream::ByteWriter residual_out;
-  ddc::codec::EncodeIntegerColumns(residuals, ddc::codec::ColumnContexts::kPreviousColumn, &residual_out);
+  ddc::codec::EncodeIntegerColumns(residuals, ddc::codec::ColumnContexts::kPreviousColumn,
+                                   &residual_out);
   const std::vector<uint8_t> residual_payload = residual_out.Take();
   report.encode_s = ddc::bench::SecondsSince(start);
   report.rss_encode_kb = ddc::bench::PeakRssKb();
   const std::vector<uint8_t>& connectivity_payload = connectivity.value().payload;
-  report.bytes = kHeaderBytes + connectivity_payload.size() + basis_payload.size() + residual_payload.size();
+  report.bytes =
+      kHeaderBytes + connectivity_payload.size() + basis_payload.size() + residual_payload.size();
 
   // ---- Decode.
   start = ddc::bench::Clock::now();
-  auto decoded_connectivity =
-      ddc::connectivity::DecodeConnectivity(connectivity_payload.data(), connectivity_payload.size());
-  if (!decoded_connectivity.ok()) return ddc::bench::Fail("decode connectivity", decoded_connectivity.status());
+  auto decoded_connectivity = ddc::connectivity::DecodeConnectivity(connectivity_payload.data(),
+                                                                    connectivity_payload.size());
+  if (!decoded_connectivity.ok())
+    return ddc::bench::Fail("decode connectivity", decoded_connectivity.status());
   ddc::bitstream::ByteReader basis_in(basis_payload.data(), basis_payload.size());
   const ddc::pca::BasisLayout layout = quantized_basis.value().layout;  // what the header carries
   auto decoded_basis = ddc::pca::DecodeBasis(&basis_in, layout);
   if (!decoded_basis.ok()) return ddc::bench::Fail("decode basis", decoded_basis.status());
   auto decoded_topology = ddc::laplacian::MeshTopology::Build(
       decoded_connectivity.value().num_vertices, decoded_connectivity.value().triangles);
-  if (!decoded_topology.ok()) return ddc::bench::Fail("decoded topology", decoded_topology.status());
+  if (!decoded_topology.ok())
+    return ddc::bench::Fail("decoded topology", decoded_topology.status());
   const std::vector<Step> decoded_steps = Traverse(decoded_topology.value());
   ddc::bitstream::ByteReader residual_in(residual_payload.data(), residual_payload.size());
-  auto decoded_residuals = ddc::codec::DecodeIntegerColumns(&residual_in, Cq.rows(), Cq.cols(),
-                                                            ddc::codec::ColumnContexts::kPreviousColumn);
-  if (!decoded_residuals.ok()) return ddc::bench::Fail("decode residuals", decoded_residuals.status());
+  auto decoded_residuals = ddc::codec::DecodeIntegerColumns(
+      &residual_in, Cq.rows(), Cq.cols(), ddc::codec::ColumnContexts::kPreviousColumn);
+  if (!decoded_residuals.ok())
+    return ddc::bench::Fail("decode residuals", decoded_residuals.status());
   Eigen::MatrixXi Cq_decoded(Cq.rows(), Cq.cols());
   for (Eigen::Index col = 0; col < Cq.cols(); ++col) {
     for (size_t i = 0; i < decoded_steps.size(); ++i) {
       const Step& s = decoded_steps[i];
-      Cq_decoded(s.vertex, col) = static_cast<int>(
-          decoded_residuals.value()(static_cast<Eigen::Index>(i), col) + Predict(s, Cq_decoded, col));
+      Cq_decoded(s.vertex, col) =
+          static_cast<int>(decoded_residuals.value()(static_cast<Eigen::Index>(i), col) +
+                           Predict(s, Cq_decoded, col));
     }
   }
   const Eigen::MatrixXd reconstruction = ddc::pca::ReconstructTrajectories(
-      ddc::pca::DequantizeMean(decoded_basis.value()), ddc::pca::DequantizeBasis(decoded_basis.value()),
-      Cq_decoded.cast<double>() * step);
+      ddc::pca::DequantizeMean(decoded_basis.value()),
+      ddc::pca::DequantizeBasis(decoded_basis.value()), Cq_decoded.cast<double>() * step);
   auto positions = ddc::pca::TrajectoriesToPositions(reconstruction, F);
   if (!positions.ok()) return ddc::bench::Fail("positions", positions.status());
   ddc::AnimatedMesh decoded;

@@ -20,6 +20,7 @@
 #include <draco/core/encoder_buffer.h>
 #include <draco/mesh/mesh.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -27,8 +28,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "bench/baselines/bench_common.h"
 
@@ -102,8 +101,10 @@ int main(int argc, char** argv) {
   int qp = 11;
   int cl = 10;
   app.add_option("dir", dir, "animation folder")->required();
-  app.add_option("--qp", qp, "position quantization bits (draco_encoder -qp)")->check(CLI::Range(1, 30));
-  app.add_option("--cl", cl, "compression level 0..10 (draco_encoder -cl)")->check(CLI::Range(0, 10));
+  app.add_option("--qp", qp, "position quantization bits (draco_encoder -qp)")
+      ->check(CLI::Range(1, 30));
+  app.add_option("--cl", cl, "compression level 0..10 (draco_encoder -cl)")
+      ->check(CLI::Range(0, 10));
   CLI11_PARSE(app, argc, argv);
 
   AnimatedMesh original;
@@ -185,9 +186,14 @@ int main(int argc, char** argv) {
     if (frame->num_points() != num_points || FacesOf(*frame) != probe_faces) {
       const std::vector<uint32_t> faces = FacesOf(*frame);
       size_t first = 0;
-      while (first < faces.size() && first < probe_faces.size() && faces[first] == probe_faces[first]) ++first;
-      std::fprintf(stderr, "draco numbered frame %u differently from the probe (points %u vs %u, faces %zu vs %zu, first difference at %zu)\n", f,
-                   frame->num_points(), num_points, faces.size() / 3, probe_faces.size() / 3, first);
+      while (first < faces.size() && first < probe_faces.size() &&
+             faces[first] == probe_faces[first])
+        ++first;
+      std::fprintf(stderr,
+                   "draco numbered frame %u differently from the probe (points %u vs %u, faces %zu "
+                   "vs %zu, first difference at %zu)\n",
+                   f, frame->num_points(), num_points, faces.size() / 3, probe_faces.size() / 3,
+                   first);
       return 1;
     }
     // Draco's quantization: one cube of side `range` (the largest extent), 2^qp - 1 steps.
@@ -210,8 +216,9 @@ int main(int argc, char** argv) {
         const double e = std::fabs(double{out[3 * size_t{v} + k]} - in[3 * size_t{v} + k]);
         if (half_step > 0) worst_error_ratio = std::max(worst_error_ratio, e / half_step);
         if (e > allowed) {
-          std::fprintf(stderr, "draco frame %u vertex %u: error %g > half step %g: renumbering wrong?\n",
-                       f, v, e, half_step);
+          std::fprintf(stderr,
+                       "draco frame %u vertex %u: error %g > half step %g: renumbering wrong?\n", f,
+                       v, e, half_step);
           return 1;
         }
       }

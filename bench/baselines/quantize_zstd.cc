@@ -10,6 +10,7 @@
 //   quantize_zstd DIR --bits 12 [--level 19]
 #include <zstd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -17,8 +18,6 @@
 #include <cstring>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "bench/baselines/bench_common.h"
 
@@ -55,7 +54,8 @@ int main(int argc, char** argv) {
   int bits = 12;
   int level = 19;
   app.add_option("dir", dir, "animation folder")->required();
-  app.add_option("--bits", bits, "bits per coordinate; 0 = raw float32 (lossless)")->check(CLI::Range(0, 16));
+  app.add_option("--bits", bits, "bits per coordinate; 0 = raw float32 (lossless)")
+      ->check(CLI::Range(0, 16));
   app.add_option("--level", level, "zstd level")->check(CLI::Range(1, 22));
   CLI11_PARSE(app, argc, argv);
 
@@ -107,7 +107,9 @@ int main(int argc, char** argv) {
     std::vector<uint8_t> index_packed;
     std::vector<uint16_t> q(frame_values);
     auto start = ddc::bench::Clock::now();
-    if (!Compress(cctx, original.triangles.data(), original.triangles.size() * 4, level, &index_packed)) return 1;
+    if (!Compress(cctx, original.triangles.data(), original.triangles.size() * 4, level,
+                  &index_packed))
+      return 1;
     for (uint32_t f = 0; f < F; ++f) {
       const float* p = original.frame(f);
       for (size_t i = 0; i < frame_values; ++i) {

@@ -7,11 +7,10 @@
 //             [--json]
 // --json prints the line bench/rd_sweep parses (fields: bench/baselines/bench_common.h; the
 // bpfv of every section and the parameters actually used are in "extra").
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "bench/baselines/bench_common.h"
 #include "ddcodec/animation_io.h"
@@ -34,7 +33,8 @@ int main(int argc, char** argv) {
   ddc::EncoderOptions options;
   bool json = false;
   app.add_option("dir", dir, "animation folder")->required();
-  app.add_option("--laplacian", kind_name, "dd, dd-asym, mv-average, cotan-average, tutte, kirchhoff");
+  app.add_option("--laplacian", kind_name,
+                 "dd, dd-asym, mv-average, cotan-average, tutte, kirchhoff");
   app.add_option("--basis-size", options.basis_size, "r (0: from --target-pca-kg)");
   app.add_option("--target-pca-kg", options.target_pca_kg, "KG of the PCA alone when r = 0");
   app.add_option("--basis-bits", options.basis_bits);
@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
                     " basis_bits=" + std::to_string(options.basis_bits) +
                     " delta_bits=" + std::to_string(options.delta_bits) +
                     " anchors=" + std::to_string(options.anchor_count);
-    if (options.delta_step > 0) report.params += " delta_step=" + std::to_string(options.delta_step);
+    if (options.delta_step > 0)
+      report.params += " delta_step=" + std::to_string(options.delta_step);
     report.bytes = s.total_bytes;
     report.encode_s = encode_s;
     report.decode_s = decode_s;
@@ -110,15 +111,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   const ddc::QualityReport& q = quality.value();
-  std::printf("%s: V=%u F=%u r=%u anchors=%u components=%u step=%.6g pca_kg=%.4f encoder_kg=%.4f ridge=%.3g\n",
-              kind_name.c_str(), original.num_vertices, original.num_frames, s.basis_size,
-              s.anchor_count, s.num_components, s.delta_step, s.pca_kg, s.kg, s.dd_ridge_used);
+  std::printf(
+      "%s: V=%u F=%u r=%u anchors=%u components=%u step=%.6g pca_kg=%.4f encoder_kg=%.4f "
+      "ridge=%.3g\n",
+      kind_name.c_str(), original.num_vertices, original.num_frames, s.basis_size, s.anchor_count,
+      s.num_components, s.delta_step, s.pca_kg, s.kg, s.dd_ridge_used);
   for (const auto& section : s.sections) {
     std::printf("  %-14s %10llu B %8.4f bpfv\n", ddc::StreamSectionName(section.id),
                 static_cast<unsigned long long>(section.bytes), section.bpfv);
   }
-  std::printf("  %-14s %10llu B %8.4f bpfv\n", "total", static_cast<unsigned long long>(s.total_bytes),
-              s.total_bpfv);
+  std::printf("  %-14s %10llu B %8.4f bpfv\n", "total",
+              static_cast<unsigned long long>(s.total_bytes), s.total_bpfv);
   for (const auto& t : s.timings) std::printf("  time %-14s %.3f s\n", t.name.c_str(), t.seconds);
   std::printf("  encode %.3f s, decode %.3f s\n", encode_s, decode_s);
   std::printf("  KG %.4f %%  STED %.5f (s %.5f, t %.3f)  RMSE %.3g diag\n", q.kg, q.sted,

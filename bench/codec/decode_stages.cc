@@ -3,7 +3,6 @@
 // median of --repeat runs (the stream is read once; no file writing).
 //   decode_stages anim.ddm [--repeat 7]
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -36,7 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat, "runs; the median is printed")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   std::ifstream in(path, std::ios::binary);
-  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) {
     std::fprintf(stderr, "cannot read %s\n", path.c_str());
     return 2;
@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   std::vector<double> symbols_s, operator_s, factor_s, solve_s, basis_s, synthesize_s, total_s;
   for (unsigned i = 0; i < std::max(1u, repeat); ++i) {
     auto start = std::chrono::steady_clock::now();
-    const auto symbols = ddc::codec::DecodeSymbols(bytes.data(), bytes.size(), ddc::DecoderLimits());
+    const auto symbols =
+        ddc::codec::DecodeSymbols(bytes.data(), bytes.size(), ddc::DecoderLimits());
     if (!symbols.ok()) {
       std::fprintf(stderr, "%s\n", symbols.status().ToString().c_str());
       return 3;
@@ -72,12 +73,15 @@ int main(int argc, char** argv) {
     total_s.push_back(open_s + synthesize_s.back());
   }
   std::printf("stage            median s\n");
-  std::printf("symbols          %.4f   (container, connectivity, basis, weights, anchors, deltas)\n", Median(symbols_s));
+  std::printf(
+      "symbols          %.4f   (container, connectivity, basis, weights, anchors, deltas)\n",
+      Median(symbols_s));
   std::printf("operator         %.4f\n", Median(operator_s));
   std::printf("factor           %.4f   (N = L~^T L~, CHOLMOD)\n", Median(factor_s));
   std::printf("solve            %.4f\n", Median(solve_s));
   std::printf("basis            %.4f\n", Median(basis_s));
   std::printf("synthesize       %.4f   (all frames, mean + C B^T)\n", Median(synthesize_s));
-  std::printf("Decode total     %.4f   (FrameDecoder::Open + Frames, i.e. ddc::Decode)\n", Median(total_s));
+  std::printf("Decode total     %.4f   (FrameDecoder::Open + Frames, i.e. ddc::Decode)\n",
+              Median(total_s));
   return 0;
 }

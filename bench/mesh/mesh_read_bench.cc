@@ -10,7 +10,6 @@
 //   ParseObjFromMemory    the OBJ parser alone on frames already in memory, one core (rates
 //                         over CPU time).
 #include <benchmark/benchmark.h>
-
 #include <time.h>
 
 #include <cstdio>
@@ -63,7 +62,12 @@ void BM_ReadFolder(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(bytes));
   state.counters["MB/s/core"] = static_cast<double>(bytes) / 1e6 / cpu_seconds;
 }
-BENCHMARK(BM_ReadFolder)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadFolder)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_ParseObjFromMemory(benchmark::State& state) {
   const std::vector<std::string> files = FrameFiles(g_dir);
@@ -83,7 +87,9 @@ void BM_ParseObjFromMemory(benchmark::State& state) {
     ddc::mesh::FaceSink sink = ddc::mesh::FaceSink::Storing(&reference);
     std::vector<float> positions;
     ddc::mesh::ParsedFileInfo info;
-    if (!ddc::mesh::ParseObj(buffers[0].data(), buffers[0].size(), files[0], &positions, &sink, &info).ok()) {
+    if (!ddc::mesh::ParseObj(buffers[0].data(), buffers[0].size(), files[0], &positions, &sink,
+                             &info)
+             .ok()) {
       state.SkipWithError("frame 0 does not parse");
       return;
     }
@@ -94,8 +100,8 @@ void BM_ParseObjFromMemory(benchmark::State& state) {
     for (size_t i = 0; i < files.size(); ++i) {
       ddc::mesh::FaceSink sink = ddc::mesh::FaceSink::Comparing(&reference);
       ddc::mesh::ParsedFileInfo info;
-      const ddc::Status status =
-          ddc::mesh::ParseObj(buffers[i].data(), buffers[i].size(), files[i], &positions, &sink, &info);
+      const ddc::Status status = ddc::mesh::ParseObj(buffers[i].data(), buffers[i].size(), files[i],
+                                                     &positions, &sink, &info);
       if (!status.ok()) {
         state.SkipWithError(status.ToString().c_str());
         return;
@@ -134,7 +140,8 @@ int main(int argc, char** argv) {
       args.push_back(argv[i]);
     }
   }
-  if (g_dir.empty() && std::getenv("DDC_BENCH_MESH_DIR") != nullptr) g_dir = std::getenv("DDC_BENCH_MESH_DIR");
+  if (g_dir.empty() && std::getenv("DDC_BENCH_MESH_DIR") != nullptr)
+    g_dir = std::getenv("DDC_BENCH_MESH_DIR");
   if (g_dir.empty()) g_dir = MakeDefaultFolder();
   std::fprintf(stderr, "mesh_read_bench: reading %s\n", g_dir.c_str());
   int count = static_cast<int>(args.size());

@@ -50,7 +50,12 @@ void BM_ExactPcaSamba(benchmark::State& state) {
   }
   state.SetLabel("V=9971 F=175 r=55, threads=" + std::to_string(state.range(0)));
 }
-BENCHMARK(BM_ExactPcaSamba)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ExactPcaSamba)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_ExactPcaSambaThinSvd(benchmark::State& state) {
   const Sequence* s = LoadSequence("samba");
@@ -60,7 +65,11 @@ void BM_ExactPcaSambaThinSvd(benchmark::State& state) {
   options.route = PcaRoute::kThinSvd;
   for (auto _ : state) benchmark::DoNotOptimize(ComputePca(s->trajectories, options));
 }
-BENCHMARK(BM_ExactPcaSambaThinSvd)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(2);
+BENCHMARK(BM_ExactPcaSambaThinSvd)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(2);
 
 void BM_ExactPcaJumpSized(benchmark::State& state) {
   static const Eigen::MatrixXd t = bench::SyntheticTrajectories(15830, 222, 7);
@@ -70,14 +79,22 @@ void BM_ExactPcaJumpSized(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ComputePca(t, options));
   state.SetLabel("synthetic V=15830 F=222 r=55, threads=" + std::to_string(state.range(0)));
 }
-BENCHMARK(BM_ExactPcaJumpSized)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_ExactPcaJumpSized)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_BuildTrajectoryMatrixSamba(benchmark::State& state) {
   const Sequence* s = LoadSequence("samba");
   if (s == nullptr) return state.SkipWithError("samba not found under DDC_DATA_DIR");
   for (auto _ : state) benchmark::DoNotOptimize(BuildTrajectoryMatrix(s->animation));
 }
-BENCHMARK(BM_BuildTrajectoryMatrixSamba)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_BuildTrajectoryMatrixSamba)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // Streaming from memory: the algorithm's own cost (passes counted in the label).
 void BM_StreamingPcaSamba(benchmark::State& state) {
@@ -94,7 +111,13 @@ void BM_StreamingPcaSamba(benchmark::State& state) {
   state.SetLabel("r=55 p=10 q=" + std::to_string(state.range(0)) + ", " +
                  std::to_string(stats.passes) + " passes");
 }
-BENCHMARK(BM_StreamingPcaSamba)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_StreamingPcaSamba)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_EncodeBasisSamba(benchmark::State& state) {
   const Sequence* s = LoadSequence("samba");
@@ -109,7 +132,10 @@ void BM_EncodeBasisSamba(benchmark::State& state) {
     benchmark::DoNotOptimize(EncodeBasis(q, {}, &out));
   }
 }
-BENCHMARK(BM_EncodeBasisSamba)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_EncodeBasisSamba)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace ddc::pca

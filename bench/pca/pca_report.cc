@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -81,7 +81,9 @@ void Accuracy() {
   std::printf("## streaming accuracy, samba r=55 (exact: retained %.7f, KG %.4f %%)\n",
               exact_retained / exact.total_energy,
               KgError(t, ReconstructTrajectories(exact.mean, exact.basis, exact.coefficients)));
-  std::printf("| q | p | passes | time s | retained (exact - streaming)/exact | residual ratio | KG %% |\n");
+  std::printf(
+      "| q | p | passes | time s | retained (exact - streaming)/exact | residual ratio | KG %% "
+      "|\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (int q : {0, 1, 2}) {
     for (int p : {5, 10, 20}) {
@@ -159,7 +161,9 @@ void Memory(const char* self) {
 
 void Rate() {
   std::printf("## basis rate, r=55: bits per basis value (basis stream incl. order symbols)\n");
-  std::printf("| sequence | bits | none | first | second | chosen per vector | saving | orders n/1/2 | mean bytes | basis+mean bpfv |\n");
+  std::printf(
+      "| sequence | bits | none | first | second | chosen per vector | saving | orders n/1/2 | "
+      "mean bytes | basis+mean bpfv |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const char* name : {"samba", "chickenCrossing"}) {
     const AnimatedMesh a = OrDie(bench::ReadSequence(name), name);
@@ -188,8 +192,7 @@ void Rate() {
       }
       std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.1f %% | %d/%d/%d | %zu | %.4f |\n",
                   name, bits, bpv[0], bpv[1], bpv[2], bpv[3], 100.0 * (1.0 - bpv[3] / bpv[0]),
-                  best.order_counts[0], best.order_counts[1], best.order_counts[2],
-                  best.mean_bytes,
+                  best.order_counts[0], best.order_counts[1], best.order_counts[2], best.mean_bytes,
                   8.0 * best.total_bytes() / (double(a.num_vertices) * a.num_frames));
     }
   }

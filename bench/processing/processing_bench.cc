@@ -32,7 +32,8 @@ const ddc::TriangleMesh& Mesh() {
 // A disk for the parameterization: the grid 100 x 100 with bumps (V = 10201).
 const ddc::TriangleMesh& Disk() {
   static const ddc::TriangleMesh disk = [] {
-    ddc::TriangleMesh d = ddc::testing::Grid(100, 100, ddc::testing::GridDiagonal::kAlternating, 2.0, 2.0);
+    ddc::TriangleMesh d =
+        ddc::testing::Grid(100, 100, ddc::testing::GridDiagonal::kAlternating, 2.0, 2.0);
     ddc::processing::testing::AddBumps(&d, 0.3);
     return d;
   }();

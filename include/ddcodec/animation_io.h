@@ -40,8 +40,8 @@ struct MeshReport {
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
   uint64_t num_triangles = 0;
-  uint64_t num_input_faces = 0;      // polygons as stored in the files, before triangulation
-  uint64_t num_polygons_split = 0;   // input faces with more than 3 corners (fan-triangulated)
+  uint64_t num_input_faces = 0;     // polygons as stored in the files, before triangulation
+  uint64_t num_polygons_split = 0;  // input faces with more than 3 corners (fan-triangulated)
   // Connected components of the graph whose nodes are the vertices used by at least one
   // triangle and whose edges are triangle edges (union-find). Unreferenced vertices are not
   // components: they are counted in num_unreferenced_vertices only.
@@ -158,8 +158,7 @@ DDC_EXPORT Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frame
 //   or not made of letters, digits and '_'. kIoError: path exists and !overwrite, or it
 //   cannot be written. Thread-safe for distinct paths.
 DDC_EXPORT Status WriteMeshFile(const AnimatedMesh& animation, uint32_t frame,
-                                const std::string& path, MeshFormat format,
-                                bool overwrite = false,
+                                const std::string& path, MeshFormat format, bool overwrite = false,
                                 const std::vector<float>& vertex_scalars = {},
                                 const std::string& scalar_name = "quality");
 

@@ -68,8 +68,8 @@ DDC_EXPORT Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMe
 // Thread-safe: calls share no state.
 DDC_EXPORT Result<AnimatedMesh> Decode(const uint8_t* data, size_t size,
                                        const DecoderLimits& limits = {});
-DDC_EXPORT Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size,
-                                             uint32_t first_frame, uint32_t frame_count,
+DDC_EXPORT Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, uint32_t first_frame,
+                                             uint32_t frame_count,
                                              const DecoderLimits& limits = {});
 
 // A stream decoded up to its model (triangles, mean, basis and the solved coefficients):
@@ -81,7 +81,8 @@ DDC_EXPORT Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size,
 class DDC_EXPORT FrameDecoder {
  public:
   // Parses, validates and solves one complete stream. Errors and guarantees as Decode.
-  static Result<FrameDecoder> Open(const uint8_t* data, size_t size, const DecoderLimits& limits = {});
+  static Result<FrameDecoder> Open(const uint8_t* data, size_t size,
+                                   const DecoderLimits& limits = {});
 
   uint32_t num_vertices() const;
   uint32_t num_frames() const;

@@ -26,7 +26,8 @@ struct EncodedStream {
 // options.threads is. Thread-safe: calls share no state.
 // Peak memory: the animation plus the larger of the PCA's working set and the self-check's
 // (the model plus the decoder's working set); measured figures: codec/README.md ("Memory").
-DDC_EXPORT Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options);
+DDC_EXPORT Result<EncodedStream> Encode(const AnimatedMesh& animation,
+                                        const EncoderOptions& options);
 
 // The same bytes as Encode(const AnimatedMesh&, ...), for a caller that needs the animation no
 // more: its positions are released once the PCA model is built, before the Laplacian, δ and

@@ -73,7 +73,7 @@ enum class StreamSection : int {
   kAnchors = 5,
   kDeltas = 6,
   kMetadata = 7,
-  kContainer = 8,     // framing and checksums
+  kContainer = 8,  // framing and checksums
 };
 
 // "connectivity", "mean", "basis", "weights", "average_frame", "anchors", "deltas",
@@ -84,7 +84,7 @@ DDC_EXPORT const char* StreamSectionName(StreamSection section);
 struct SectionSize {
   StreamSection id = StreamSection::kConnectivity;
   uint64_t bytes = 0;
-  double bpfv = 0;   // bits per frame and vertex: 8 * bytes / (F * V)
+  double bpfv = 0;  // bits per frame and vertex: 8 * bytes / (F * V)
 };
 
 struct StageTime {
@@ -97,20 +97,20 @@ struct EncodeStats {
   double total_bpfv = 0;
   std::vector<SectionSize> sections;
   std::vector<StageTime> timings;
-  uint32_t basis_size = 0;     // r actually used
-  uint32_t anchor_count = 0;   // anchors actually used
-  uint32_t weight_bits = 0;    // DD kinds: weight bits actually used; 0 for the other kinds
+  uint32_t basis_size = 0;    // r actually used
+  uint32_t anchor_count = 0;  // anchors actually used
+  uint32_t weight_bits = 0;   // DD kinds: weight bits actually used; 0 for the other kinds
   uint32_t num_components = 0;
-  double delta_step = 0;       // step actually used, input units
+  double delta_step = 0;  // step actually used, input units
   // The unit of relative steps: frame 0's bounding-box diagonal over the vertices some
   // triangle references; unreferenced_vertices were left out of it (but are coded).
   double reference_diagonal = 0;
   uint32_t unreferenced_vertices = 0;
-  double pca_kg = 0;           // KG error (percent) of the PCA alone, before δ quantization
-  double kg = 0;               // KG error (percent) of what the decoder reconstructs: the
-                               // encoder decodes its own stream before returning it
-  double dd_ridge_used = 0;    // DD: ridge actually applied (may exceed the request when the
-                               // data are rank deficient)
+  double pca_kg = 0;         // KG error (percent) of the PCA alone, before δ quantization
+  double kg = 0;             // KG error (percent) of what the decoder reconstructs: the
+                             // encoder decodes its own stream before returning it
+  double dd_ridge_used = 0;  // DD: ridge actually applied (may exceed the request when the
+                             // data are rank deficient)
 };
 
 }  // namespace ddc

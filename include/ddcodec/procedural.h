@@ -37,9 +37,9 @@ DDC_EXPORT const char* ProceduralKindName(ProceduralKind kind);
 DDC_EXPORT Result<ProceduralKind> ParseProceduralKind(const std::string& name);
 
 struct ProceduralOptions {
-  uint32_t frames = 60;      // >= 1
-  uint32_t resolution = 0;   // 0 = the kind's default (see ProceduralKind); else >= 3
-  uint64_t seed = 1;         // picks the surface detail, wave phases, lobes
+  uint32_t frames = 60;     // >= 1
+  uint32_t resolution = 0;  // 0 = the kind's default (see ProceduralKind); else >= 3
+  uint64_t seed = 1;        // picks the surface detail, wave phases, lobes
 };
 
 // Builds the animation: positions in a unit-ish box (|coordinate| < 4), triangles oriented

@@ -34,17 +34,17 @@ DDC_EXPORT Result<RateMeasure> ParseRateMeasure(const std::string& name);
 
 // One trial encode of the search.
 struct RateControlTrial {
-  uint32_t index = 0;         // 0, 1, ... in the order run
-  uint32_t basis_size = 0;    // r used
+  uint32_t index = 0;       // 0, 1, ... in the order run
+  uint32_t basis_size = 0;  // r used
   uint32_t basis_bits = 0;
   uint32_t anchor_count = 0;  // anchors used
   double delta_step = 0;      // absolute step, input units
   double delta_bits = 0;      // log2(first-frame bbox diagonal / delta_step), continuous
   double bpfv = 0;
-  double kg = 0;              // KG (percent) the decoder reaches (EncodeStats::kg)
-  bool measured = false;      // decoded and compared with CompareAnimations: sted valid
+  double kg = 0;          // KG (percent) the decoder reaches (EncodeStats::kg)
+  bool measured = false;  // decoded and compared with CompareAnimations: sted valid
   double sted = 0;
-  double seconds = 0;         // encode (+ decode and compare when measured)
+  double seconds = 0;  // encode (+ decode and compare when measured)
 };
 
 struct RateControlOptions {
@@ -76,7 +76,7 @@ struct RateControlOptions {
 };
 
 struct RateControlResult {
-  EncodedStream stream;   // the chosen encoding
+  EncodedStream stream;  // the chosen encoding
   // Options that reproduce `stream` exactly with Encode() (delta_step absolute, basis_size,
   // basis_bits and anchor_count explicit).
   EncoderOptions options;

@@ -15,9 +15,9 @@ namespace ddc {
 // Stable values (logs, CLI exit codes, bindings): append only, never renumber.
 enum class StatusCode : int {
   kOk = 0,
-  kInvalidArgument = 1,     // the caller broke a documented precondition, or input data is malformed
-  kTruncated = 2,           // input ended early; more bytes could help
-  kCorruptData = 3,         // not a valid .ddm stream (bad magic, checksum, inconsistent payload)
+  kInvalidArgument = 1,  // the caller broke a documented precondition, or input data is malformed
+  kTruncated = 2,        // input ended early; more bytes could help
+  kCorruptData = 3,      // not a valid .ddm stream (bad magic, checksum, inconsistent payload)
   kUnsupportedVersion = 4,  // stream from a newer or unknown format version
   kLimitExceeded = 5,       // the stream asks for more than the caller's DecoderLimits allow
   kNumericalFailure = 6,    // e.g. a sparse factorization found a matrix not positive definite
@@ -52,7 +52,7 @@ inline Status OkStatus() { return Status(); }
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : value_(std::move(value)) {}         // NOLINT: implicit by design
   Result(Status status) : status_(std::move(status)) {  // NOLINT: implicit by design
     if (status_.ok()) status_ = Status(StatusCode::kInternal, "Result built from an OK status");
   }

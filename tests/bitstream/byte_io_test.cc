@@ -30,10 +30,13 @@ TEST(ByteIoTest, FixedWidthFieldsAreLittleEndian) {
 }
 
 TEST(ByteIoTest, VarintsRoundTripExtremesAndRandomValues) {
-  std::vector<uint64_t> values = {0, 1, 127, 128, 255, 16383, 16384, (1ull << 32) - 1,
+  std::vector<uint64_t> values = {0,          1,
+                                  127,        128,
+                                  255,        16383,
+                                  16384,      (1ull << 32) - 1,
                                   1ull << 63, std::numeric_limits<uint64_t>::max()};
-  std::vector<int64_t> signed_values = {0, -1, 1, -64, 64, std::numeric_limits<int64_t>::min(),
-                                        std::numeric_limits<int64_t>::max()};
+  std::vector<int64_t> signed_values = {
+      0, -1, 1, -64, 64, std::numeric_limits<int64_t>::min(), std::numeric_limits<int64_t>::max()};
   std::mt19937_64 rng(42);
   for (int i = 0; i < 1000; ++i) {
     values.push_back(rng() >> (rng() % 64));

@@ -60,8 +60,7 @@ TEST(ContainerTest, RoundTripsHeaderAndChunksAsViewsIntoTheBuffer) {
   ASSERT_EQ(chunks.size(), 3u);
   EXPECT_EQ(chunks[0].id, kGeometryId);
   EXPECT_TRUE(chunks[0].required());
-  EXPECT_EQ(std::vector<uint8_t>(chunks[0].data, chunks[0].data + chunks[0].size),
-            Payload(40, 1));
+  EXPECT_EQ(std::vector<uint8_t>(chunks[0].data, chunks[0].data + chunks[0].size), Payload(40, 1));
   EXPECT_GE(chunks[0].data, stream.data());
   EXPECT_LT(chunks[0].data, stream.data() + stream.size());
   EXPECT_EQ(chunks[0].offset, kContainerHeaderBytes);
@@ -173,12 +172,23 @@ TEST(ContainerTest, LimitsAreCheckedAgainstTheHeader) {
   for (int which = 0; which < 6; ++which) {
     ContainerLimits tight = limits;
     switch (which) {
-      case 0: --tight.max_vertices; break;
-      case 1: --tight.max_triangles; break;
-      case 2: --tight.max_frames; break;
-      case 3: --tight.max_basis_size; break;
-      case 4: --tight.max_total_bytes; break;
-      default: --tight.max_chunks;
+      case 0:
+        --tight.max_vertices;
+        break;
+      case 1:
+        --tight.max_triangles;
+        break;
+      case 2:
+        --tight.max_frames;
+        break;
+      case 3:
+        --tight.max_basis_size;
+        break;
+      case 4:
+        --tight.max_total_bytes;
+        break;
+      default:
+        --tight.max_chunks;
     }
     EXPECT_EQ(Read(stream, tight).code(), StatusCode::kLimitExceeded) << which;
   }
@@ -233,9 +243,7 @@ TEST(ContainerTest, WriterRejectsTheReservedIdAndUseAfterFinish) {
   EXPECT_TRUE(ReadContainer(s.data(), s.size(), {}, {}).ok());
 }
 
-TEST(ContainerTest, WriterIsDeterministic) {
-  EXPECT_EQ(TestStream(), TestStream());
-}
+TEST(ContainerTest, WriterIsDeterministic) { EXPECT_EQ(TestStream(), TestStream()); }
 
 TEST(MetadataTest, RoundTripsPairsIncludingEmptyAndBinaryStrings) {
   const Metadata pairs = {{"encoder", "ddcodec 0.1.0"},

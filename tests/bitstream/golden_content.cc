@@ -31,7 +31,7 @@ std::vector<int32_t> Integers() {
     x = x * 6364136223846793005ull + 1442695040888963407ull;
     const uint32_t r = static_cast<uint32_t>(x >> 32);
     // Magnitude class from the top bits (mostly small), sign and mantissa from the rest.
-    const uint32_t shift = 8 + (r >> 27);                    // 8..39
+    const uint32_t shift = 8 + (r >> 27);  // 8..39
     const int32_t v = static_cast<int32_t>(r << 5) >> (shift > 31 ? 31 : shift);
     out.push_back(v);
   }
@@ -96,8 +96,8 @@ std::vector<uint8_t> VarintPayload() {
   for (uint64_t v : {uint64_t{0}, uint64_t{127}, uint64_t{128}, uint64_t{300},
                      std::numeric_limits<uint64_t>::max()})
     w.WriteVarint(v);
-  for (int64_t v : {int64_t{0}, int64_t{-1}, int64_t{1}, int64_t{-1000},
-                    std::numeric_limits<int64_t>::min()})
+  for (int64_t v :
+       {int64_t{0}, int64_t{-1}, int64_t{1}, int64_t{-1000}, std::numeric_limits<int64_t>::min()})
     w.WriteSignedVarint(v);
   return w.Take();
 }

@@ -15,9 +15,9 @@
 namespace ddc::bitstream::golden {
 
 // Chunk ids of the golden file. Test-only numbers: the codec's registry is separate.
-inline constexpr uint32_t kCodedChunkId = 1;     // required: range-coded symbols
-inline constexpr uint32_t kMetadataChunkId = 2;  // optional: EncodeMetadata payload
-inline constexpr uint32_t kVarintChunkId = 3;    // required: ByteWriter fields
+inline constexpr uint32_t kCodedChunkId = 1;              // required: range-coded symbols
+inline constexpr uint32_t kMetadataChunkId = 2;           // optional: EncodeMetadata payload
+inline constexpr uint32_t kVarintChunkId = 3;             // required: ByteWriter fields
 inline constexpr uint32_t kUnknownChunkId = 0x7FFF0001u;  // optional, unknown to the reader
 
 ContainerHeader Header();

@@ -2,12 +2,12 @@
 // Golden .ddm files of format version 1: the committed bytes still parse to the recorded fields,
 // the same content still encodes to the same bytes, and every corruption of them is caught.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <xxhash.h>
 #include <zstd.h>
 
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -150,7 +150,8 @@ TEST_F(GoldenContainerTest, EveryBitFlipIsRejectedAndChunkFlipsNameTheChunk) {
     size_t index = chunks.size();
     for (size_t i = 0; i < chunks.size(); ++i) {
       const uint64_t off = chunks[i]["offset"].get<uint64_t>();
-      if (byte >= off && byte < off + kChunkOverheadBytes + chunks[i]["size"].get<uint64_t>()) index = i;
+      if (byte >= off && byte < off + kChunkOverheadBytes + chunks[i]["size"].get<uint64_t>())
+        index = i;
     }
     for (int bit = 0; bit < 8; ++bit) {
       std::vector<uint8_t> bad = stream_;
@@ -163,8 +164,9 @@ TEST_F(GoldenContainerTest, EveryBitFlipIsRejectedAndChunkFlipsNameTheChunk) {
       EXPECT_NE(s.message().find("chunk #" + std::to_string(index)), std::string::npos)
           << byte << ": " << s.ToString();
       if (byte >= chunks[index]["offset"].get<uint64_t>() + kChunkHeaderBytes) {
-        EXPECT_NE(s.message().find("(id " + std::to_string(chunks[index]["id"].get<uint64_t>()) + ")"),
-                  std::string::npos)
+        EXPECT_NE(
+            s.message().find("(id " + std::to_string(chunks[index]["id"].get<uint64_t>()) + ")"),
+            std::string::npos)
             << s.ToString();
       }
     }

@@ -41,7 +41,14 @@ std::vector<int32_t> LaplacianSamplesPinned() {
 }
 
 std::vector<int32_t> ExtremeIntegers() {
-  std::vector<int32_t> v = {0, 1, -1, 2, -2, 3, -3, std::numeric_limits<int32_t>::max(),
+  std::vector<int32_t> v = {0,
+                            1,
+                            -1,
+                            2,
+                            -2,
+                            3,
+                            -3,
+                            std::numeric_limits<int32_t>::max(),
                             std::numeric_limits<int32_t>::min(),
                             std::numeric_limits<int32_t>::min() + 1,
                             std::numeric_limits<int32_t>::max() - 1};
@@ -220,10 +227,14 @@ TEST(RangeCoderTest, RoundTripsInterleavedModelsWithExtremeProbabilities) {
   }
   auto value_for = [](const Op& op) -> uint32_t {
     switch (op.kind) {
-      case 0: return op.value & 1;
-      case 1: return op.value % 7;
-      case 2: return op.value;
-      default: return (op.value >> 5) & 0x7FF;  // 11 raw bits
+      case 0:
+        return op.value & 1;
+      case 1:
+        return op.value % 7;
+      case 2:
+        return op.value;
+      default:
+        return (op.value >> 5) & 0x7FF;  // 11 raw bits
     }
   };
   ByteWriter out;
@@ -234,10 +245,17 @@ TEST(RangeCoderTest, RoundTripsInterleavedModelsWithExtremeProbabilities) {
   for (const Op& op : ops) {
     const uint32_t v = value_for(op);
     switch (op.kind) {
-      case 0: enc.EncodeBit(op.p0, v); break;
-      case 1: freq.Encode(enc, v); break;
-      case 2: ints.Encode(enc, static_cast<int32_t>(v) >> (v & 31)); break;
-      default: enc.EncodeBits(v, 11);
+      case 0:
+        enc.EncodeBit(op.p0, v);
+        break;
+      case 1:
+        freq.Encode(enc, v);
+        break;
+      case 2:
+        ints.Encode(enc, static_cast<int32_t>(v) >> (v & 31));
+        break;
+      default:
+        enc.EncodeBits(v, 11);
     }
   }
   enc.Finish();
@@ -251,10 +269,17 @@ TEST(RangeCoderTest, RoundTripsInterleavedModelsWithExtremeProbabilities) {
     const Op& op = ops[i];
     const uint32_t v = value_for(op);
     switch (op.kind) {
-      case 0: ASSERT_EQ(dec.DecodeBit(op.p0), v) << i; break;
-      case 1: ASSERT_EQ(dfreq.Decode(dec), v) << i; break;
-      case 2: ASSERT_EQ(dints.Decode(dec), static_cast<int32_t>(v) >> (v & 31)) << i; break;
-      default: ASSERT_EQ(dec.DecodeBits(11), v) << i;
+      case 0:
+        ASSERT_EQ(dec.DecodeBit(op.p0), v) << i;
+        break;
+      case 1:
+        ASSERT_EQ(dfreq.Decode(dec), v) << i;
+        break;
+      case 2:
+        ASSERT_EQ(dints.Decode(dec), static_cast<int32_t>(v) >> (v & 31)) << i;
+        break;
+      default:
+        ASSERT_EQ(dec.DecodeBits(11), v) << i;
     }
   }
   ASSERT_TRUE(dec.Finish().ok());
@@ -375,8 +400,8 @@ TEST(RangeCoderTest, CodedBytesArePinned) {
   // Bit-exactness across platforms and versions: any change of the arithmetic, the models or
   // the binarization changes this hash and must come with a format version bump.
   const std::vector<uint8_t> coded = EncodeMixed(LaplacianSamplesPinned());
-  EXPECT_EQ(XXH64(coded.data(), coded.size(), 0), 0xad58cd5b1ca2b6e6ull) << std::hex
-      << XXH64(coded.data(), coded.size(), 0);
+  EXPECT_EQ(XXH64(coded.data(), coded.size(), 0), 0xad58cd5b1ca2b6e6ull)
+      << std::hex << XXH64(coded.data(), coded.size(), 0);
 }
 
 }  // namespace

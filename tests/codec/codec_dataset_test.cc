@@ -29,8 +29,9 @@ TEST_P(CodecDatasetTest, EveryKindRoundTripsAndFullRankIsNearlyLossless) {
   const auto read = ReadAnimationFolder(*dir);
   ASSERT_TRUE(read.ok()) << read.status().ToString();
   const AnimatedMesh animation = FirstFrames(read.value().animation, kFrames);
-  for (LaplacianKind kind : {LaplacianKind::kDd, LaplacianKind::kDdAsymmetric, LaplacianKind::kMeanValueAverage,
-                             LaplacianKind::kCotanAverage, LaplacianKind::kTutte, LaplacianKind::kKirchhoff}) {
+  for (LaplacianKind kind :
+       {LaplacianKind::kDd, LaplacianKind::kDdAsymmetric, LaplacianKind::kMeanValueAverage,
+        LaplacianKind::kCotanAverage, LaplacianKind::kTutte, LaplacianKind::kKirchhoff}) {
     SCOPED_TRACE(LaplacianKindName(kind));
     EncoderOptions options;
     options.laplacian = kind;
@@ -53,7 +54,8 @@ TEST_P(CodecDatasetTest, EveryKindRoundTripsAndFullRankIsNearlyLossless) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedSequences, CodecDatasetTest,
-                         ::testing::Values("chickenCrossing", "pcow", "pdance", "samba", "horse-gallop"),
+                         ::testing::Values("chickenCrossing", "pcow", "pdance", "samba",
+                                           "horse-gallop"),
                          [](const auto& param_info) {
                            std::string name = param_info.param;
                            for (char& c : name) c = (c == '-') ? '_' : c;

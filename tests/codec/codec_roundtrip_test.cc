@@ -48,7 +48,8 @@ TEST_P(CodecRoundTripTest, FullRankAndFineStepsReconstructAlmostExactly) {
   options.average_frame_bits = 20;
   const Result<EncodedStream> stream = Encode(animation, options);
   ASSERT_TRUE(stream.ok()) << stream.status().ToString();
-  const Result<AnimatedMesh> decoded = Decode(stream.value().bytes.data(), stream.value().bytes.size());
+  const Result<AnimatedMesh> decoded =
+      Decode(stream.value().bytes.data(), stream.value().bytes.size());
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
   EXPECT_EQ(decoded.value().triangles, animation.triangles);
   EXPECT_EQ(decoded.value().frame_names, animation.frame_names);
@@ -65,7 +66,8 @@ TEST_P(CodecRoundTripTest, DefaultOptionsGiveSmallErrorAndCompactStream) {
   EXPECT_EQ(stats.total_bytes, stream.value().bytes.size());
   // Far below float32 positions (96 bits per vertex and frame).
   EXPECT_LT(stats.total_bpfv, 12.0);
-  const Result<AnimatedMesh> decoded = Decode(stream.value().bytes.data(), stream.value().bytes.size());
+  const Result<AnimatedMesh> decoded =
+      Decode(stream.value().bytes.data(), stream.value().bytes.size());
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
   const double measured = KgOf(animation, decoded.value());
   EXPECT_LT(measured, 2.0) << LaplacianKindName(GetParam());
@@ -90,7 +92,8 @@ TEST_P(CodecRoundTripTest, ConsumingEncodeWritesTheSameBytesAndEmptiesTheAnimati
   AnimatedMesh broken = animation;
   broken.positions[5] = std::nanf("");
   AnimatedMesh broken_copy = broken;
-  EXPECT_EQ(Encode(std::move(broken), options).status().code(), Encode(broken_copy, options).status().code());
+  EXPECT_EQ(Encode(std::move(broken), options).status().code(),
+            Encode(broken_copy, options).status().code());
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKinds, CodecRoundTripTest, ::testing::ValuesIn(kAllKinds),
@@ -127,7 +130,8 @@ TEST(CodecTest, FrameRangeDecodeMatchesFullDecode) {
       ASSERT_EQ(part.value().frame(f)[i], all.value().frame(f + 5)[i]) << "frame " << f + 5;
     }
   }
-  EXPECT_EQ(DecodeFrames(bytes.data(), bytes.size(), 14, 3).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(DecodeFrames(bytes.data(), bytes.size(), 14, 3).status().code(),
+            StatusCode::kInvalidArgument);
 }
 
 TEST(CodecTest, PeekStreamInfoReportsHeader) {
@@ -137,7 +141,8 @@ TEST(CodecTest, PeekStreamInfoReportsHeader) {
   options.basis_size = 5;
   const Result<EncodedStream> stream = Encode(animation, options);
   ASSERT_TRUE(stream.ok());
-  const Result<StreamInfo> info = PeekStreamInfo(stream.value().bytes.data(), stream.value().bytes.size());
+  const Result<StreamInfo> info =
+      PeekStreamInfo(stream.value().bytes.data(), stream.value().bytes.size());
   ASSERT_TRUE(info.ok()) << info.status().ToString();
   EXPECT_EQ(info.value().num_vertices, animation.num_vertices);
   EXPECT_EQ(info.value().num_frames, 10u);
@@ -175,7 +180,8 @@ TEST(CodecTest, MotionlessAnimationsEncodeOrFailCleanly) {
   }
   const Result<EncodedStream> encoded = Encode(still, EncoderOptions());
   if (encoded.ok()) {
-    const Result<AnimatedMesh> decoded = Decode(encoded.value().bytes.data(), encoded.value().bytes.size());
+    const Result<AnimatedMesh> decoded =
+        Decode(encoded.value().bytes.data(), encoded.value().bytes.size());
     ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
     EXPECT_EQ(decoded.value().num_frames, still.num_frames);
   } else {
@@ -192,12 +198,14 @@ TEST(CodecTest, DecoderLimitsAreCheckedBeforeDecoding) {
   ASSERT_TRUE(stream.ok());
   DecoderLimits limits;
   limits.max_vertices = animation.num_vertices - 1;
-  EXPECT_EQ(Decode(stream.value().bytes.data(), stream.value().bytes.size(), limits).status().code(),
-            StatusCode::kLimitExceeded);
+  EXPECT_EQ(
+      Decode(stream.value().bytes.data(), stream.value().bytes.size(), limits).status().code(),
+      StatusCode::kLimitExceeded);
   limits = DecoderLimits();
   limits.max_output_bytes = 100;
-  EXPECT_EQ(Decode(stream.value().bytes.data(), stream.value().bytes.size(), limits).status().code(),
-            StatusCode::kLimitExceeded);
+  EXPECT_EQ(
+      Decode(stream.value().bytes.data(), stream.value().bytes.size(), limits).status().code(),
+      StatusCode::kLimitExceeded);
 }
 
 // Automatic weight bits: kAutoWeightBits where that decodes, kFallbackWeightBits where the
@@ -236,7 +244,6 @@ TEST(CodecTest, AutomaticWeightBitsAreTheEconomicalOnesOnOrdinaryMeshes) {
   EXPECT_EQ(Encode(animation, options).status().code(), StatusCode::kInvalidArgument);
 }
 
-
 // Two frames of a regular n-gon fan-triangulated around corner 0, rippling in z.
 AnimatedMesh FannedPolygon(uint32_t corners) {
   AnimatedMesh a;
@@ -246,9 +253,9 @@ AnimatedMesh FannedPolygon(uint32_t corners) {
   for (uint32_t f = 0; f < 2; ++f) {
     for (uint32_t i = 0; i < corners; ++i) {
       const double t = 2 * 3.141592653589793 * i / corners;
-      a.positions.insert(a.positions.end(), {static_cast<float>(std::cos(t)),
-                                             static_cast<float>(std::sin(t)),
-                                             static_cast<float>(0.1 * f * std::cos(3 * t))});
+      a.positions.insert(a.positions.end(),
+                         {static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t)),
+                          static_cast<float>(0.1 * f * std::cos(3 * t))});
     }
   }
   for (uint32_t i = 1; i + 1 < corners; ++i) a.triangles.insert(a.triangles.end(), {0, i, i + 1});

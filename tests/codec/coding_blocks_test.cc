@@ -32,28 +32,29 @@ TEST(DivideRoundedTest, RoundsHalfAwayFromZeroForBothSigns) {
 
 TEST(IntegerColumnsTest, RoundTripsBetweenSentinels) {
   for (ColumnContexts contexts : {ColumnContexts::kNone, ColumnContexts::kPreviousColumn}) {
-  std::mt19937 rng(42);
-  Eigen::MatrixXi values(500, 7);
-  for (Eigen::Index c = 0; c < values.cols(); ++c) {
-    // Columns of very different scales, as PCA coefficient columns are.
-    std::geometric_distribution<int> magnitude(1.0 / (1 + 40 * c * c));
-    for (Eigen::Index r = 0; r < values.rows(); ++r) {
-      values(r, c) = magnitude(rng) * ((rng() & 1) ? 1 : -1);
+    std::mt19937 rng(42);
+    Eigen::MatrixXi values(500, 7);
+    for (Eigen::Index c = 0; c < values.cols(); ++c) {
+      // Columns of very different scales, as PCA coefficient columns are.
+      std::geometric_distribution<int> magnitude(1.0 / (1 + 40 * c * c));
+      for (Eigen::Index r = 0; r < values.rows(); ++r) {
+        values(r, c) = magnitude(rng) * ((rng() & 1) ? 1 : -1);
+      }
     }
-  }
-  values(3, 2) = kMaxQuantizedMagnitude;
-  values(4, 2) = -kMaxQuantizedMagnitude;
-  bitstream::ByteWriter out;
-  out.WriteU32(kHeadMagic);
-  EncodeIntegerColumns(values, contexts, &out);
-  out.WriteU32(kTailMagic);
+    values(3, 2) = kMaxQuantizedMagnitude;
+    values(4, 2) = -kMaxQuantizedMagnitude;
+    bitstream::ByteWriter out;
+    out.WriteU32(kHeadMagic);
+    EncodeIntegerColumns(values, contexts, &out);
+    out.WriteU32(kTailMagic);
 
-  bitstream::ByteReader in(out.data(), out.size());
-  ASSERT_EQ(in.ReadU32().value(), kHeadMagic);
-  const Result<Eigen::MatrixXi> decoded = DecodeIntegerColumns(&in, values.rows(), values.cols(), contexts);
-  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
-  EXPECT_EQ(decoded.value(), values);
-  EXPECT_EQ(in.ReadU32().value(), kTailMagic);
+    bitstream::ByteReader in(out.data(), out.size());
+    ASSERT_EQ(in.ReadU32().value(), kHeadMagic);
+    const Result<Eigen::MatrixXi> decoded =
+        DecodeIntegerColumns(&in, values.rows(), values.cols(), contexts);
+    ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+    EXPECT_EQ(decoded.value(), values);
+    EXPECT_EQ(in.ReadU32().value(), kTailMagic);
   }
 }
 
@@ -95,20 +96,27 @@ TEST(StreamParametersTest, RoundTripsAndRejectsBadFields) {
   p.num_anchors = 7;
   p.mean_origin = {-5, 0, int64_t{1} << 40};
   std::vector<uint8_t> bytes = SerializeStreamParameters(p);
-  const auto parsed = ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100, kVersion);
+  const auto parsed =
+      ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100, kVersion);
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   EXPECT_EQ(parsed.value().weight_bits, 10);
   EXPECT_EQ(parsed.value().delta_step, 0.125);
   EXPECT_EQ(parsed.value().num_anchors, 7u);
   EXPECT_EQ(parsed.value().mean_origin, p.mean_origin);
   // Weight bits are meaningless for Tutte.
-  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kTutte, 100, kVersion).status().code(),
+  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kTutte, 100, kVersion)
+                .status()
+                .code(),
             StatusCode::kCorruptData);
   // More anchors than vertices.
-  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 5, kVersion).status().code(),
+  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 5, kVersion)
+                .status()
+                .code(),
             StatusCode::kCorruptData);
   bytes.push_back(0);
-  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100, kVersion).status().code(),
+  EXPECT_EQ(ParseStreamParameters(bytes.data(), bytes.size(), LaplacianKind::kDd, 100, kVersion)
+                .status()
+                .code(),
             StatusCode::kCorruptData);
   EXPECT_EQ(LaplacianKindFromHeaderFlags(HeaderFlags(LaplacianKind::kCotanAverage, true)).value(),
             LaplacianKind::kCotanAverage);
@@ -145,8 +153,9 @@ TEST(StreamParametersTest, MeanOriginIsReadFromVersion3AndAbsentBefore) {
   EXPECT_FALSE(ParseStreamParameters(v2.data(), v2.size(), LaplacianKind::kTutte, 4, 3).ok());
   p.mean_origin[1] = int64_t{1} << 53;
   const std::vector<uint8_t> far = SerializeStreamParameters(p);
-  EXPECT_EQ(ParseStreamParameters(far.data(), far.size(), LaplacianKind::kTutte, 4, 3).status().code(),
-            StatusCode::kCorruptData);
+  EXPECT_EQ(
+      ParseStreamParameters(far.data(), far.size(), LaplacianKind::kTutte, 4, 3).status().code(),
+      StatusCode::kCorruptData);
 }
 
 }  // namespace

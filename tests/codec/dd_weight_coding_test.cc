@@ -76,7 +76,10 @@ TEST(DdWeightCodingTest, UnitSumPredictionMakesRowConsistentWeightsCheap) {
     const uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
     int32_t left = 1 << bits;
     for (uint32_t k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k) {
-      const int32_t w = (k + 1 == graph.offsets[v + 1]) ? left : (1 << bits) / static_cast<int32_t>(degree) + static_cast<int32_t>(k % 7) - 3;
+      const int32_t w =
+          (k + 1 == graph.offsets[v + 1])
+              ? left
+              : (1 << bits) / static_cast<int32_t>(degree) + static_cast<int32_t>(k % 7) - 3;
       exact[k] = w;
       left -= w;
     }
@@ -85,8 +88,10 @@ TEST(DdWeightCodingTest, UnitSumPredictionMakesRowConsistentWeightsCheap) {
   std::mt19937 rng(13);
   std::shuffle(shuffled.begin(), shuffled.end(), rng);
   bitstream::ByteWriter consistent_out, shuffled_out;
-  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, exact, &consistent_out).ok());
-  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, shuffled, &shuffled_out).ok());
+  ASSERT_TRUE(
+      EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, exact, &consistent_out).ok());
+  ASSERT_TRUE(
+      EncodeWeights(graph, WeightLayout::kAsymmetricPerSlot, bits, shuffled, &shuffled_out).ok());
   EXPECT_LT(consistent_out.size() * 10, shuffled_out.size() * 9);
 }
 
@@ -111,11 +116,13 @@ TEST(DdWeightCodingTest, WeightsWhoseResidualOverflowsAreRefusedNotMiscoded) {
   const IncidentEdges graph = BuildIncidentEdges(3, {{0, 1}, {1, 2}});
   const int32_t clamp = -((1 << 30) - 1);
   bitstream::ByteWriter out;
-  const Status status = EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, {clamp, clamp}, &out);
+  const Status status =
+      EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, {clamp, clamp}, &out);
   EXPECT_EQ(status.code(), StatusCode::kNumericalFailure) << status.ToString();
   EXPECT_EQ(out.size(), 0u);
   // Large weights whose residuals do fit still round-trip.
-  ASSERT_TRUE(EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, {clamp, 1 << 29}, &out).ok());
+  ASSERT_TRUE(
+      EncodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, {clamp, 1 << 29}, &out).ok());
   bitstream::ByteReader in(out.data(), out.size());
   const auto decoded = DecodeWeights(graph, WeightLayout::kSymmetricPerEdge, 10, &in);
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();

@@ -30,7 +30,8 @@ TEST(DecodeRobustnessTest, EveryTruncationAndTrailingByteIsRejected) {
   for (LaplacianKind kind : {LaplacianKind::kDd, LaplacianKind::kMeanValueAverage}) {
     const std::vector<uint8_t> stream = EncodeOrDie(ProceduralKind::kTube, kind);
     for (size_t n = 0; n < stream.size(); ++n) {
-      std::vector<uint8_t> prefix(stream.begin(), stream.begin() + n);  // fresh: ASan sees overreads
+      std::vector<uint8_t> prefix(stream.begin(),
+                                  stream.begin() + n);  // fresh: ASan sees overreads
       ASSERT_FALSE(Decode(prefix.data(), prefix.size()).ok()) << n << "-byte prefix decoded";
     }
     std::vector<uint8_t> padded = stream;
@@ -40,7 +41,8 @@ TEST(DecodeRobustnessTest, EveryTruncationAndTrailingByteIsRejected) {
 }
 
 TEST(DecodeRobustnessTest, FlippedBitsAreRejectedWithoutCrashing) {
-  const std::vector<uint8_t> stream = EncodeOrDie(ProceduralKind::kTwoComponent, LaplacianKind::kDd);
+  const std::vector<uint8_t> stream =
+      EncodeOrDie(ProceduralKind::kTwoComponent, LaplacianKind::kDd);
   std::mt19937 rng(99);
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<uint8_t> damaged = stream;

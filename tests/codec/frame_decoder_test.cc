@@ -17,7 +17,8 @@ std::vector<uint8_t> EncodedCloth() {
   ProceduralOptions procedural;
   procedural.frames = 21;
   procedural.seed = 11;
-  const AnimatedMesh animation = MakeProceduralAnimation(ProceduralKind::kCloth, procedural).value();
+  const AnimatedMesh animation =
+      MakeProceduralAnimation(ProceduralKind::kCloth, procedural).value();
   EncoderOptions options;
   options.basis_size = 8;
   const Result<EncodedStream> stream = Encode(animation, options);
@@ -45,7 +46,8 @@ TEST(FrameDecoderTest, FramesEqualTheWholeDecodeFrameByFrame) {
   const Result<AnimatedMesh> middle = d.Frames(3, 17);
   ASSERT_TRUE(middle.ok());
   EXPECT_EQ(middle.value().num_frames, 17u);
-  EXPECT_TRUE(std::equal(middle.value().positions.begin(), middle.value().positions.end(), whole.value().frame(3)));
+  EXPECT_TRUE(std::equal(middle.value().positions.begin(), middle.value().positions.end(),
+                         whole.value().frame(3)));
 }
 
 TEST(FrameDecoderTest, RejectsRangesOutsideTheStreamAndNullOutput) {
@@ -79,9 +81,11 @@ TEST(FrameDecoderTest, ConcurrentCallsOnSharedCopiesAgree) {
   const size_t per_frame = size_t{d.num_vertices()} * 3;
   std::vector<float> a(per_frame * d.num_frames()), b(per_frame * d.num_frames());
   std::thread worker([&] {
-    for (uint32_t f = 0; f < copy.num_frames(); ++f) ASSERT_TRUE(copy.DecodeFrames(f, 1, b.data() + f * per_frame).ok());
+    for (uint32_t f = 0; f < copy.num_frames(); ++f)
+      ASSERT_TRUE(copy.DecodeFrames(f, 1, b.data() + f * per_frame).ok());
   });
-  for (uint32_t f = 0; f < d.num_frames(); ++f) ASSERT_TRUE(d.DecodeFrames(f, 1, a.data() + f * per_frame).ok());
+  for (uint32_t f = 0; f < d.num_frames(); ++f)
+    ASSERT_TRUE(d.DecodeFrames(f, 1, a.data() + f * per_frame).ok());
   worker.join();
   EXPECT_EQ(a, b);
 }

@@ -4,11 +4,11 @@
 // positions; the encoder writes the newest version's symbols again on this build's reference
 // platform.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 
 #include "codec/stream_decoder.h"
 #include "ddcodec/decoder.h"
@@ -27,7 +27,9 @@ std::vector<uint8_t> ReadBytes(const std::string& path) {
 // The newest golden directory: what the encoder writes today.
 constexpr const char* kCurrentGoldenVersion = "v3";
 
-std::string GoldenDir(const std::string& version) { return ddc::testing::TestDataDir() + "/golden/" + version + "/"; }
+std::string GoldenDir(const std::string& version) {
+  return ddc::testing::TestDataDir() + "/golden/" + version + "/";
+}
 
 nlohmann::json ReadExpected(const std::string& dir) {
   std::ifstream in(dir + "expected_codec.json");
@@ -98,10 +100,12 @@ TEST(CodecGoldenEncoderTest, SymbolLayerIsReproducedByTheEncoder) {
     SCOPED_TRACE(golden.name);
     const auto stream = Encode(golden.animation(), golden.options);
     ASSERT_TRUE(stream.ok()) << stream.status().ToString();
-    const auto symbols = codec::DecodeSymbols(stream.value().bytes.data(), stream.value().bytes.size(), {});
+    const auto symbols =
+        codec::DecodeSymbols(stream.value().bytes.data(), stream.value().bytes.size(), {});
     ASSERT_TRUE(symbols.ok());
     const auto& e = expected[golden.name];
-    if (codec::SymbolLayerHash(symbols.value()) != std::stoull(e["symbol_hash"].get<std::string>(), nullptr, 16)) {
+    if (codec::SymbolLayerHash(symbols.value()) !=
+        std::stoull(e["symbol_hash"].get<std::string>(), nullptr, 16)) {
       ADD_FAILURE() << "re-encoding gives other symbols: the encoder changed (or this platform's "
                        "floating point differs from the golden files' machine)";
     }
@@ -109,7 +113,9 @@ TEST(CodecGoldenEncoderTest, SymbolLayerIsReproducedByTheEncoder) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest, ::testing::Values("v2", "v3"),
-                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           return std::string(info.param);
+                         });
 
 }  // namespace
 }  // namespace ddc

@@ -12,6 +12,7 @@
 // with large sizes.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -19,8 +20,6 @@
 #include <new>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container_reader.h"
@@ -84,7 +83,9 @@ void* operator new(size_t n) {
 }
 void* operator new[](size_t n) { return operator new(n); }
 void* operator new(size_t n, const std::nothrow_t&) noexcept { return std::malloc(n == 0 ? 1 : n); }
-void* operator new[](size_t n, const std::nothrow_t&) noexcept { return std::malloc(n == 0 ? 1 : n); }
+void* operator new[](size_t n, const std::nothrow_t&) noexcept {
+  return std::malloc(n == 0 ? 1 : n);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, size_t) noexcept { std::free(p); }
@@ -152,8 +153,8 @@ Stream SmallStream(bool keep_order = true) {
   Result<EncodedStream> encoded = Encode(animation.value(), options);
   EXPECT_TRUE(encoded.ok()) << encoded.status().ToString();
   const std::vector<uint8_t>& bytes = encoded.value().bytes;
-  Result<bitstream::ContainerView> view = bitstream::ReadContainer(
-      bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
+  Result<bitstream::ContainerView> view =
+      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
   EXPECT_TRUE(view.ok());
   Stream s;
   s.header = view.value().header;
@@ -193,7 +194,8 @@ void ExpectRejectedCheaply(const std::vector<uint8_t>& bytes, const DecoderLimit
     EXPECT_EQ(inspect.code(), code) << what << ": " << inspect.ToString();
     EXPECT_EQ(metadata.code(), code) << what << ": " << metadata.ToString();
   }
-  EXPECT_LT(a.total, max_bytes) << what << ": " << a.total << " bytes requested, largest " << a.largest;
+  EXPECT_LT(a.total, max_bytes) << what << ": " << a.total << " bytes requested, largest "
+                                << a.largest;
 }
 
 TEST(HostileHeaderTest, AllocationCounterSeesEigenAndStandardContainers) {
@@ -252,7 +254,8 @@ TEST(HostileHeaderTest, OutputAndWorkingMemoryAboveTheLimitAreRejectedBeforeAllo
   big.header.num_triangles = 1;
   big.header.num_frames = 1u << 20;
   big.header.basis_size = 4096;
-  ExpectRejectedCheaply(big.Bytes(), DecoderLimits(), StatusCode::kLimitExceeded, 64 << 10, "working memory");
+  ExpectRejectedCheaply(big.Bytes(), DecoderLimits(), StatusCode::kLimitExceeded, 64 << 10,
+                        "working memory");
 }
 
 TEST(HostileHeaderTest, HugeDeclaredMeshOverTinyPayloadIsCorruptWithoutLargeAllocations) {
@@ -289,7 +292,8 @@ TEST(HostileHeaderTest, HugeDeclaredCoefficientsOverTinyPayloadFailWithoutLargeA
   bitstream::ByteReader in(payload.data(), payload.size());
   Status status;
   const Allocations a = Count([&] {
-    status = codec::DecodeIntegerColumns(&in, 1 << 20, 4096, codec::ColumnContexts::kPreviousColumn).status();
+    status = codec::DecodeIntegerColumns(&in, 1 << 20, 4096, codec::ColumnContexts::kPreviousColumn)
+                 .status();
   });
   EXPECT_TRUE(status.code() == StatusCode::kTruncated || status.code() == StatusCode::kCorruptData)
       << status.ToString();
@@ -323,8 +327,8 @@ TEST(HostileHeaderTest, MetadataDeclaringHugeContentIsRejectedBeforeDecompressin
   std::vector<uint8_t>& metadata = s.Payload(codec::ChunkId::kMetadata);
   metadata = {0x28, 0xB5, 0x2F, 0xFD,  // magic
               0xE0,                    // descriptor: content size 8 bytes, single segment
-              0, 0, 0, 0, 0, 1, 0, 0,  // content size 2^40
-              0x01, 0x00, 0x00};       // last raw block of 0 bytes
+              0,    0,    0,    0,    0, 1, 0, 0,  // content size 2^40
+              0x01, 0x00, 0x00};                   // last raw block of 0 bytes
   const std::vector<uint8_t> bytes = s.Bytes();
   Status decode, metadata_status;
   const Allocations a = Count([&] {
@@ -350,8 +354,9 @@ TEST(HostileStreamTest, EveryRepeatedKnownChunkIsRejectedByEveryReader) {
     s.chunks.push_back(s.chunks[i]);  // a second copy, last: the reader used to take the first
     const std::vector<uint8_t> b = s.Bytes();
     const std::string what = "repeated id " + std::to_string(original.chunks[i].id);
-    for (const Status& status : {Decode(b.data(), b.size()).status(), InspectStream(b.data(), b.size()).status(),
-                                 ReadStreamMetadata(b.data(), b.size()).status()}) {
+    for (const Status& status :
+         {Decode(b.data(), b.size()).status(), InspectStream(b.data(), b.size()).status(),
+          ReadStreamMetadata(b.data(), b.size()).status()}) {
       EXPECT_EQ(status.code(), StatusCode::kCorruptData) << what << ": " << status.ToString();
       EXPECT_TRUE(Mentions(status, "repeats chunk")) << what << ": " << status.ToString();
     }
@@ -364,9 +369,11 @@ TEST(HostileStreamTest, EveryKnownChunkMustCarryTheRequiredFlagTheFormatGivesIt)
     Stream s = original;
     s.chunks[i].flags ^= bitstream::kChunkRequired;
     const std::vector<uint8_t> b = s.Bytes();
-    const std::string what = "id " + std::to_string(original.chunks[i].id) + " flags " + std::to_string(s.chunks[i].flags);
-    for (const Status& status : {Decode(b.data(), b.size()).status(), InspectStream(b.data(), b.size()).status(),
-                                 ReadStreamMetadata(b.data(), b.size()).status()}) {
+    const std::string what = "id " + std::to_string(original.chunks[i].id) + " flags " +
+                             std::to_string(s.chunks[i].flags);
+    for (const Status& status :
+         {Decode(b.data(), b.size()).status(), InspectStream(b.data(), b.size()).status(),
+          ReadStreamMetadata(b.data(), b.size()).status()}) {
       EXPECT_EQ(status.code(), StatusCode::kCorruptData) << what << ": " << status.ToString();
       EXPECT_TRUE(Mentions(status, "required flag")) << what << ": " << status.ToString();
     }
@@ -388,8 +395,13 @@ TEST(HostileStreamTest, EncoderRefusesFrameNamesItsDecoderWouldRefuse) {
   options.laplacian = LaplacianKind::kTutte;
   options.basis_size = 2;
   options.threads = 1;
-  for (const std::vector<std::string>& names : std::vector<std::vector<std::string>>{
-           {"a", "b", "../x"}, {".a", "b", "c"}, {"a", "b/c", "d"}, {"a", "", "c"}, {"a", "b\x1b", "c"}, {"c", "b", "a"}}) {
+  for (const std::vector<std::string>& names :
+       std::vector<std::vector<std::string>>{{"a", "b", "../x"},
+                                             {".a", "b", "c"},
+                                             {"a", "b/c", "d"},
+                                             {"a", "", "c"},
+                                             {"a", "b\x1b", "c"},
+                                             {"c", "b", "a"}}) {
     animation.value().frame_names = names;
     const Status status = Encode(animation.value(), options).status();
     EXPECT_EQ(status.code(), StatusCode::kInvalidArgument) << names[1] << ": " << status.ToString();
@@ -413,7 +425,8 @@ TEST(HostileStreamTest, EveryCorruptStreamIsCorruptDataFromEveryDecodingEntryPoi
       const Status frame = decoder.value().DecodeFrames(0, 1, positions.data());
       EXPECT_EQ(frame.code(), StatusCode::kCorruptData) << h.name << ": " << frame.ToString();
     } else {
-      EXPECT_EQ(decoder.status().code(), StatusCode::kCorruptData) << h.name << ": " << decoder.status().ToString();
+      EXPECT_EQ(decoder.status().code(), StatusCode::kCorruptData)
+          << h.name << ": " << decoder.status().ToString();
     }
   }
 }
@@ -432,8 +445,10 @@ TEST(HostileStreamTest, ParameterBoundsAreTheDocumentedPowersOfTwo) {
     int lo, hi;
   };
   const Case cases[] = {
-      {"mean step", &codec::StreamParameters::mean_step, codec::kMinStepExponent, codec::kMaxMeanStepExponent},
-      {"delta step", &codec::StreamParameters::delta_step, codec::kMinStepExponent, codec::kMaxDeltaStepExponent},
+      {"mean step", &codec::StreamParameters::mean_step, codec::kMinStepExponent,
+       codec::kMaxMeanStepExponent},
+      {"delta step", &codec::StreamParameters::delta_step, codec::kMinStepExponent,
+       codec::kMaxDeltaStepExponent},
       {"anchor weight", &codec::StreamParameters::anchor_weight, -codec::kMaxAnchorWeightExponent,
        codec::kMaxAnchorWeightExponent},
   };
@@ -449,8 +464,8 @@ TEST(HostileStreamTest, ParameterBoundsAreTheDocumentedPowersOfTwo) {
       p.*c.field = value;
       s.SetParameters(p);
       const std::vector<uint8_t> payload = s.Find(codec::ChunkId::kParameters)->payload;
-      return codec::ParseStreamParameters(payload.data(), payload.size(), LaplacianKind::kTutte, s.header.num_vertices,
-                                          s.header.format_version)
+      return codec::ParseStreamParameters(payload.data(), payload.size(), LaplacianKind::kTutte,
+                                          s.header.num_vertices, s.header.format_version)
           .status();
     };
     EXPECT_TRUE(parse(std::ldexp(1.0, c.lo)).ok()) << c.what << " 2^" << c.lo;

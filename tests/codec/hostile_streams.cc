@@ -62,11 +62,12 @@ HostileStream OverflowingFrames() {
   s.SetParameters(p);
   const Eigen::Index vertices = s.header.num_vertices, columns = s.header.basis_size;
   bitstream::ByteWriter deltas;
-  codec::EncodeIntegerColumns(Eigen::MatrixXi::Constant(vertices, columns, codec::kMaxQuantizedMagnitude),
-                              codec::ColumnContexts::kPreviousColumn, &deltas);
+  codec::EncodeIntegerColumns(
+      Eigen::MatrixXi::Constant(vertices, columns, codec::kMaxQuantizedMagnitude),
+      codec::ColumnContexts::kPreviousColumn, &deltas);
   s.Find(codec::ChunkId::kDeltas)->payload = deltas.Take();
-  s.Find(codec::ChunkId::kAnchors)->payload =
-      codec::EncodeAnchors({0}, Eigen::MatrixXi::Constant(1, columns, codec::kMaxQuantizedMagnitude));
+  s.Find(codec::ChunkId::kAnchors)->payload = codec::EncodeAnchors(
+      {0}, Eigen::MatrixXi::Constant(1, columns, codec::kMaxQuantizedMagnitude));
   const uint32_t F = s.header.num_frames, r = s.header.basis_size;
   pca::QuantizedBasis q;
   q.layout = {F, r, p.basis_bits, p.mean_step, p.mean_origin};
@@ -103,7 +104,8 @@ HostileStream BusyVertexStream() {
   for (uint32_t f = 0; f < 2; ++f) {
     for (uint32_t v = 0; v < V; ++v) {
       const float x = static_cast<float>(v / 2), y = static_cast<float>(v % 2) * (1.0f + 0.1f * f);
-      strip.positions.insert(strip.positions.end(), {x, y, 0.01f * static_cast<float>(f * (v % 3))});
+      strip.positions.insert(strip.positions.end(),
+                             {x, y, 0.01f * static_cast<float>(f * (v % 3))});
     }
   }
   std::vector<uint32_t> fan;
@@ -120,7 +122,8 @@ HostileStream BusyVertexStream() {
   StreamParts s = PartsOf(encoded.value().bytes);
   connectivity::ConnectivityOptions options;
   options.keep_order = true;
-  Result<connectivity::ConnectivityEncoding> connectivity = connectivity::EncodeConnectivity(V, fan, options);
+  Result<connectivity::ConnectivityEncoding> connectivity =
+      connectivity::EncodeConnectivity(V, fan, options);
   Require(connectivity.ok(), "fan connectivity: " + connectivity.status().ToString());
   s.Find(codec::ChunkId::kConnectivity)->payload = connectivity.value().payload;
   return {"busy-vertex", s.Bytes(), "neighbours, more than the 4096 a stream may hold"};
@@ -130,7 +133,8 @@ HostileStream BusyVertexStream() {
 
 std::vector<uint8_t> StreamParts::Bytes() const {
   bitstream::ContainerWriter writer(header);
-  for (const StreamChunk& c : chunks) Require(writer.AddChunk(c.id, c.flags, c.payload).ok(), "chunk");
+  for (const StreamChunk& c : chunks)
+    Require(writer.AddChunk(c.id, c.flags, c.payload).ok(), "chunk");
   return writer.Finish();
 }
 
@@ -143,8 +147,8 @@ codec::StreamParameters StreamParts::Parameters() const {
   for (const StreamChunk& c : chunks) {
     if (c.id != static_cast<uint32_t>(codec::ChunkId::kParameters)) continue;
     Result<codec::StreamParameters> p =
-        codec::ParseStreamParameters(c.payload.data(), c.payload.size(), LaplacianKind::kTutte, header.num_vertices,
-                                      header.format_version);
+        codec::ParseStreamParameters(c.payload.data(), c.payload.size(), LaplacianKind::kTutte,
+                                     header.num_vertices, header.format_version);
     Require(p.ok(), "parameters: " + p.status().ToString());
     return p.value();
   }
@@ -195,9 +199,12 @@ std::vector<HostileStream> CorruptHostileStreams() {
     s.Find(codec::ChunkId::kMetadata)->flags = bitstream::kChunkRequired;
     out.push_back({"metadata-required", s.Bytes(), "required flag set"});
   }
-  out.push_back(WithParameters("mean-step-1e35", "mean step", [](codec::StreamParameters* p) { p->mean_step = 1e35; }));
-  out.push_back(WithParameters("delta-step-1e200", "delta step", [](codec::StreamParameters* p) { p->delta_step = 1e200; }));
-  out.push_back(WithParameters("delta-step-1e-300", "delta step", [](codec::StreamParameters* p) { p->delta_step = 1e-300; }));
+  out.push_back(WithParameters("mean-step-1e35", "mean step",
+                               [](codec::StreamParameters* p) { p->mean_step = 1e35; }));
+  out.push_back(WithParameters("delta-step-1e200", "delta step",
+                               [](codec::StreamParameters* p) { p->delta_step = 1e200; }));
+  out.push_back(WithParameters("delta-step-1e-300", "delta step",
+                               [](codec::StreamParameters* p) { p->delta_step = 1e-300; }));
   out.push_back(WithParameters("anchor-weight-1e200", "anchor weight",
                                [](codec::StreamParameters* p) { p->anchor_weight = 1e200; }));
   out.push_back(OverflowingFrames());
@@ -238,7 +245,9 @@ std::vector<uint8_t> HostileMetadataStream() {
       {"encoder", "ddcodec \x1b]0;owned\x07\x1b[2J"},
       {nul, std::string("value\0after NUL", 15)},
       {"latin1", "caf\xe9 \xff\xfe"},
-      {"c1", "csi \xc2\x9b" "31m"},
+      {"c1",
+       "csi \xc2\x9b"
+       "31m"},
       {"utf8", "na\xc3\xafve \xe2\x82\xac"},
       {"frame_names", "f0\nf1\nf2\nf3"},
   });

@@ -27,7 +27,7 @@ struct StreamParts {
   bitstream::ContainerHeader header;
   std::vector<StreamChunk> chunks;
 
-  std::vector<uint8_t> Bytes() const;  // with valid checksums and end chunk
+  std::vector<uint8_t> Bytes() const;    // with valid checksums and end chunk
   StreamChunk* Find(codec::ChunkId id);  // null when absent
   codec::StreamParameters Parameters() const;
   void SetParameters(const codec::StreamParameters& parameters);
@@ -39,9 +39,9 @@ struct StreamParts {
 StreamParts SmallStreamParts(uint32_t frames = 4);
 
 struct HostileStream {
-  std::string name;       // file name stem for the command-line tests
+  std::string name;  // file name stem for the command-line tests
   std::vector<uint8_t> bytes;
-  std::string message;    // a piece of the decoder's error message
+  std::string message;  // a piece of the decoder's error message
 };
 
 // Streams every decoder entry point must reject with kCorruptData (message containing

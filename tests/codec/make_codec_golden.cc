@@ -5,9 +5,8 @@
 //   make_codec_golden OUT_DIR
 #include <cstdio>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "codec/stream_decoder.h"
 #include "ddcodec/decoder.h"
@@ -33,7 +32,8 @@ int main(int argc, char** argv) {
     const auto decoded = ddc::Decode(bytes.data(), bytes.size());
     if (!symbols.ok() || !decoded.ok()) return 1;
     std::ofstream(dir + "/" + golden.name + ".ddm", std::ios::binary)
-        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
     std::ofstream(dir + "/" + golden.name + ".ref.f32", std::ios::binary)
         .write(reinterpret_cast<const char*>(decoded.value().positions.data()),
                static_cast<std::streamsize>(decoded.value().positions.size() * sizeof(float)));
@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
                              // Decoders agree within floating-point tolerance, not bit for bit.
                              {"max_abs_error", 1e-4},
                              {"rmse", 1e-5}};
-    std::printf("%s: %zu bytes, KG %.4f %%\n", golden.name.c_str(), bytes.size(), stream.value().stats.kg);
+    std::printf("%s: %zu bytes, KG %.4f %%\n", golden.name.c_str(), bytes.size(),
+                stream.value().stats.kg);
   }
   std::ofstream(dir + "/expected_codec.json") << expected.dump(2) << "\n";
   return 0;

@@ -18,7 +18,8 @@ bool WriteFile(const std::string& path, const void* data, size_t size) {
   return std::fclose(f) == 0 && ok;
 }
 
-bool WriteStream(const std::string& dir, const std::string& name, const std::vector<uint8_t>& bytes) {
+bool WriteStream(const std::string& dir, const std::string& name,
+                 const std::vector<uint8_t>& bytes) {
   return WriteFile(dir + "/" + name + ".ddm", bytes.data(), bytes.size());
 }
 
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
     for (const ddc::test::HostileStream& h : ddc::test::CorruptHostileStreams()) {
       if (!WriteStream(dir, h.name, h.bytes) ||
           !WriteFile(dir + "/" + h.name + ".expect", h.message.data(), h.message.size())) {
-        std::fprintf(stderr, "make_hostile_streams: cannot write %s in %s\n", h.name.c_str(), dir.c_str());
+        std::fprintf(stderr, "make_hostile_streams: cannot write %s in %s\n", h.name.c_str(),
+                     dir.c_str());
         return 1;
       }
     }

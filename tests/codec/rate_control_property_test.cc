@@ -36,7 +36,8 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   for (char& c : kind) {
     if (c == '-') c = '_';
   }
-  return kind + "_seed" + std::to_string(info.param.seed) + "_res" + std::to_string(info.param.resolution);
+  return kind + "_seed" + std::to_string(info.param.seed) + "_res" +
+         std::to_string(info.param.resolution);
 }
 
 class RateControlPropertyTest : public ::testing::TestWithParam<Case> {
@@ -70,7 +71,8 @@ class RateControlPropertyTest : public ::testing::TestWithParam<Case> {
       // the 0.5 % a shape must gain to replace the best one.
       if (!result.target_met) {
         double closest = INFINITY;
-        for (const RateControlTrial& t : result.trials) closest = std::min(closest, std::abs(std::log(t.bpfv / value)));
+        for (const RateControlTrial& t : result.trials)
+          closest = std::min(closest, std::abs(std::log(t.bpfv / value)));
         EXPECT_LE(std::abs(std::log(bpfv / value)), closest / (1 - 0.005) + 1e-12)
             << "a trial came closer to " << value << " bpfv than the result " << bpfv;
       }
@@ -111,8 +113,8 @@ TEST_P(RateControlPropertyTest, EveryDistortionTargetEndsInAStream) {
 
 std::vector<Case> AllCases() {
   std::vector<Case> cases;
-  for (ProceduralKind kind : {ProceduralKind::kTube, ProceduralKind::kCloth, ProceduralKind::kTwoComponent,
-                              ProceduralKind::kSphere}) {
+  for (ProceduralKind kind : {ProceduralKind::kTube, ProceduralKind::kCloth,
+                              ProceduralKind::kTwoComponent, ProceduralKind::kSphere}) {
     for (uint64_t seed : {1u, 2u}) {
       // The kind's default (what ddgen writes) and a coarse one, where the rule's first basis
       // size is the probe's.
@@ -123,7 +125,8 @@ std::vector<Case> AllCases() {
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(ProceduralKinds, RateControlPropertyTest, ::testing::ValuesIn(AllCases()), CaseName);
+INSTANTIATE_TEST_SUITE_P(ProceduralKinds, RateControlPropertyTest, ::testing::ValuesIn(AllCases()),
+                         CaseName);
 
 }  // namespace
 }  // namespace ddc

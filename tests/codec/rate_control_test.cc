@@ -2,6 +2,8 @@
 // EncodeToTarget on procedural animations: rate targets land within the tolerance, distortion
 // targets are never exceeded, the reported options reproduce the stream, fixed parameters
 // stay fixed, and bad requests are refused.
+#include "ddcodec/rate_control.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "ddcodec/decoder.h"
 #include "ddcodec/metrics.h"
 #include "ddcodec/procedural.h"
-#include "ddcodec/rate_control.h"
 
 namespace ddc {
 namespace {
@@ -36,14 +37,15 @@ TEST(RateControlTest, RateTargetLandsWithinTolerance) {
   const AnimatedMesh tube = Tube();
   for (double target : {3.0, 4.0}) {
     for (uint32_t effort : {0u, 1u}) {
-      const Result<RateControlResult> r = EncodeToTarget(tube, EncoderOptions(), RateTarget(target, effort));
+      const Result<RateControlResult> r =
+          EncodeToTarget(tube, EncoderOptions(), RateTarget(target, effort));
       ASSERT_TRUE(r.ok()) << r.status().ToString();
       const RateControlResult& res = r.value();
       EXPECT_TRUE(res.target_met) << target << " effort " << effort;
       EXPECT_LE(std::abs(res.stream.stats.total_bpfv / target - 1), 0.03)
           << "target " << target << " reached " << res.stream.stats.total_bpfv;
-      EXPECT_NEAR(res.stream.stats.total_bpfv, 8.0 * res.stream.bytes.size() / (40.0 * tube.num_vertices),
-                  1e-12);
+      EXPECT_NEAR(res.stream.stats.total_bpfv,
+                  8.0 * res.stream.bytes.size() / (40.0 * tube.num_vertices), 1e-12);
       ASSERT_TRUE(res.quality_measured);
       EXPECT_GT(res.quality.kg, 0);
       EXPECT_GT(res.quality.sted, 0);
@@ -65,10 +67,13 @@ TEST(RateControlTest, RateTargetLandsWithinTolerance) {
 TEST(RateControlTest, HigherEffortIsNeverWorseAtTheSameRate) {
   const AnimatedMesh tube = Tube();
   const Result<RateControlResult> fast = EncodeToTarget(tube, EncoderOptions(), RateTarget(3.5, 0));
-  const Result<RateControlResult> thorough = EncodeToTarget(tube, EncoderOptions(), RateTarget(3.5, 2));
+  const Result<RateControlResult> thorough =
+      EncodeToTarget(tube, EncoderOptions(), RateTarget(3.5, 2));
   ASSERT_TRUE(fast.ok() && thorough.ok());
   // Effort 2 explores a superset of effort 0's first shape; compare at equal rate (D ∝ 1/rate).
-  const auto adjusted = [](const RateControlResult& r) { return r.quality.kg * r.stream.stats.total_bpfv; };
+  const auto adjusted = [](const RateControlResult& r) {
+    return r.quality.kg * r.stream.stats.total_bpfv;
+  };
   EXPECT_LE(adjusted(thorough.value()), adjusted(fast.value()) * 1.005);
   EXPECT_GE(thorough.value().trials.size(), fast.value().trials.size());
 }
@@ -221,7 +226,8 @@ TEST(RateControlTest, RefusesBadRequests) {
   EXPECT_EQ(code(bad, RateTarget(1.0)), StatusCode::kInvalidArgument);
   AnimatedMesh broken = tube;
   broken.positions.pop_back();
-  EXPECT_EQ(EncodeToTarget(broken, {}, RateTarget(1.0)).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(EncodeToTarget(broken, {}, RateTarget(1.0)).status().code(),
+            StatusCode::kInvalidArgument);
   EXPECT_STREQ(RateMeasureName(RateMeasure::kSted), "sted");
 }
 

@@ -40,7 +40,9 @@ double FirstFrameDiagonal(const AnimatedMesh& a) {
 
 AnimatedMesh Translated(AnimatedMesh a, double offset) {
   for (size_t i = 0; i < a.positions.size(); ++i) {
-    a.positions[i] = static_cast<float>(a.positions[i] + offset * (i % 3 == 0 ? 1.0 : i % 3 == 1 ? -0.5 : 0.25));
+    a.positions[i] = static_cast<float>(a.positions[i] + offset * (i % 3 == 0   ? 1.0
+                                                                   : i % 3 == 1 ? -0.5
+                                                                                : 0.25));
   }
   return a;
 }
@@ -51,7 +53,8 @@ QualityReport EncodeDecodeCompare(const AnimatedMesh& animation, const EncoderOp
   EXPECT_TRUE(stream.ok()) << stream.status().ToString();
   if (!stream.ok()) return {};
   if (stats != nullptr) *stats = stream.value().stats;
-  const Result<AnimatedMesh> decoded = Decode(stream.value().bytes.data(), stream.value().bytes.size());
+  const Result<AnimatedMesh> decoded =
+      Decode(stream.value().bytes.data(), stream.value().bytes.size());
   EXPECT_TRUE(decoded.ok()) << decoded.status().ToString();
   if (!decoded.ok()) return {};
   const Result<QualityReport> q = CompareAnimations(animation, decoded.value());
@@ -72,7 +75,8 @@ TEST_P(FarFromOriginTest, TranslatedBy6000DiagonalsEncodesAsWellAsTheOriginal) {
   const QualityReport far_q = EncodeDecodeCompare(far, options, &far_stats);
   ASSERT_GT(near_q.kg, 0);
   // The rest is the float32 rounding of the translated input itself.
-  EXPECT_NEAR(far_q.kg, near_q.kg, 0.1 * near_q.kg) << "near KG " << near_q.kg << ", far KG " << far_q.kg;
+  EXPECT_NEAR(far_q.kg, near_q.kg, 0.1 * near_q.kg)
+      << "near KG " << near_q.kg << ", far KG " << far_q.kg;
   EXPECT_NEAR(far_stats.reference_diagonal, near_stats.reference_diagonal, 1e-3 * diagonal);
   // The mean is coded around its centroid: its size does not grow with the distance.
   const auto mean_bytes = [](const EncodeStats& s) {
@@ -112,7 +116,8 @@ AnimatedMesh WithStrayVertex(const AnimatedMesh& a, float distance) {
 
 TEST(StrayVertexTest, AnUnreferencedFarVertexLeavesTheStepsAsTheyWere) {
   const AnimatedMesh mesh = Procedural(ProceduralKind::kTube, 24);
-  const AnimatedMesh stray = WithStrayVertex(mesh, static_cast<float>(100 * FirstFrameDiagonal(mesh)));
+  const AnimatedMesh stray =
+      WithStrayVertex(mesh, static_cast<float>(100 * FirstFrameDiagonal(mesh)));
   EncodeStats plain_stats, stray_stats;
   const QualityReport plain = EncodeDecodeCompare(mesh, EncoderOptions(), &plain_stats);
   const QualityReport with_stray = EncodeDecodeCompare(stray, EncoderOptions(), &stray_stats);
@@ -122,7 +127,8 @@ TEST(StrayVertexTest, AnUnreferencedFarVertexLeavesTheStepsAsTheyWere) {
   EXPECT_DOUBLE_EQ(stray_stats.delta_step, plain_stats.delta_step);
   // Errors relative to the whole box (the metrics' unit) shrink with the stray point in it;
   // in the mesh's own units they stay what they were.
-  const double plain_diagonal = FirstFrameDiagonal(mesh), stray_diagonal = FirstFrameDiagonal(stray);
+  const double plain_diagonal = FirstFrameDiagonal(mesh),
+               stray_diagonal = FirstFrameDiagonal(stray);
   EXPECT_LE(with_stray.rmse * stray_diagonal, 1.2 * plain.rmse * plain_diagonal);
 }
 

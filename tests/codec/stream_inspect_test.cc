@@ -35,7 +35,8 @@ std::map<std::string, uint64_t> SectionBytes(const EncodeStats& stats) {
 }
 
 TEST(StreamInspectTest, ChunkSizesMatchTheEncoderSectionsAndAddUpToTheStream) {
-  for (LaplacianKind kind : {LaplacianKind::kDd, LaplacianKind::kMeanValueAverage, LaplacianKind::kTutte}) {
+  for (LaplacianKind kind :
+       {LaplacianKind::kDd, LaplacianKind::kMeanValueAverage, LaplacianKind::kTutte}) {
     const EncodedStream stream = EncodeOrDie(kind, 12, 6);
     const Result<StreamLayout> layout = InspectStream(stream.bytes.data(), stream.bytes.size());
     ASSERT_TRUE(layout.ok()) << layout.status().ToString();
@@ -89,7 +90,8 @@ TEST(StreamInspectTest, EveryTruncationAndTrailingByteIsRejected) {
     std::vector<uint8_t> prefix(stream.bytes.begin(), stream.bytes.begin() + n);
     const Result<StreamLayout> layout = InspectStream(prefix.data(), prefix.size());
     ASSERT_FALSE(layout.ok()) << n << "-byte prefix inspected";
-    ASSERT_EQ(layout.status().code(), StatusCode::kTruncated) << n << ": " << layout.status().ToString();
+    ASSERT_EQ(layout.status().code(), StatusCode::kTruncated)
+        << n << ": " << layout.status().ToString();
   }
   std::vector<uint8_t> padded = stream.bytes;
   padded.push_back(0);

@@ -43,7 +43,8 @@ void ExpectExactRoundTrip(const TestMesh& m, bool keep_order) {
     const std::array<uint32_t, 3> mapped = {vo[got[0]], vo[got[1]], vo[got[2]]};
     bool same = false;
     for (int r = 0; r < 3; ++r) {
-      same |= mapped[r] == want[0] && mapped[(r + 1) % 3] == want[1] && mapped[(r + 2) % 3] == want[2];
+      same |=
+          mapped[r] == want[0] && mapped[(r + 1) % 3] == want[1] && mapped[(r + 2) % 3] == want[2];
     }
     ASSERT_TRUE(same) << "new face " << j << " is not input face " << fo[j];
   }

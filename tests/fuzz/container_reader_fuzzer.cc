@@ -3,9 +3,9 @@
 // the chunks it finds (metadata, range-coded integers, byte-level fields). Invariants checked:
 // no crash, overread or UB (ASan/UBSan), and canonical form: a stream that parses with no
 // skipped chunks is re-written byte-identical by ContainerWriter.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
 #include <cstdlib>
 #include <vector>
 
@@ -77,9 +77,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (c.data < data || c.data + c.size > data + size) std::abort();
     if (!writer.AddChunk(c.id, c.flags, c.data, c.size).ok()) std::abort();
     switch (c.id) {
-      case kCodedChunkId: DecodeCoded(c.data, c.size); break;
-      case kMetadataChunkId: (void)DecodeMetadata(c.data, c.size, 1u << 20); break;
-      default: DecodeFields(c.data, c.size);
+      case kCodedChunkId:
+        DecodeCoded(c.data, c.size);
+        break;
+      case kMetadataChunkId:
+        (void)DecodeMetadata(c.data, c.size, 1u << 20);
+        break;
+      default:
+        DecodeFields(c.data, c.size);
     }
   }
   if (view.value().skipped_chunk_ids.empty()) {

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 
 void Write(const fs::path& path, const std::vector<uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   if (!out) {
     std::fprintf(stderr, "cannot write %s\n", path.string().c_str());
     std::exit(1);
@@ -33,7 +34,8 @@ std::vector<uint8_t> ReadAll(const fs::path& path) {
   return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), {});
 }
 
-ddc::AnimatedMesh Make(ddc::ProceduralKind kind, uint32_t frames, uint32_t resolution, uint64_t seed) {
+ddc::AnimatedMesh Make(ddc::ProceduralKind kind, uint32_t frames, uint32_t resolution,
+                       uint64_t seed) {
   ddc::ProceduralOptions options;
   options.frames = frames;
   options.resolution = resolution;
@@ -47,8 +49,8 @@ ddc::AnimatedMesh Make(ddc::ProceduralKind kind, uint32_t frames, uint32_t resol
 }
 
 constexpr ddc::ProceduralKind kKinds[4] = {ddc::ProceduralKind::kTube, ddc::ProceduralKind::kCloth,
-                                            ddc::ProceduralKind::kTwoComponent,
-                                            ddc::ProceduralKind::kSphere};
+                                           ddc::ProceduralKind::kTwoComponent,
+                                           ddc::ProceduralKind::kSphere};
 
 void StreamSeeds(const fs::path& dir) {
   // Every Laplacian kind, both vertex orders, all four shapes.
@@ -59,7 +61,8 @@ void StreamSeeds(const fs::path& dir) {
     options.basis_size = 2 + l % 3;
     options.keep_vertex_order = l % 2 == 0;
     options.threads = 1;
-    ddc::Result<ddc::EncodedStream> s = ddc::Encode(Make(kind, 4 + l % 3, 3 + l % 2, 11 + l), options);
+    ddc::Result<ddc::EncodedStream> s =
+        ddc::Encode(Make(kind, 4 + l % 3, 3 + l % 2, 11 + l), options);
     if (!s.ok()) {
       std::fprintf(stderr, "%s\n", s.status().ToString().c_str());
       std::exit(1);
@@ -119,7 +122,8 @@ void RoundTripSeeds(const fs::path& dir) {
         6,                                         // weight_bits 10
         10,                                        // average_frame_bits 14
         static_cast<uint8_t>(i == 5 ? 1 : 0),      // vertex order dropped once
-        static_cast<uint8_t>(i), 0};
+        static_cast<uint8_t>(i),
+        0};
     if (i >= 6) {
       const uint8_t edits[] = {0, 3, 255, 40, 2, 5, 1, 6, 3, 7, 0, 200};
       seed.insert(seed.end(), std::begin(edits), std::end(edits));
@@ -136,7 +140,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  for (const char* d : {"stream_decoder", "mesh_reader", "roundtrip", "scratch"}) fs::create_directories(out / d);
+  for (const char* d : {"stream_decoder", "mesh_reader", "roundtrip", "scratch"})
+    fs::create_directories(out / d);
   StreamSeeds(out / "stream_decoder");
   MeshSeeds(out / "mesh_reader", out / "scratch");
   RoundTripSeeds(out / "roundtrip");

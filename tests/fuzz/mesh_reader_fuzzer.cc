@@ -56,7 +56,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int format = data[0] % 3;
   const bool folder = (data[0] & 0x80) != 0;
   // The parsers need a readable NUL after the file (FileBuffer's sentinel).
-  std::vector<char> file(reinterpret_cast<const char*>(data) + 1, reinterpret_cast<const char*>(data) + size);
+  std::vector<char> file(reinterpret_cast<const char*>(data) + 1,
+                         reinterpret_cast<const char*>(data) + size);
   const size_t file_size = file.size();
   file.push_back('\0');
 
@@ -64,7 +65,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<float> positions;
   ParsedFileInfo info;
   FaceSink store = FaceSink::Storing(&faces);
-  const ddc::Status first = kParsers[format](file.data(), file_size, "fuzz", &positions, &store, &info);
+  const ddc::Status first =
+      kParsers[format](file.data(), file_size, "fuzz", &positions, &store, &info);
   if (first.ok()) {
     if (positions.size() % 3 != 0 || store.count() != faces.size()) std::abort();
     std::vector<float> again;
@@ -92,7 +94,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   ddc::ReadOptions options;
   options.threads = 1;
-  const ddc::Result<ddc::AnimationReadResult> read = ddc::ReadAnimationFolder(dir.string(), options);
+  const ddc::Result<ddc::AnimationReadResult> read =
+      ddc::ReadAnimationFolder(dir.string(), options);
   fs::remove_all(dir, ec);
   if (!read.ok()) return 0;
   const ddc::AnimatedMesh& animation = read.value().animation;

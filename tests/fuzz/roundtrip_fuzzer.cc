@@ -91,14 +91,18 @@ void ApplyEdits(Bytes in, ddc::AnimatedMesh* m) {
     for (uint32_t f = f_begin; f < f_end; ++f) {
       float* p = m->frame(f);
       switch (op) {
-        case 0: p[3 * v + arg % 3] += static_cast<float>(static_cast<int8_t>(arg)) / 32.0f; break;
+        case 0:
+          p[3 * v + arg % 3] += static_cast<float>(static_cast<int8_t>(arg)) / 32.0f;
+          break;
         case 1:
           for (size_t j = 0; j < size_t{V} * 3; ++j) p[j] *= static_cast<float>(arg) / 64.0f;
           break;
         case 2:
           for (int k = 0; k < 3; ++k) p[3 * v + k] = p[3 * (arg % V) + k];
           break;
-        default: p[3 * v + arg % 3] = static_cast<float>(static_cast<int8_t>(arg)) / 8.0f; break;
+        default:
+          p[3 * v + arg % 3] = static_cast<float>(static_cast<int8_t>(arg)) / 8.0f;
+          break;
       }
     }
   }
@@ -143,7 +147,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const ddc::Result<ddc::EncodedStream> second = ddc::Encode(animation, again_options);
   if (first.ok() != second.ok()) std::abort();
   if (!first.ok()) {
-    if (!AllowedEncodeError(first.status().code()) || second.status().code() != first.status().code()) {
+    if (!AllowedEncodeError(first.status().code()) ||
+        second.status().code() != first.status().code()) {
       std::abort();
     }
     return 0;
@@ -154,7 +159,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const ddc::Result<ddc::AnimatedMesh> decoded = ddc::Decode(bytes.data(), bytes.size());
   if (!decoded.ok()) std::abort();
   const ddc::AnimatedMesh& out = decoded.value();
-  if (out.num_vertices != V || out.num_frames != F || out.triangles.size() != animation.triangles.size() ||
+  if (out.num_vertices != V || out.num_frames != F ||
+      out.triangles.size() != animation.triangles.size() ||
       out.positions.size() != animation.positions.size()) {
     std::abort();
   }
@@ -162,20 +168,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!std::isfinite(x)) std::abort();
   }
   if (!options.keep_vertex_order) return 0;
-  if (out.triangles != animation.triangles || out.frame_names != animation.frame_names) std::abort();
+  if (out.triangles != animation.triangles || out.frame_names != animation.frame_names)
+    std::abort();
 
   const ddc::EncodeStats& stats = first.value().stats;
   const double kg = Kg(animation, out);
   if (!(std::fabs(kg - stats.kg) <= 1e-3 * stats.kg + 1e-3)) std::abort();
   const bool edited = size >= 14;  // at least one edit
-  const bool connectivity_operator =
-      options.laplacian == ddc::LaplacianKind::kTutte || options.laplacian == ddc::LaplacianKind::kKirchhoff;
+  const bool connectivity_operator = options.laplacian == ddc::LaplacianKind::kTutte ||
+                                     options.laplacian == ddc::LaplacianKind::kKirchhoff;
   const bool fine = options.basis_size == 3 * F && 3 * F <= V && options.basis_bits >= 20 &&
                     options.delta_bits >= 20 && (!edited || connectivity_operator);
   if (fine && !(stats.pca_kg <= 0.01 && kg <= 0.1)) {
-    std::fprintf(stderr, "bound: V %u F %u r %u laplacian %d basis_bits %u delta_bits %u: pca_kg %g kg %g\n", V, F,
-                 options.basis_size, static_cast<int>(options.laplacian), options.basis_bits, options.delta_bits,
-                 stats.pca_kg, kg);
+    std::fprintf(
+        stderr, "bound: V %u F %u r %u laplacian %d basis_bits %u delta_bits %u: pca_kg %g kg %g\n",
+        V, F, options.basis_size, static_cast<int>(options.laplacian), options.basis_bits,
+        options.delta_bits, stats.pca_kg, kg);
     std::abort();
   }
   return 0;

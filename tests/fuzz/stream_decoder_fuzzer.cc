@@ -107,7 +107,8 @@ void DecodeAll(const uint8_t* data, size_t size) {
   const uint32_t first = static_cast<uint32_t>(size % F);
   const uint32_t count = 1 + static_cast<uint32_t>((size / 7) % (F - first));
   const ddc::Result<ddc::AnimatedMesh> part = ddc::DecodeFrames(data, size, first, count, limits);
-  if (!part.ok() || part.value().num_frames != count || part.value().triangles != m.triangles) std::abort();
+  if (!part.ok() || part.value().num_frames != count || part.value().triangles != m.triangles)
+    std::abort();
   const size_t frame_floats = size_t{m.num_vertices} * 3;
   for (uint32_t f = 0; f < count; ++f) {
     for (size_t i = 0; i < frame_floats; ++i) {
@@ -121,7 +122,8 @@ void DecodeAll(const uint8_t* data, size_t size) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   DecodeAll(data, size);
   const std::vector<uint8_t> resealed = Reseal(data, size);
-  if (!resealed.empty() && (resealed.size() != size || std::memcmp(resealed.data(), data, size) != 0)) {
+  if (!resealed.empty() &&
+      (resealed.size() != size || std::memcmp(resealed.data(), data, size) != 0)) {
     DecodeAll(resealed.data(), resealed.size());
   }
   return 0;

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Every bad input of the reader and the writer: a non-OK status, a message naming the file
 // (and the line, for text parse errors), and for the writer: nothing left on disk.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
@@ -55,7 +54,8 @@ Status ReadObjText(const TempDir& dir, const std::string& text) {
 
 TEST(BadInputTest, MissingFolderIsAnIoError) {
   TempDir dir;
-  ExpectError(ReadFolderStatus(dir.Sub("nope")), StatusCode::kIoError, {dir.Sub("nope"), "does not exist"});
+  ExpectError(ReadFolderStatus(dir.Sub("nope")), StatusCode::kIoError,
+              {dir.Sub("nope"), "does not exist"});
 }
 
 TEST(BadInputTest, FileInsteadOfFolderIsAnIoError) {
@@ -74,21 +74,24 @@ TEST(BadInputTest, FolderWithoutMeshFilesIsRejected) {
   WriteFile(dir.Sub("readme.txt"), "hello");
   WriteFile(dir.Sub("scene.mtl"), "newmtl red\n");
   WriteFile(dir.Sub(".hidden.obj"), kTriangle);  // hidden files are not frames
-  ExpectError(ReadFolderStatus(dir.path()), StatusCode::kInvalidArgument, {dir.path(), "no mesh files"});
+  ExpectError(ReadFolderStatus(dir.path()), StatusCode::kInvalidArgument,
+              {dir.path(), "no mesh files"});
 }
 
 TEST(BadInputTest, MixedExtensionsAreRejected) {
   TempDir dir;
   WriteFile(dir.Sub("1.obj"), kTriangle);
   WriteFile(dir.Sub("2.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  ExpectError(ReadFolderStatus(dir.path()), StatusCode::kInvalidArgument, {"mixed", "1.obj", "2.off"});
+  ExpectError(ReadFolderStatus(dir.path()), StatusCode::kInvalidArgument,
+              {"mixed", "1.obj", "2.off"});
 }
 
 TEST(BadInputTest, UnreadableFramesAreIoErrorsNamingTheFile) {
   TempDir dir;
   WriteFile(dir.Sub("dangling/1.obj"), kTriangle);
   fs::create_symlink(dir.Sub("does-not-exist.obj"), dir.Sub("dangling/2.obj"));
-  ExpectError(ReadFolderStatus(dir.Sub("dangling")), StatusCode::kIoError, {"frame 1", "2.obj", "cannot open"});
+  ExpectError(ReadFolderStatus(dir.Sub("dangling")), StatusCode::kIoError,
+              {"frame 1", "2.obj", "cannot open"});
 
   WriteFile(dir.Sub("folder/1.obj"), kTriangle);
   fs::create_directory(dir.Sub("folder/2.obj"));
@@ -114,10 +117,10 @@ TEST(BadInputTest, ObjParseErrorsNameFileAndLine) {
               {"frame.obj:2:", "3 coordinates"});
   ExpectError(ReadObjText(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n"), StatusCode::kInvalidArgument,
               {"frame.obj:4:", "at least 3"});
-  ExpectError(ReadObjText(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), StatusCode::kInvalidArgument,
-              {"frame.obj:4:", "index 0"});
-  ExpectError(ReadObjText(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 b 2\n"), StatusCode::kInvalidArgument,
-              {"frame.obj:4:", "vertex index", "'b'"});
+  ExpectError(ReadObjText(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),
+              StatusCode::kInvalidArgument, {"frame.obj:4:", "index 0"});
+  ExpectError(ReadObjText(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 b 2\n"),
+              StatusCode::kInvalidArgument, {"frame.obj:4:", "vertex index", "'b'"});
   ExpectError(ReadObjText(dir, "v 0 0 0\nf -2 1 1\n"), StatusCode::kInvalidArgument,
               {"frame.obj:2:", "relative vertex index -2"});
   ExpectError(ReadObjText(dir, "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3x\r\n"),
@@ -127,37 +130,44 @@ TEST(BadInputTest, ObjParseErrorsNameFileAndLine) {
 TEST(BadInputTest, PlyParseErrorsNameFileAndLineOrByte) {
   TempDir dir;
   WriteFile(dir.Sub("a/x.ply"), "plx\n");
-  ExpectError(ReadFolderStatus(dir.Sub("a")), StatusCode::kInvalidArgument, {"x.ply:1:", "not a PLY"});
-  WriteFile(dir.Sub("b/x.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty flot x\nend_header\n");
+  ExpectError(ReadFolderStatus(dir.Sub("a")), StatusCode::kInvalidArgument,
+              {"x.ply:1:", "not a PLY"});
+  WriteFile(dir.Sub("b/x.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty flot x\nend_header\n");
   ExpectError(ReadFolderStatus(dir.Sub("b")), StatusCode::kInvalidArgument, {"x.ply:4:", "flot"});
   WriteFile(dir.Sub("c/x.ply"),
             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
             "0 0 0\n1 0 0\n0 1 zero\n3 0 1 2\n");
-  ExpectError(ReadFolderStatus(dir.Sub("c")), StatusCode::kInvalidArgument, {"x.ply:12:", "'zero'"});
+  ExpectError(ReadFolderStatus(dir.Sub("c")), StatusCode::kInvalidArgument,
+              {"x.ply:12:", "'zero'"});
   // Binary data cut short: named by file and byte offset.
   std::string truncated =
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
-  truncated += std::string(36, '\0');  // 3 vertices
+  truncated += std::string(36, '\0');           // 3 vertices
   truncated += std::string("\x03\x00\x00", 3);  // the face list is cut short
   WriteFile(dir.Sub("d/x.ply"), truncated);
-  ExpectError(ReadFolderStatus(dir.Sub("d")), StatusCode::kInvalidArgument, {"x.ply", "end of data", "byte"});
+  ExpectError(ReadFolderStatus(dir.Sub("d")), StatusCode::kInvalidArgument,
+              {"x.ply", "end of data", "byte"});
   // A header asking for far more items than the file holds is refused before allocating.
   WriteFile(dir.Sub("e/x.ply"),
             "ply\nformat binary_big_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
             "property float y\nproperty float z\nend_header\n");
-  ExpectError(ReadFolderStatus(dir.Sub("e")), StatusCode::kInvalidArgument, {"x.ply", "4000000000"});
+  ExpectError(ReadFolderStatus(dir.Sub("e")), StatusCode::kInvalidArgument,
+              {"x.ply", "4000000000"});
 }
 
 TEST(BadInputTest, OffParseErrorsNameFileAndLine) {
   TempDir dir;
   WriteFile(dir.Sub("a/x.off"), "OFF\n# counts\nthree 1 0\n");
-  ExpectError(ReadFolderStatus(dir.Sub("a")), StatusCode::kInvalidArgument, {"x.off:3:", "vertex count"});
+  ExpectError(ReadFolderStatus(dir.Sub("a")), StatusCode::kInvalidArgument,
+              {"x.off:3:", "vertex count"});
   WriteFile(dir.Sub("b/x.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n");
   ExpectError(ReadFolderStatus(dir.Sub("b")), StatusCode::kInvalidArgument, {"x.off", "vertices"});
   WriteFile(dir.Sub("c/x.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n");
-  ExpectError(ReadFolderStatus(dir.Sub("c")), StatusCode::kInvalidArgument, {"x.off:6:", "at least 3"});
+  ExpectError(ReadFolderStatus(dir.Sub("c")), StatusCode::kInvalidArgument,
+              {"x.off:6:", "at least 3"});
   WriteFile(dir.Sub("d/x.ply"), "");  // an empty file is a parse error too
   ExpectError(ReadFolderStatus(dir.Sub("d")), StatusCode::kInvalidArgument, {"x.ply"});
 }
@@ -189,7 +199,8 @@ TEST(BadInputTest, NanAndInfiniteCoordinatesNameFileAndLine) {
 TEST(BadInputTest, IndexOutOfRangeNamesFileAndLine) {
   TempDir dir;
   ExpectError(ReadObjText(dir, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n"),
-              StatusCode::kInvalidArgument, {"frame.obj:5:", "vertex index 9", "out of range", "3 vertices"});
+              StatusCode::kInvalidArgument,
+              {"frame.obj:5:", "vertex index 9", "out of range", "3 vertices"});
   WriteFile(dir.Sub("off/x.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
   ExpectError(ReadFolderStatus(dir.Sub("off")), StatusCode::kInvalidArgument,
               {"x.off:6:", "vertex index 3", "out of range"});
@@ -202,7 +213,8 @@ TEST(BadInputTest, ZeroFacesAndZeroVerticesAreRejected) {
   ExpectError(ReadObjText(dir, "# nothing here\n"), StatusCode::kInvalidArgument,
               {"frame.obj", "no vertices"});
   WriteFile(dir.Sub("off/x.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-  ExpectError(ReadFolderStatus(dir.Sub("off")), StatusCode::kInvalidArgument, {"x.off", "no faces"});
+  ExpectError(ReadFolderStatus(dir.Sub("off")), StatusCode::kInvalidArgument,
+              {"x.off", "no faces"});
 }
 
 TEST(BadInputTest, VertexCountMismatchNamesTheFrameAndBothCounts) {
@@ -243,7 +255,8 @@ TEST(BadInputTest, TinyFramesAfterALargeFirstFrameAreRefusedBeforeAllocating) {
   for (int v = 0; v < 2000; ++v) big += "v 0 0 0\n";
   big += "f 1 2 3\n";
   WriteFile(dir.Sub("f000.obj"), big);
-  for (int f = 1; f < 100; ++f) WriteFile(dir.Sub("f" + std::to_string(1000 + f) + ".obj"), kTriangle);
+  for (int f = 1; f < 100; ++f)
+    WriteFile(dir.Sub("f" + std::to_string(1000 + f) + ".obj"), kTriangle);
   ExpectError(ReadFolderStatus(dir.path()), StatusCode::kInvalidArgument,
               {"frame 1:", "f1001.obj has 32 bytes", "2000 vertices"});
 }
@@ -275,12 +288,15 @@ TEST(BadInputTest, WriterRejectsInvalidAnimationsWithoutWriting) {
   TempDir dir;
   AnimatedMesh bad_index = mesh::test::TwoTriangleAnimation();
   bad_index.triangles[5] = 4;
-  ExpectWriteFails(bad_index, dir.path(), dir.Sub("out"), StatusCode::kInvalidArgument, {"triangle 1", "out of range"});
+  ExpectWriteFails(bad_index, dir.path(), dir.Sub("out"), StatusCode::kInvalidArgument,
+                   {"triangle 1", "out of range"});
   AnimatedMesh nan = mesh::test::TwoTriangleAnimation();
   nan.positions[13] = std::numeric_limits<float>::quiet_NaN();
-  ExpectWriteFails(nan, dir.path(), dir.Sub("out"), StatusCode::kInvalidArgument, {"frame 1", "NaN"});
+  ExpectWriteFails(nan, dir.path(), dir.Sub("out"), StatusCode::kInvalidArgument,
+                   {"frame 1", "NaN"});
   AnimatedMesh empty;
-  ExpectWriteFails(empty, dir.path(), dir.Sub("out"), StatusCode::kInvalidArgument, {"no vertices"});
+  ExpectWriteFails(empty, dir.path(), dir.Sub("out"), StatusCode::kInvalidArgument,
+                   {"no vertices"});
   EXPECT_FALSE(Exists(dir.Sub("out")));
 }
 
@@ -312,7 +328,8 @@ TEST(BadInputTest, WriterRefusesExistingTargetsWithoutTouchingThem) {
   WriteFile(dir.Sub("plain"), "a file");
   WriteOptions overwrite;
   overwrite.overwrite = true;
-  ExpectWriteFails(a, dir.path(), dir.Sub("plain"), StatusCode::kIoError, {"plain", "not a folder"}, overwrite);
+  ExpectWriteFails(a, dir.path(), dir.Sub("plain"), StatusCode::kIoError, {"plain", "not a folder"},
+                   overwrite);
   ExpectWriteFails(a, dir.path(), dir.Sub("plain/sub/out"), StatusCode::kIoError, {"plain"});
 }
 
@@ -331,8 +348,8 @@ TEST(BadInputTest, WriterFailingMidwayLeavesNothing) {
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   WriteOptions write_options;
   write_options.threads = 2;
-  const Status status =
-      WriteAnimationFolder(made.value(), dir.Sub("new/parents/out"), MeshFormat::kObj, write_options);
+  const Status status = WriteAnimationFolder(made.value(), dir.Sub("new/parents/out"),
+                                             MeshFormat::kObj, write_options);
   ::setrlimit(RLIMIT_FSIZE, &old_limit);
   ::signal(SIGXFSZ, old_handler);
   ExpectError(status, StatusCode::kIoError, {"cannot write", ".obj"});

@@ -43,11 +43,12 @@ void CheckSequence(const Sequence& s) {
     EXPECT_EQ(r.num_components, s.components);
   }
   EXPECT_TRUE(ValidateAnimation(a).ok());
-  std::printf("%s: V=%u T=%llu F=%u components=%u boundary=%llu non-manifold=%llu degenerate=%llu\n",
-              s.name, r.num_vertices, static_cast<unsigned long long>(r.num_triangles), r.num_frames,
-              r.num_components, static_cast<unsigned long long>(r.num_boundary_edges),
-              static_cast<unsigned long long>(r.num_non_manifold_edges),
-              static_cast<unsigned long long>(r.num_degenerate_triangles));
+  std::printf(
+      "%s: V=%u T=%llu F=%u components=%u boundary=%llu non-manifold=%llu degenerate=%llu\n",
+      s.name, r.num_vertices, static_cast<unsigned long long>(r.num_triangles), r.num_frames,
+      r.num_components, static_cast<unsigned long long>(r.num_boundary_edges),
+      static_cast<unsigned long long>(r.num_non_manifold_edges),
+      static_cast<unsigned long long>(r.num_degenerate_triangles));
 }
 
 TEST(DatasetTest, ReadsChickenCrossingWith41Components) {
@@ -55,7 +56,9 @@ TEST(DatasetTest, ReadsChickenCrossingWith41Components) {
 }
 TEST(DatasetTest, ReadsPcow) { CheckSequence({"pcow", 2904, 5804, 204, "1", "204", 0}); }
 TEST(DatasetTest, ReadsPdance) { CheckSequence({"pdance", 7061, 14118, 201, "1", "201", 0}); }
-TEST(DatasetTest, ReadsSamba) { CheckSequence({"samba", 9971, 19938, 175, "mesh_0000", "mesh_0174", 0}); }
+TEST(DatasetTest, ReadsSamba) {
+  CheckSequence({"samba", 9971, 19938, 175, "mesh_0000", "mesh_0174", 0});
+}
 TEST(DatasetTest, ReadsHorseGallop) {
   CheckSequence({"horse-gallop", 8431, 16843, 48, "0001", "0048", 0});
 }

@@ -41,12 +41,14 @@ TEST(FrameProducerWriterTest, WritesTheSameFolderAsTheInMemoryOverloadCallingEac
   std::atomic<int> calls{0};
   WriteOptions options;
   options.threads = 2;
-  ASSERT_TRUE(WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
-                                   animation.frame_names, CopyFrom(animation, &calls), dir.Sub("produced"),
+  ASSERT_TRUE(WriteAnimationFolder(animation.num_vertices, animation.num_frames,
+                                   animation.triangles, animation.frame_names,
+                                   CopyFrom(animation, &calls), dir.Sub("produced"),
                                    MeshFormat::kPlyBinaryLittleEndian, options)
                   .ok());
   EXPECT_EQ(calls.load(), static_cast<int>(animation.num_frames));
-  ASSERT_TRUE(WriteAnimationFolder(animation, dir.Sub("memory"), MeshFormat::kPlyBinaryLittleEndian).ok());
+  ASSERT_TRUE(
+      WriteAnimationFolder(animation, dir.Sub("memory"), MeshFormat::kPlyBinaryLittleEndian).ok());
   EXPECT_EQ(ListDir(dir.Sub("produced")), ListDir(dir.Sub("memory")));
   const Result<AnimationReadResult> back = ReadAnimationFolder(dir.Sub("produced"));
   ASSERT_TRUE(back.ok()) << back.status().ToString();
@@ -62,8 +64,9 @@ TEST(FrameProducerWriterTest, ProducerErrorAbortsAndLeavesNothing) {
     std::copy_n(animation.frame(f), size_t{animation.num_vertices} * 3, positions);
     return OkStatus();
   };
-  const Status status = WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
-                                             {}, failing, dir.Sub("out"), MeshFormat::kObj);
+  const Status status =
+      WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles, {},
+                           failing, dir.Sub("out"), MeshFormat::kObj);
   EXPECT_EQ(status.code(), StatusCode::kCorruptData);
   EXPECT_NE(status.message().find("frame 5 is damaged"), std::string::npos) << status.message();
   EXPECT_TRUE(ListDir(dir.path()).empty());
@@ -77,8 +80,9 @@ TEST(FrameProducerWriterTest, NonFiniteProducedCoordinateIsRejectedNamingFrameAn
     if (f == 2) positions[3 * 4 + 1] = std::numeric_limits<float>::quiet_NaN();
     return OkStatus();
   };
-  const Status status = WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
-                                             {}, nan_in_frame_2, dir.Sub("out"), MeshFormat::kOff);
+  const Status status =
+      WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles, {},
+                           nan_in_frame_2, dir.Sub("out"), MeshFormat::kOff);
   EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(status.message().find("frame 2, vertex 4"), std::string::npos) << status.message();
   EXPECT_TRUE(ListDir(dir.path()).empty());
@@ -91,16 +95,16 @@ TEST(FrameProducerWriterTest, RejectsBadLayoutsBeforeProducingAnything) {
   const FrameProducer produce = CopyFrom(animation, &calls);
   std::vector<uint32_t> bad_triangles = animation.triangles;
   bad_triangles[4] = animation.num_vertices;  // out of range
-  EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, animation.num_frames, bad_triangles, {}, produce,
-                                 dir.Sub("a"), MeshFormat::kObj)
+  EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, animation.num_frames, bad_triangles, {},
+                                 produce, dir.Sub("a"), MeshFormat::kObj)
                 .code(),
             StatusCode::kInvalidArgument);
   EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
                                  {"only-one-name"}, produce, dir.Sub("b"), MeshFormat::kObj)
                 .code(),
             StatusCode::kInvalidArgument);
-  EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, 0, animation.triangles, {}, produce, dir.Sub("c"),
-                                 MeshFormat::kObj)
+  EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, 0, animation.triangles, {}, produce,
+                                 dir.Sub("c"), MeshFormat::kObj)
                 .code(),
             StatusCode::kInvalidArgument);
   EXPECT_EQ(calls.load(), 0);

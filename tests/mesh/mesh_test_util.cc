@@ -25,10 +25,11 @@ TempDir::TempDir() {
 TempDir::~TempDir() {
   std::error_code ec;
   // Restore permissions a test may have removed, so everything can be deleted.
-  for (auto it = fs::recursive_directory_iterator(path_, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(path_, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     std::error_code perm_ec;
-    if (!it->is_symlink(perm_ec)) fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, perm_ec);
+    if (!it->is_symlink(perm_ec))
+      fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, perm_ec);
   }
   fs::remove_all(path_, ec);
 }
@@ -47,7 +48,8 @@ void WriteFile(const std::string& path, const std::string& bytes) {
 std::vector<std::string> ListDir(const std::string& dir) {
   std::vector<std::string> names;
   std::error_code ec;
-  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
     names.push_back(it->path().filename().string());
   }
   std::sort(names.begin(), names.end());
@@ -64,15 +66,16 @@ AnimatedMesh TwoTriangleAnimation() {
   a.num_vertices = 4;
   a.num_frames = 2;
   a.triangles = {0, 1, 2, 0, 2, 3};
-  a.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0,
+  a.positions = {0, 0, 0,    1, 0, 0,    1, 1, 0,     0, 1, 0,
                  0, 0, 0.5f, 1, 0, 0.5f, 1, 1, 0.25f, 0, 1, 0.125f};
   return a;
 }
 
 bool SameAnimation(const AnimatedMesh& a, const AnimatedMesh& b, std::string* why) {
   if (a.num_vertices != b.num_vertices || a.num_frames != b.num_frames) {
-    *why = "counts differ: V " + std::to_string(a.num_vertices) + " vs " + std::to_string(b.num_vertices) +
-           ", F " + std::to_string(a.num_frames) + " vs " + std::to_string(b.num_frames);
+    *why = "counts differ: V " + std::to_string(a.num_vertices) + " vs " +
+           std::to_string(b.num_vertices) + ", F " + std::to_string(a.num_frames) + " vs " +
+           std::to_string(b.num_frames);
     return false;
   }
   if (a.triangles != b.triangles) {
@@ -89,8 +92,8 @@ bool SameAnimation(const AnimatedMesh& a, const AnimatedMesh& b, std::string* wh
   }
   for (size_t i = 0; i < a.positions.size(); ++i) {
     if (std::memcmp(&a.positions[i], &b.positions[i], sizeof(float)) != 0) {
-      *why = "position " + std::to_string(i) + " differs: " + std::to_string(a.positions[i]) + " vs " +
-             std::to_string(b.positions[i]);
+      *why = "position " + std::to_string(i) + " differs: " + std::to_string(a.positions[i]) +
+             " vs " + std::to_string(b.positions[i]);
       return false;
     }
   }

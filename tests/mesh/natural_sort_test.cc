@@ -58,7 +58,7 @@ TEST(NaturalSortTest, IsAStrictTotalOrder) {
       const int ab = NaturalCompare(a, b);
       const int ba = NaturalCompare(b, a);
       ASSERT_EQ(ab == 0, a == b) << a << " vs " << b;
-      ASSERT_EQ(ab < 0, ba > 0) << a << " vs " << b;
+      ASSERT_EQ(ab<0, ba> 0) << a << " vs " << b;
     }
   }
   for (int trial = 0; trial < 200000; ++trial) {

@@ -53,8 +53,8 @@ TEST(ObjReaderTest, TriangulatesEveryFrameTheSameWay) {
   TempDir dir;
   for (int f = 0; f < 3; ++f) {
     const std::string z = std::to_string(f);
-    WriteFile(dir.Sub("q" + z + ".obj"), "v 0 0 " + z + "\nv 1 0 " + z + "\nv 1 1 " + z +
-                                             "\nv 0 1 " + z + "\nf 1 2 3 4\n");
+    WriteFile(dir.Sub("q" + z + ".obj"),
+              "v 0 0 " + z + "\nv 1 0 " + z + "\nv 1 1 " + z + "\nv 0 1 " + z + "\nf 1 2 3 4\n");
   }
   const auto read = ReadAnimationFolder(dir.path());
   ASSERT_TRUE(read.ok()) << read.status().ToString();
@@ -72,8 +72,8 @@ TEST(ObjReaderTest, IgnoresTexturesNormalsGroupsMaterialsAndComments) {
                              "g group1 group2\n"
                              "usemtl red\n"
                              "s 1\n"
-                             "v 0 0 0 1.0\n"            // w component
-                             "v 1 0 0 0.5 0.5 0.5\n"    // vertex color
+                             "v 0 0 0 1.0\n"          // w component
+                             "v 1 0 0 0.5 0.5 0.5\n"  // vertex color
                              "v 0 1 0 # trailing comment\n"
                              "vt 0 0\nvt 1 0\nvt 0 1\n"
                              "vn 0 0 1\n"
@@ -126,7 +126,8 @@ TEST(ObjReaderTest, CountsLinesWithOldMacLineEnds) {
   EXPECT_EQ(good.value().animation.num_vertices, 3u);
   const auto bad = ReadText(dir, "crbad.obj", "v 0 0 0\rv 1 0 0\r\rv 0 1 q\rf 1 2 3\r");
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("crbad.obj:4:"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("crbad.obj:4:"), std::string::npos)
+      << bad.status().message();
 }
 
 TEST(ObjReaderTest, RoundsSeventeenDigitDecimalsDirectlyToFloat) {
@@ -152,7 +153,7 @@ TEST(ObjReaderTest, ReportsDegenerateAndUnreferencedVertices) {
   const auto read = ReadText(dir, "deg.obj",
                              "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 9 9 9\n"
                              "f 1 2 4\n"
-                             "f 1 2 3\n"   // collinear: zero area
+                             "f 1 2 3\n"    // collinear: zero area
                              "f 1 1 4\n");  // repeated index
   ASSERT_TRUE(read.ok()) << read.status().ToString();
   const MeshReport& r = read.value().report;
@@ -175,7 +176,9 @@ TEST(ObjReaderTest, SkipsAUtf8ByteOrderMark) {
   ASSERT_EQ(a.positions.size(), 12u);
   EXPECT_EQ(a.positions[0], 7.0f);
   // A face on the first line names its line correctly: line 1 is the mark's line.
-  const auto bad = ReadText(dir, "bombad.obj", "\xEF\xBB\xBF""f 1 2\nv 0 0 0\n");
+  const auto bad = ReadText(dir, "bombad.obj",
+                            "\xEF\xBB\xBF"
+                            "f 1 2\nv 0 0 0\n");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("bombad.obj:1: face has 2 vertices"), std::string::npos)
       << bad.status().message();
@@ -196,9 +199,12 @@ TEST(ObjReaderTest, SkipsAByteOrderMarkInAnyFrame) {
 // Only a mark at the very start is one: elsewhere the bytes are text like any other.
 TEST(ObjReaderTest, RefusesAByteOrderMarkInsideTheFile) {
   TempDir dir;
-  const auto read = ReadText(dir, "mid.obj", "v 0 0 0\nv 1 0 0\nv 0 1 \xEF\xBB\xBF""0\nf 1 2 3\n");
+  const auto read = ReadText(dir, "mid.obj",
+                             "v 0 0 0\nv 1 0 0\nv 0 1 \xEF\xBB\xBF"
+                             "0\nf 1 2 3\n");
   ASSERT_FALSE(read.ok());
-  EXPECT_NE(read.status().message().find("mid.obj:3:"), std::string::npos) << read.status().message();
+  EXPECT_NE(read.status().message().find("mid.obj:3:"), std::string::npos)
+      << read.status().message();
 }
 
 }  // namespace

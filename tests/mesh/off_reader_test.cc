@@ -53,7 +53,8 @@ TEST(OffReaderTest, RefusesOtherDimensionsAndBinary) {
   WriteFile(dir.Sub("four.off"), "4OFF\n1 0 0\n0 0 0 0\n");
   const auto four = ReadMeshFile(dir.Sub("four.off"));
   ASSERT_FALSE(four.ok());
-  EXPECT_NE(four.status().message().find("four.off:1:"), std::string::npos) << four.status().message();
+  EXPECT_NE(four.status().message().find("four.off:1:"), std::string::npos)
+      << four.status().message();
   WriteFile(dir.Sub("bin.off"), "OFF BINARY\n");
   const auto binary = ReadMeshFile(dir.Sub("bin.off"));
   ASSERT_FALSE(binary.ok());

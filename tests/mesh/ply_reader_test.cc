@@ -36,21 +36,21 @@ const float kPositions[] = {0.1f, -2.5f, 3e-7f, 1, 0, 0, 1, 1, 0.75f, -0.0f, 1, 
 // A square (4 vertices: float x, double y, float z, plus normals and a color), one quad and one
 // triangle face with ushort indices and a per-face flag, an "edge" element in between.
 std::string BinaryPly(bool big_endian) {
-  std::string s =
-      std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
-      " 1.0\n"
-      "comment made by hand\n"
-      "obj_info test\n"
-      "element vertex 4\n"
-      "property float x\nproperty double y\nproperty float z\n"
-      "property float nx\nproperty uchar red\n"
-      "element edge 1\n"
-      "property int vertex1\nproperty int vertex2\n"
-      "element face 2\n"
-      "property list uchar ushort vertex_indices\n"
-      "property uchar flags\n"
-      "property list uchar float texcoord\n"
-      "end_header\n";
+  std::string s = std::string("ply\nformat ") +
+                  (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\n"
+                  "comment made by hand\n"
+                  "obj_info test\n"
+                  "element vertex 4\n"
+                  "property float x\nproperty double y\nproperty float z\n"
+                  "property float nx\nproperty uchar red\n"
+                  "element edge 1\n"
+                  "property int vertex1\nproperty int vertex2\n"
+                  "element face 2\n"
+                  "property list uchar ushort vertex_indices\n"
+                  "property uchar flags\n"
+                  "property list uchar float texcoord\n"
+                  "end_header\n";
   for (int v = 0; v < 4; ++v) {
     Put(&s, kPositions[3 * v], big_endian);
     Put(&s, static_cast<double>(kPositions[3 * v + 1]), big_endian);

@@ -20,7 +20,8 @@ namespace {
 constexpr ProceduralKind kKinds[] = {ProceduralKind::kTube, ProceduralKind::kCloth,
                                      ProceduralKind::kTwoComponent, ProceduralKind::kSphere};
 
-AnimatedMesh Make(ProceduralKind kind, uint32_t frames = 8, uint64_t seed = 1, uint32_t resolution = 0) {
+AnimatedMesh Make(ProceduralKind kind, uint32_t frames = 8, uint64_t seed = 1,
+                  uint32_t resolution = 0) {
   ProceduralOptions options;
   options.frames = frames;
   options.seed = seed;
@@ -31,7 +32,8 @@ AnimatedMesh Make(ProceduralKind kind, uint32_t frames = 8, uint64_t seed = 1, u
 }
 
 // Signed volume of frame f (divergence theorem), > 0 for a closed surface oriented outward.
-double SignedVolume(const AnimatedMesh& a, uint32_t f, uint32_t first_triangle, uint32_t end_triangle) {
+double SignedVolume(const AnimatedMesh& a, uint32_t f, uint32_t first_triangle,
+                    uint32_t end_triangle) {
   double volume = 0;
   const float* p = a.frame(f);
   for (uint32_t t = first_triangle; t < end_triangle; ++t) {
@@ -40,7 +42,8 @@ double SignedVolume(const AnimatedMesh& a, uint32_t f, uint32_t first_triangle, 
     const float* v2 = p + 3 * a.triangles[3 * t + 2];
     volume += (double{v0[0]} * (double{v1[1]} * v2[2] - double{v1[2]} * v2[1]) -
                double{v0[1]} * (double{v1[0]} * v2[2] - double{v1[2]} * v2[0]) +
-               double{v0[2]} * (double{v1[0]} * v2[1] - double{v1[1]} * v2[0])) / 6.0;
+               double{v0[2]} * (double{v1[0]} * v2[1] - double{v1[1]} * v2[0])) /
+              6.0;
   }
   return volume;
 }
@@ -112,7 +115,8 @@ TEST(ProceduralTest, ClosedKindsAreOrientedOutward) {
   const AnimatedMesh two = Make(ProceduralKind::kTwoComponent);
   const uint32_t torus_triangles = 2 * 24 * 12;
   EXPECT_GT(SignedVolume(two, 3, 0, torus_triangles), 0.01);
-  EXPECT_GT(SignedVolume(two, 3, torus_triangles, static_cast<uint32_t>(two.num_triangles())), 0.01);
+  EXPECT_GT(SignedVolume(two, 3, torus_triangles, static_cast<uint32_t>(two.num_triangles())),
+            0.01);
 }
 
 TEST(ProceduralTest, SphereBreathes) {
@@ -138,7 +142,9 @@ TEST(ProceduralTest, IsDeterministicAndSeeded) {
     EXPECT_NE(a.positions, c.positions) << ProceduralKindName(kind) << ": the seed changes nothing";
     // More frames extend the animation: the first frames are unchanged.
     const AnimatedMesh longer = Make(kind, 9, 42);
-    EXPECT_EQ(std::memcmp(a.positions.data(), longer.positions.data(), a.positions.size() * sizeof(float)), 0);
+    EXPECT_EQ(std::memcmp(a.positions.data(), longer.positions.data(),
+                          a.positions.size() * sizeof(float)),
+              0);
   }
 }
 
@@ -146,18 +152,22 @@ TEST(ProceduralTest, ResolutionScalesTheMesh) {
   EXPECT_EQ(Make(ProceduralKind::kCloth, 1, 1, 5).num_vertices, 36u);
   EXPECT_EQ(Make(ProceduralKind::kSphere, 1, 1, 3).num_vertices, 92u);
   EXPECT_EQ(Make(ProceduralKind::kTube, 1, 1, 3).num_vertices, 3u * 7u + 2u);
-  EXPECT_EQ(AnalyzeAnimation(Make(ProceduralKind::kTwoComponent, 1, 1, 3)).value().num_components, 2u);
+  EXPECT_EQ(AnalyzeAnimation(Make(ProceduralKind::kTwoComponent, 1, 1, 3)).value().num_components,
+            2u);
 }
 
 TEST(ProceduralTest, RejectsBadOptions) {
   ProceduralOptions options;
   options.frames = 0;
-  EXPECT_EQ(MakeProceduralAnimation(ProceduralKind::kTube, options).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(MakeProceduralAnimation(ProceduralKind::kTube, options).status().code(),
+            StatusCode::kInvalidArgument);
   options.frames = 10;
   options.resolution = 2;
-  EXPECT_EQ(MakeProceduralAnimation(ProceduralKind::kTube, options).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(MakeProceduralAnimation(ProceduralKind::kTube, options).status().code(),
+            StatusCode::kInvalidArgument);
   options.resolution = 513;
-  EXPECT_EQ(MakeProceduralAnimation(ProceduralKind::kSphere, options).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(MakeProceduralAnimation(ProceduralKind::kSphere, options).status().code(),
+            StatusCode::kInvalidArgument);
   options.resolution = 2000;
   options.frames = 100000;
   const auto huge = MakeProceduralAnimation(ProceduralKind::kCloth, options);

@@ -45,7 +45,8 @@ TEST(RoundTripTest, EveryFormatReadsBackBitExactOnProceduralData) {
     ASSERT_TRUE(made.ok()) << made.status().ToString();
     for (MeshFormat format : kFormats) {
       SCOPED_TRACE(std::string(ProceduralKindName(kind)) + " as " + MeshFormatName(format));
-      const std::string out = dir.Sub(std::string(ProceduralKindName(kind)) + "-" + MeshFormatName(format));
+      const std::string out =
+          dir.Sub(std::string(ProceduralKindName(kind)) + "-" + MeshFormatName(format));
       ASSERT_TRUE(WriteAnimationFolder(made.value(), out, format).ok());
       ReadOptions read_options;
       read_options.threads = 2;
@@ -73,7 +74,8 @@ TEST(RoundTripTest, RestoresFrameNamesAcrossFormats) {
     const auto read = ReadAnimationFolder(out);
     ASSERT_TRUE(read.ok()) << read.status().ToString();
     std::string why;
-    EXPECT_TRUE(SameAnimation(a, read.value().animation, &why)) << MeshFormatName(format) << ": " << why;
+    EXPECT_TRUE(SameAnimation(a, read.value().animation, &why))
+        << MeshFormatName(format) << ": " << why;
   }
 }
 
@@ -83,10 +85,18 @@ TEST(RoundTripTest, ExtremeFloatsSurviveTextFormats) {
   a.num_vertices = 4;
   a.num_frames = 1;
   a.triangles = {0, 1, 2, 1, 3, 2};
-  a.positions = {std::numeric_limits<float>::denorm_min(), -0.0f, std::numeric_limits<float>::max(),
-                 -std::numeric_limits<float>::max(), std::numeric_limits<float>::min(), 1.0f / 3.0f,
-                 16777217.0f, 0.1f, -1.17549421e-38f,
-                 10.0001545f, 123456.789f, -9.99999944e-11f};  // 10.0001545: needs 9 digits
+  a.positions = {std::numeric_limits<float>::denorm_min(),
+                 -0.0f,
+                 std::numeric_limits<float>::max(),
+                 -std::numeric_limits<float>::max(),
+                 std::numeric_limits<float>::min(),
+                 1.0f / 3.0f,
+                 16777217.0f,
+                 0.1f,
+                 -1.17549421e-38f,
+                 10.0001545f,
+                 123456.789f,
+                 -9.99999944e-11f};  // 10.0001545: needs 9 digits
   TempDir dir;
   for (MeshFormat format : kFormats) {
     const std::string out = dir.Sub(MeshFormatName(format));
@@ -97,7 +107,8 @@ TEST(RoundTripTest, ExtremeFloatsSurviveTextFormats) {
     ASSERT_EQ(p.size(), a.positions.size());
     for (size_t i = 0; i < p.size(); ++i) {
       EXPECT_EQ(std::memcmp(&p[i], &a.positions[i], sizeof(float)), 0)
-          << MeshFormatName(format) << " coordinate " << i << ": " << a.positions[i] << " -> " << p[i];
+          << MeshFormatName(format) << " coordinate " << i << ": " << a.positions[i] << " -> "
+          << p[i];
     }
   }
 }
@@ -166,7 +177,8 @@ TEST(RoundTripTest, ResultDoesNotDependOnThreadCount) {
   TempDir dir;
   WriteOptions write_options;
   write_options.threads = 3;
-  ASSERT_TRUE(WriteAnimationFolder(made.value(), dir.Sub("c"), MeshFormat::kObj, write_options).ok());
+  ASSERT_TRUE(
+      WriteAnimationFolder(made.value(), dir.Sub("c"), MeshFormat::kObj, write_options).ok());
   ReadOptions one;
   one.threads = 1;
   ReadOptions many;

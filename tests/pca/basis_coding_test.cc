@@ -121,9 +121,9 @@ TEST(QuantizeBasisTest, FarFromTheOriginQuantizesAsFinelyAsAtIt) {
 
 TEST(DefaultMeanStepTest, IsFirstFrameDiagonalOver65536) {
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(2, 6);  // F = 2
-  t(1, 0) = 3.0;  // x extent 3 in frame 0
-  t(1, 2) = 4.0;  // y extent 4
-  t(1, 1) = 100.0;  // frame 1: ignored
+  t(1, 0) = 3.0;                                    // x extent 3 in frame 0
+  t(1, 2) = 4.0;                                    // y extent 4
+  t(1, 1) = 100.0;                                  // frame 1: ignored
   EXPECT_DOUBLE_EQ(DefaultMeanStep(t, 2), 5.0 / 65536.0);
   EXPECT_DOUBLE_EQ(DefaultMeanStep(Eigen::MatrixXd::Zero(2, 6), 2), 1.0 / 65536.0);
 }
@@ -158,11 +158,13 @@ TEST(TemporalPredictionTest, UndoInvertsEveryOrderAndThirdsStayApart) {
 TEST(TemporalPredictionTest, UndoRejectsValuesOutOfRange) {
   const std::vector<int32_t> residuals = {100, 100, 100};  // F = 1
   std::vector<int32_t> values(3);
-  EXPECT_TRUE(UndoPrediction(residuals.data(), 1, TemporalPrediction::kNone, 100, values.data()).ok());
+  EXPECT_TRUE(
+      UndoPrediction(residuals.data(), 1, TemporalPrediction::kNone, 100, values.data()).ok());
   const std::vector<int32_t> huge = {0, 2147483647, 2147483647, 0, 0, 0};  // F = 2
   std::vector<int32_t> out(6);
-  EXPECT_EQ(UndoPrediction(huge.data(), 2, TemporalPrediction::kFirstOrder, 1 << 20, out.data()).code(),
-            StatusCode::kCorruptData);
+  EXPECT_EQ(
+      UndoPrediction(huge.data(), 2, TemporalPrediction::kFirstOrder, 1 << 20, out.data()).code(),
+      StatusCode::kCorruptData);
 }
 
 TEST(BasisCodingTest, RoundTripsBitExactlyBetweenSentinels) {
@@ -171,8 +173,9 @@ TEST(BasisCodingTest, RoundTripsBitExactlyBetweenSentinels) {
     const QuantizedBasis q =
         QuantizeBasis(f.pca.mean, f.pca.basis, bits, DefaultMeanStep(f.trajectories, f.num_frames))
             .value();
-    for (PredictionChoice choice : {PredictionChoice::kBest, PredictionChoice::kNone,
-                                    PredictionChoice::kFirstOrder, PredictionChoice::kSecondOrder}) {
+    for (PredictionChoice choice :
+         {PredictionChoice::kBest, PredictionChoice::kNone, PredictionChoice::kFirstOrder,
+          PredictionChoice::kSecondOrder}) {
       bitstream::ByteWriter out;
       out.WriteU32(kHeadMagic);
       const BasisCodingStats stats = EncodeBasis(q, {choice}, &out).value();
@@ -201,9 +204,10 @@ TEST(BasisCodingTest, RoundTripsExtremeValues) {
     q.mean.resize(3 * kFrames);
     q.basis.resize(2 * 3 * kFrames);
     for (size_t i = 0; i < q.mean.size(); ++i) q.mean[i] = (i % 2 ? 1 : -1) * kMaxMeanMagnitude;
-    for (size_t i = 0; i < q.basis.size(); ++i) q.basis[i] = (i % 2 ? s : -s);  // residuals up to 4S
-    for (PredictionChoice choice : {PredictionChoice::kNone, PredictionChoice::kSecondOrder,
-                                    PredictionChoice::kBest}) {
+    for (size_t i = 0; i < q.basis.size(); ++i)
+      q.basis[i] = (i % 2 ? s : -s);  // residuals up to 4S
+    for (PredictionChoice choice :
+         {PredictionChoice::kNone, PredictionChoice::kSecondOrder, PredictionChoice::kBest}) {
       const std::vector<uint8_t> bytes = EncodeOrDie(q, choice);
       bitstream::ByteReader in(bytes.data(), bytes.size());
       const QuantizedBasis d = DecodeBasis(&in, q.layout).value();
@@ -326,8 +330,8 @@ TEST(BasisCodingTest, CoefficientsAgainstDequantizedBasisAgreeOnBothSides) {
   EXPECT_TRUE(DequantizeBasis(d) == basis_hat);  // bit-identical doubles
   EXPECT_TRUE(DequantizeMean(d) == mean_hat);
 
-  const double kg_exact = KgError(
-      f.trajectories, ReconstructTrajectories(f.pca.mean, f.pca.basis, f.pca.coefficients));
+  const double kg_exact =
+      KgError(f.trajectories, ReconstructTrajectories(f.pca.mean, f.pca.basis, f.pca.coefficients));
   const double kg_ls = KgError(f.trajectories, ReconstructTrajectories(mean_hat, basis_hat, c));
   // Naive: the unquantized C on the quantized basis.
   const double kg_naive =

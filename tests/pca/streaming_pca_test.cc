@@ -67,8 +67,8 @@ TEST(StreamingPcaTest, RecoversRankRDataExactly) {
   ASSERT_EQ(pca.rank(), kRank);
   EXPECT_LT((pca.basis.transpose() * pca.basis - Eigen::MatrixXd::Identity(kRank, kRank)).norm(),
             1e-10);
-  const PcaResult exact = ComputePca(tf, PcaOptions{PcaRoute::kAuto, RankChoice::Explicit(kRank), 0})
-                              .value();
+  const PcaResult exact =
+      ComputePca(tf, PcaOptions{PcaRoute::kAuto, RankChoice::Explicit(kRank), 0}).value();
   EXPECT_LT((pca.mean - exact.mean).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_NEAR(pca.total_energy, exact.total_energy, 1e-9 * exact.total_energy);
   const Eigen::MatrixXd rebuilt = ReconstructTrajectories(pca.mean, pca.basis, pca.coefficients);
@@ -153,8 +153,7 @@ TEST(StreamingPcaTest, PropagatesSourceErrorsAndRejectsBadOptions) {
   bad.frame(5)[7] = std::numeric_limits<float>::infinity();
   AnimatedMeshFrameSource bad_source(bad);
   options.power_iterations = 1;
-  EXPECT_EQ(ComputeStreamingPca(bad_source, options).status().code(),
-            StatusCode::kInvalidArgument);
+  EXPECT_EQ(ComputeStreamingPca(bad_source, options).status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(StreamingPcaTest, SearchedRankStaysWithinMaxRankAndReachesTheTarget) {
@@ -167,9 +166,8 @@ TEST(StreamingPcaTest, SearchedRankStaysWithinMaxRankAndReachesTheTarget) {
   ASSERT_GT(pca.rank(), 0);
   ASSERT_LE(pca.rank(), 40);
   EXPECT_LE(KgError(t, ReconstructTrajectories(pca.mean, pca.basis, pca.coefficients)), 1.0);
-  const int exact_rank = ComputePca(t, PcaOptions{PcaRoute::kAuto, RankChoice::TargetKg(1.0), 0})
-                             .value()
-                             .rank();
+  const int exact_rank =
+      ComputePca(t, PcaOptions{PcaRoute::kAuto, RankChoice::TargetKg(1.0), 0}).value().rank();
   EXPECT_GE(pca.rank(), exact_rank);  // the sketch underestimates energy: never a smaller r
   EXPECT_LE(pca.rank(), exact_rank + 2);
 }
@@ -177,7 +175,8 @@ TEST(StreamingPcaTest, SearchedRankStaysWithinMaxRankAndReachesTheTarget) {
 TEST(StreamingPcaTest, ProjectOnBasisFromSourceMatchesInMemory) {
   const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 10, 10, 14, 6);
   const Eigen::MatrixXd t = BuildTrajectoryMatrix(a).value();
-  const PcaResult pca = ComputePca(t, PcaOptions{PcaRoute::kAuto, RankChoice::Explicit(6), 0}).value();
+  const PcaResult pca =
+      ComputePca(t, PcaOptions{PcaRoute::kAuto, RankChoice::Explicit(6), 0}).value();
   const Eigen::MatrixXd basis = pca.basis + 0.01 * testing::RandomMatrix(42, 6, 2);
   const Eigen::VectorXd mean = pca.mean + 0.001 * testing::RandomMatrix(42, 1, 3);
   AnimatedMeshFrameSource source(a);

@@ -21,10 +21,14 @@ using testing::MakeLowRankTrajectories;
 
 const char* RouteName(PcaRoute route) {
   switch (route) {
-    case PcaRoute::kAuto: return "auto";
-    case PcaRoute::kAutocorrelation: return "autocorrelation";
-    case PcaRoute::kGram: return "gram";
-    case PcaRoute::kThinSvd: return "thin-svd";
+    case PcaRoute::kAuto:
+      return "auto";
+    case PcaRoute::kAutocorrelation:
+      return "autocorrelation";
+    case PcaRoute::kGram:
+      return "gram";
+    case PcaRoute::kThinSvd:
+      return "thin-svd";
   }
   return "?";
 }
@@ -80,8 +84,7 @@ TEST(TrajectoryLayoutTest, KgErrorIsRelativeToPerFrameCentroid) {
 }
 
 // (V, F, route): both shapes (3F <= V and V < 3F) through every route.
-class ComputePcaRouteTest
-    : public ::testing::TestWithParam<std::tuple<int, int, PcaRoute>> {};
+class ComputePcaRouteTest : public ::testing::TestWithParam<std::tuple<int, int, PcaRoute>> {};
 
 TEST(TrajectoryLayoutTest, KgErrorOfModelMatchesTheMaterializedReconstruction) {
   // 70 frames = 210 columns: several 64-column blocks and a partial last one.
@@ -91,7 +94,8 @@ TEST(TrajectoryLayoutTest, KgErrorOfModelMatchesTheMaterializedReconstruction) {
   const PcaResult& p = pca.value();
   const double materialized = KgError(t, ReconstructTrajectories(p.mean, p.basis, p.coefficients));
   EXPECT_GT(materialized, 1.0);
-  EXPECT_NEAR(KgErrorOfModel(t, p.mean, p.basis, p.coefficients), materialized, 1e-9 * materialized);
+  EXPECT_NEAR(KgErrorOfModel(t, p.mean, p.basis, p.coefficients), materialized,
+              1e-9 * materialized);
 }
 
 TEST_P(ComputePcaRouteTest, RecoversRankRDataExactly) {
@@ -134,20 +138,20 @@ TEST_P(ComputePcaRouteTest, BasisIsOrthonormalAndErrorDecreasesToZeroAtFullRank)
   EXPECT_LT(previous, 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Shapes, ComputePcaRouteTest,
-    ::testing::Combine(::testing::Values(30, 200), ::testing::Values(4, 20),
-                       ::testing::Values(PcaRoute::kAuto, PcaRoute::kAutocorrelation,
-                                         PcaRoute::kGram, PcaRoute::kThinSvd)),
-    [](const auto& param_info) {
-      return "V" + std::to_string(std::get<0>(param_info.param)) + "_F" +
-             std::to_string(std::get<1>(param_info.param)) + "_" +
-             [](PcaRoute r) {
-               std::string s = RouteName(r);
-               for (char& c : s) c = (c == '-') ? '_' : c;
-               return s;
-             }(std::get<2>(param_info.param));
-    });
+INSTANTIATE_TEST_SUITE_P(Shapes, ComputePcaRouteTest,
+                         ::testing::Combine(::testing::Values(30, 200), ::testing::Values(4, 20),
+                                            ::testing::Values(PcaRoute::kAuto,
+                                                              PcaRoute::kAutocorrelation,
+                                                              PcaRoute::kGram, PcaRoute::kThinSvd)),
+                         [](const auto& param_info) {
+                           return "V" + std::to_string(std::get<0>(param_info.param)) + "_F" +
+                                  std::to_string(std::get<1>(param_info.param)) + "_" +
+                                  [](PcaRoute r) {
+                                    std::string s = RouteName(r);
+                                    for (char& c : s) c = (c == '-') ? '_' : c;
+                                    return s;
+                                  }(std::get<2>(param_info.param));
+                         });
 
 TEST(ComputePcaTest, ExactRoutesAgree) {
   const AnimatedMesh a = WavingGrid(GridWave::kTwisting, 10, 12, 30, 3);  // V = 120 > 3F = 90
@@ -167,9 +171,9 @@ TEST(ComputePcaTest, ExactRoutesAgree) {
   }
   // V < 3F picks the Gram route.
   const AnimatedMesh wide = WavingGrid(GridWave::kTwisting, 6, 5, 40, 3);
-  EXPECT_EQ(PcaOrDie(BuildTrajectoryMatrix(wide).value(), PcaRoute::kAuto, RankChoice::Explicit(3))
-                .route,
-            PcaRoute::kGram);
+  EXPECT_EQ(
+      PcaOrDie(BuildTrajectoryMatrix(wide).value(), PcaRoute::kAuto, RankChoice::Explicit(3)).route,
+      PcaRoute::kGram);
 }
 
 TEST(ComputePcaTest, IsBitIdenticalWithOneAndTwoThreads) {
@@ -301,7 +305,8 @@ TEST(ProjectOnBasisTest, IsTheLeastSquaresFitForAPerturbedBasis) {
   EXPECT_LT((residual * basis).cwiseAbs().maxCoeff(), 1e-10 * t.cwiseAbs().maxCoeff());
   // And projecting with the plain transpose would be worse.
   const Eigen::MatrixXd naive = (t.rowwise() - mean.transpose()) * basis;
-  const Eigen::MatrixXd naive_residual = (t.rowwise() - mean.transpose()) - naive * basis.transpose();
+  const Eigen::MatrixXd naive_residual =
+      (t.rowwise() - mean.transpose()) - naive * basis.transpose();
   EXPECT_LT(residual.norm(), naive_residual.norm());
 }
 

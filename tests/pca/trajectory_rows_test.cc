@@ -58,7 +58,8 @@ TEST(TrajectoryRowsTest, RejectsBadOrdersAndSizes) {
   EXPECT_EQ(TrajectoryRows::OfAnimation(a, repeated).status().code(), StatusCode::kInvalidArgument);
   std::vector<uint32_t> out_of_range(a.num_vertices);
   std::iota(out_of_range.begin(), out_of_range.end(), 1u);
-  EXPECT_EQ(TrajectoryRows::OfAnimation(a, out_of_range).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(TrajectoryRows::OfAnimation(a, out_of_range).status().code(),
+            StatusCode::kInvalidArgument);
   a.positions.pop_back();
   EXPECT_EQ(TrajectoryRows::OfAnimation(a).status().code(), StatusCode::kInvalidArgument);
 }
@@ -96,7 +97,8 @@ TEST(TrajectoryRowsTest, MeanTrajectoryIsTheColumnMeanAndFlagsNonFiniteValues) {
   a.positions[17] = std::numeric_limits<float>::quiet_NaN();
   MeanTrajectory(TrajectoryRows::OfAnimation(a).value(), &finite);
   EXPECT_FALSE(finite);
-  EXPECT_EQ(ComputePca(TrajectoryRows::OfAnimation(a).value()).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(ComputePca(TrajectoryRows::OfAnimation(a).value()).status().code(),
+            StatusCode::kInvalidArgument);
 }
 
 }  // namespace

@@ -63,7 +63,8 @@ std::optional<std::string> UnpackedSequenceDir(const std::string& sequence) {
 
 std::string MissingSequenceMessage(const std::string& sequence) {
   return "shared sequence '" + sequence +
-         "' not available (no ../shared/datasets or unpack failed): skipping the part that needs it";
+         "' not available (no ../shared/datasets or unpack failed): skipping the part that needs "
+         "it";
 }
 
 }  // namespace ddc::testing
