@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Checks that every C++ file git tracks is formatted as .clang-format says, with clang-format 14
 # (Debian 12's; other versions lay some constructs out differently). Lists the files that are
-# not and exits 1; exits 77 (ctest: skipped) when clang-format 14 is not installed.
+# not and exits 1; exits 77 (ctest: skipped) when clang-format 14 is not installed or ROOT is
+# not a git checkout.
 # usage: check-format.sh [ROOT]      fix: clang-format-14 -i FILE...
 set -uo pipefail
 root="${1:-$(cd "$(dirname "$0")/.." && pwd)}"
@@ -19,9 +20,13 @@ if [ -z "$format" ]; then
   exit 77
 fi
 
+if ! git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  echo "format: $root is not a git checkout (the files checked are the tracked ones); not checked"
+  exit 77
+fi
 mapfile -t files < <(git ls-files '*.cc' '*.h' | grep -v '^tests/fuzz/corpus/')
 if [ ${#files[@]} -eq 0 ]; then
-  echo "format: no C++ files found under $root (not a git checkout?)"
+  echo "format: git tracks no C++ files under $root"
   exit 1
 fi
 # One clang-format process for all files: with --Werror it reports each misformatted line as

@@ -75,3 +75,8 @@ set_tests_properties(subdirectory_consumer PROPERTIES LABELS install TIMEOUT 180
 # Dependencies between modules point one way (scripts/check-layering.sh reads the #includes).
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS unit)
+
+# Every tracked C++ file as clang-format 14 lays it out (.clang-format); skipped, visibly, where
+# clang-format 14 is not installed.
+add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
