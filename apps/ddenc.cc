@@ -76,8 +76,10 @@ struct Request {
   ddc::EncoderOptions options;  // the base options of rate control when targeted
   bool targeted = false;
   ddc::RateControlOptions rc;  // targeted only
-  // Fixed parameters without --anchors: the preset's anchor count, once V is known.
-  std::optional<ddc::EncoderPreset> preset_anchors;
+  // Fixed parameters: the preset and the fields given explicitly. ReadInput applies it again
+  // once V, hence the preset's anchor count, is known.
+  std::optional<ddc::EncoderPreset> preset;
+  ddc::PresetFieldsGiven given;
 };
 
 // The animation read, and what the report needs of it after the encoder took it over.
@@ -285,12 +287,15 @@ int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, R
     return fail(ExitCode::kUsage, "--preset cannot be combined with a target");
   }
   if (!targeted) {
-    // The preset fills what was not given explicitly.
-    if (!line.basis_size_given && !line.pca_kg_given) {
-      options.target_pca_kg = preset.value().target_pca_kg;
-    }
-    if (!line.basis_bits_given) options.basis_bits = preset.value().basis_bits;
-    if (!line.delta_bits_given) options.delta_bits = preset.value().delta_bits;
+    // The preset fills what was not given explicitly; its anchor count is provisional (V = 0)
+    // until ReadInput knows V.
+    request->preset = preset.value();
+    request->given.basis_size = line.basis_size_given;
+    request->given.target_pca_kg = line.pca_kg_given;
+    request->given.basis_bits = line.basis_bits_given;
+    request->given.delta_bits = line.delta_bits_given;
+    request->given.anchor_count = line.anchors_given;
+    options = ddc::ApplyEncoderPreset(preset.value(), request->given, 0, options);
   }
   options.keep_vertex_order = !line.no_keep_order;
   options.threads = line.threads;
@@ -299,9 +304,6 @@ int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, R
   }
   if (targeted) {
     if (const int code = CheckRateControl(line, options, fail, &rc); code >= 0) return code;
-  } else if (!line.anchors_given) {
-    options.anchor_count = 0;  // set from V once it is known (ReadInput)
-    request->preset_anchors = preset.value();
   }
 
   if (line.flags.measure && line.no_keep_order) {
@@ -331,9 +333,9 @@ ddc::Status ReadInput(Request* request, ddc::cli::Progress* progress, Input* inp
                 animation.num_frames, animation.num_vertices, read->value().report.bytes_read / 1e6,
                 input->seconds);
   progress->Done("reading", text);
-  if (request->preset_anchors) {
-    request->options.anchor_count =
-        ddc::PresetAnchorCount(*request->preset_anchors, animation.num_vertices);
+  if (request->preset) {
+    request->options = ddc::ApplyEncoderPreset(*request->preset, request->given,
+                                               animation.num_vertices, request->options);
   }
   return ddc::OkStatus();
 }

@@ -31,4 +31,13 @@ uint32_t PresetAnchorCount(const EncoderPreset& preset, uint32_t num_vertices) {
   return std::max<uint32_t>(1, num_vertices / std::max<uint32_t>(1, preset.anchor_divisor));
 }
 
+EncoderOptions ApplyEncoderPreset(const EncoderPreset& preset, const PresetFieldsGiven& given,
+                                  uint32_t num_vertices, EncoderOptions options) {
+  if (!given.basis_size && !given.target_pca_kg) options.target_pca_kg = preset.target_pca_kg;
+  if (!given.basis_bits) options.basis_bits = preset.basis_bits;
+  if (!given.delta_bits) options.delta_bits = preset.delta_bits;
+  if (!given.anchor_count) options.anchor_count = PresetAnchorCount(preset, num_vertices);
+  return options;
+}
+
 }  // namespace ddc

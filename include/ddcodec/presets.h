@@ -39,6 +39,23 @@ DDC_EXPORT Result<EncoderPreset> FindEncoderPreset(const std::string& name);
 // max(1, num_vertices / anchor_divisor).
 DDC_EXPORT uint32_t PresetAnchorCount(const EncoderPreset& preset, uint32_t num_vertices);
 
+// The EncoderOptions fields a preset sets, marked when the caller gave them itself.
+struct PresetFieldsGiven {
+  bool basis_size = false;     // basis_size
+  bool target_pca_kg = false;  // target_pca_kg
+  bool basis_bits = false;     // basis_bits
+  bool delta_bits = false;     // delta_bits
+  bool anchor_count = false;   // anchor_count
+};
+
+// `options` with the preset's value in each field the caller did not give: target_pca_kg
+// unless basis_size or target_pca_kg was given, basis_bits, delta_bits, and anchor_count =
+// PresetAnchorCount(preset, num_vertices). The one rule of every front end (ddenc --preset,
+// the Python module), so that the same request gives the same options, hence the same bytes.
+DDC_EXPORT EncoderOptions ApplyEncoderPreset(const EncoderPreset& preset,
+                                             const PresetFieldsGiven& given, uint32_t num_vertices,
+                                             EncoderOptions options);
+
 }  // namespace ddc
 
 #endif  // DDCODEC_PRESETS_H_

@@ -73,5 +73,37 @@ TEST(EncoderPresetsTest, AnchorsAreAShareOfTheVerticesAndAtLeastOne) {
   EXPECT_EQ(PresetAnchorCount(preset, 0), 1u);
 }
 
+TEST(EncoderPresetsTest, ApplyFillsOnlyTheFieldsNotGiven) {
+  const EncoderPreset preset = FindEncoderPreset("small").value();
+  EncoderOptions mine;
+  mine.basis_size = 7;
+  mine.target_pca_kg = 0.9;
+  mine.basis_bits = 20;
+  mine.delta_bits = 3;
+  mine.anchor_count = 5;
+  mine.laplacian = LaplacianKind::kTutte;
+
+  const EncoderOptions none_given = ApplyEncoderPreset(preset, {}, 9971, mine);
+  EXPECT_EQ(none_given.target_pca_kg, preset.target_pca_kg);
+  EXPECT_EQ(none_given.basis_bits, preset.basis_bits);
+  EXPECT_EQ(none_given.delta_bits, preset.delta_bits);
+  EXPECT_EQ(none_given.anchor_count, PresetAnchorCount(preset, 9971));
+  EXPECT_EQ(none_given.basis_size, 7u);  // not a preset field
+  EXPECT_EQ(none_given.laplacian, LaplacianKind::kTutte);
+
+  PresetFieldsGiven all;
+  all.basis_bits = all.delta_bits = all.anchor_count = all.target_pca_kg = true;
+  const EncoderOptions all_given = ApplyEncoderPreset(preset, all, 9971, mine);
+  EXPECT_EQ(all_given.target_pca_kg, 0.9);
+  EXPECT_EQ(all_given.basis_bits, 20u);
+  EXPECT_EQ(all_given.delta_bits, 3u);
+  EXPECT_EQ(all_given.anchor_count, 5u);
+
+  // An explicit basis size makes the PCA rule the caller's too.
+  PresetFieldsGiven basis_size_only;
+  basis_size_only.basis_size = true;
+  EXPECT_EQ(ApplyEncoderPreset(preset, basis_size_only, 9971, mine).target_pca_kg, 0.9);
+}
+
 }  // namespace
 }  // namespace ddc
