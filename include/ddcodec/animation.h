@@ -33,11 +33,46 @@ struct AnimatedMesh {
   float* frame(uint32_t f) { return positions.data() + size_t{f} * num_vertices * 3; }
 };
 
+// A read-only view of an animation whose arrays live elsewhere (a caller's buffers, e.g. a
+// numpy array): the layout of AnimatedMesh, without ownership. The viewed memory must stay
+// valid and unchanged during every call given the view; no function keeps the view (or a
+// pointer into it) after it returns. Every function taking an AnimatedMesh for reading has an
+// overload taking a view, with the same contract.
+struct AnimationView {
+  uint32_t num_vertices = 0;
+  uint32_t num_frames = 0;
+  const uint32_t* triangles = nullptr;  // num_triangles * 3 indices
+  size_t num_triangles = 0;
+  const float* positions = nullptr;  // num_frames * num_vertices * 3 floats, frame-major
+  const std::vector<std::string>* frame_names = nullptr;  // null: no names
+
+  // Pointer to frame f's num_vertices x 3 positions. Precondition: f < num_frames.
+  const float* frame(uint32_t f) const { return positions + size_t{f} * num_vertices * 3; }
+};
+
+// A view of `animation` (valid while it lives and is not modified). Explicit on purpose: no
+// AnimatedMesh converts to a view implicitly, so a call with an AnimatedMesh always picks the
+// AnimatedMesh overload.
+inline AnimationView ViewOf(const AnimatedMesh& animation) {
+  AnimationView view;
+  view.num_vertices = animation.num_vertices;
+  view.num_frames = animation.num_frames;
+  view.triangles = animation.triangles.data();
+  view.num_triangles = animation.num_triangles();
+  view.positions = animation.positions.data();
+  view.frame_names = &animation.frame_names;
+  return view;
+}
+
 // Checks the invariants above: array sizes agree with the counts, at least one vertex,
 // frame and triangle, every index in range, every coordinate finite, frame_names empty or
 // of size num_frames. Returns kInvalidArgument naming the first violation (e.g. "frame 3,
 // vertex 17: coordinate is NaN"). Thread-safe; reads only its argument.
 DDC_EXPORT Status ValidateAnimation(const AnimatedMesh& animation);
+// The same rules and messages for a view, whose array sizes are the counts themselves: a null
+// triangles or positions pointer (with the nonzero counts a valid animation has) is
+// kInvalidArgument naming the pointer; frame_names null or empty means no names.
+DDC_EXPORT Status ValidateAnimation(const AnimationView& animation);
 
 }  // namespace ddc
 
