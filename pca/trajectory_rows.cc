@@ -7,6 +7,7 @@
 #include <limits>
 #include <new>
 #include <string>
+#include <utility>
 
 #include "base/status_builders.h"
 #include "pca/trajectory_layout.h"
@@ -23,16 +24,24 @@ TrajectoryRows TrajectoryRows::OfMatrix(const Eigen::MatrixXd& trajectories) {
 
 Result<TrajectoryRows> TrajectoryRows::OfAnimation(const AnimatedMesh& animation,
                                                    std::vector<uint32_t> order) {
+  const size_t expected = size_t{animation.num_frames} * animation.num_vertices * 3;
+  if (expected != 0 && animation.positions.size() != expected) {
+    return Status(StatusCode::kInvalidArgument,
+                  "positions hold " + std::to_string(animation.positions.size()) +
+                      " floats, expected frames x vertices x 3 = " + std::to_string(expected));
+  }
+  return OfAnimation(ViewOf(animation), std::move(order));
+}
+
+Result<TrajectoryRows> TrajectoryRows::OfAnimation(const AnimationView& animation,
+                                                   std::vector<uint32_t> order) {
   const uint32_t num_vertices = animation.num_vertices;
   const uint32_t num_frames = animation.num_frames;
   if (num_vertices == 0 || num_frames == 0) {
     return Status(StatusCode::kInvalidArgument, "animation has no vertices or no frames");
   }
-  const size_t expected = size_t{num_frames} * num_vertices * 3;
-  if (animation.positions.size() != expected) {
-    return Status(StatusCode::kInvalidArgument,
-                  "positions hold " + std::to_string(animation.positions.size()) +
-                      " floats, expected frames x vertices x 3 = " + std::to_string(expected));
+  if (animation.positions == nullptr) {
+    return Status(StatusCode::kInvalidArgument, "animation positions are null");
   }
   if (!order.empty()) {
     if (order.size() != num_vertices) {
@@ -49,7 +58,7 @@ Result<TrajectoryRows> TrajectoryRows::OfAnimation(const AnimatedMesh& animation
     }
   }
   TrajectoryRows rows;
-  rows.animation_ = &animation;
+  rows.positions_ = animation.positions;
   rows.order_ = std::move(order);
   rows.rows_ = num_vertices;
   rows.cols_ = 3 * Eigen::Index{num_frames};
@@ -68,7 +77,7 @@ void TrajectoryRows::Gather(Eigen::Index first_row, Eigen::Index count,
   const size_t num_vertices = static_cast<size_t>(rows_);
   // Frame by frame: each frame's rows are (nearly, with an order) contiguous in the input.
   for (uint32_t f = 0; f < num_frames; ++f) {
-    const float* frame = animation_->positions.data() + size_t{f} * num_vertices * 3;
+    const float* frame = positions_ + size_t{f} * num_vertices * 3;
     double* x = block->col(TrajectoryColumn(num_frames, 0, f)).data();
     double* y = block->col(TrajectoryColumn(num_frames, 1, f)).data();
     double* z = block->col(TrajectoryColumn(num_frames, 2, f)).data();
@@ -91,7 +100,7 @@ void TrajectoryRows::GatherColumn(Eigen::Index column, Eigen::VectorXd* out) con
   const uint32_t num_frames = this->num_frames();
   const size_t f = static_cast<size_t>(column % num_frames);
   const size_t k = static_cast<size_t>(column / num_frames);
-  const float* frame = animation_->positions.data() + f * static_cast<size_t>(rows_) * 3;
+  const float* frame = positions_ + f * static_cast<size_t>(rows_) * 3;
   out->resize(rows_);
   for (Eigen::Index i = 0; i < rows_; ++i) {
     const size_t v =

@@ -7,7 +7,8 @@
 //
 // Two sources, one interface: a TrajectoryRows over an existing matrix (the pca/ functions
 // that take a MatrixXd wrap it in one, so there is a single implementation of each
-// computation) and one over an AnimatedMesh's positions, optionally through a vertex order.
+// computation) and one over an animation's positions (an AnimatedMesh's or a caller's buffer
+// seen through an AnimationView), optionally through a vertex order.
 #ifndef DDC_PCA_TRAJECTORY_ROWS_H_
 #define DDC_PCA_TRAJECTORY_ROWS_H_
 
@@ -26,10 +27,13 @@ class TrajectoryRows {
   // Rows of `trajectories` itself (which must outlive this object).
   static TrajectoryRows OfMatrix(const Eigen::MatrixXd& trajectories);
 
-  // Rows gathered from `animation`'s positions (which must outlive this object): row v is the
-  // trajectory of input vertex order[v], or of vertex v when `order` is empty. Errors:
-  // kInvalidArgument when the animation has no vertices or frames, positions.size() is not
-  // F·V·3, or `order` is neither empty nor a permutation of 0..V−1.
+  // Rows gathered from the viewed positions (which must outlive this object; the view itself
+  // need not): row v is the trajectory of input vertex order[v], or of vertex v when `order` is
+  // empty. Errors: kInvalidArgument when the animation has no vertices or frames, its positions
+  // are null, or `order` is neither empty nor a permutation of 0..V−1.
+  static Result<TrajectoryRows> OfAnimation(const AnimationView& animation,
+                                            std::vector<uint32_t> order = {});
+  // The same over an AnimatedMesh, also kInvalidArgument when positions.size() is not F·V·3.
   static Result<TrajectoryRows> OfAnimation(const AnimatedMesh& animation,
                                             std::vector<uint32_t> order = {});
 
@@ -55,7 +59,7 @@ class TrajectoryRows {
   TrajectoryRows() = default;
 
   const Eigen::MatrixXd* matrix_ = nullptr;
-  const AnimatedMesh* animation_ = nullptr;
+  const float* positions_ = nullptr;  // frame-major, of an animation source
   std::vector<uint32_t> order_;
   Eigen::Index rows_ = 0;
   Eigen::Index cols_ = 0;
