@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "base/animation_storage.h"
 #include "base/bounding_box.h"
 #include "base/parallel.h"
 #include "base/status_builders.h"
@@ -24,7 +25,7 @@ namespace {
 constexpr unsigned kMaxThreads = 256;
 constexpr char kOutOfMemory[] = "out of memory while comparing animations";
 
-std::string Triple(const std::vector<uint32_t>& triangles, size_t t) {
+std::string Triple(const uint32_t* triangles, size_t t) {
   return "(" + std::to_string(triangles[3 * t]) + ", " + std::to_string(triangles[3 * t + 1]) +
          ", " + std::to_string(triangles[3 * t + 2]) + ")";
 }
@@ -53,7 +54,7 @@ Status CheckOptions(const MetricOptions& options) {
   return OkStatus();
 }
 
-Status CheckPair(const AnimatedMesh& original, const AnimatedMesh& distorted) {
+Status CheckPair(const AnimationView& original, const AnimationView& distorted) {
   if (Status s = ValidateAnimation(original); !s.ok())
     return InvalidArgument("original: " + s.message());
   if (Status s = ValidateAnimation(distorted); !s.ok()) {
@@ -68,14 +69,14 @@ Status CheckPair(const AnimatedMesh& original, const AnimatedMesh& distorted) {
     return InvalidArgument("frame counts differ: original " + std::to_string(original.num_frames) +
                            ", distorted " + std::to_string(distorted.num_frames));
   }
-  if (original.num_triangles() != distorted.num_triangles()) {
+  if (original.num_triangles != distorted.num_triangles) {
     return InvalidArgument("triangle counts differ: original " +
-                           std::to_string(original.num_triangles()) + ", distorted " +
-                           std::to_string(distorted.num_triangles()));
+                           std::to_string(original.num_triangles) + ", distorted " +
+                           std::to_string(distorted.num_triangles));
   }
-  for (size_t t = 0; t < original.num_triangles(); ++t) {
-    if (!std::equal(original.triangles.begin() + 3 * t, original.triangles.begin() + 3 * t + 3,
-                    distorted.triangles.begin() + 3 * t)) {
+  for (size_t t = 0; t < original.num_triangles; ++t) {
+    if (!std::equal(original.triangles + 3 * t, original.triangles + 3 * t + 3,
+                    distorted.triangles + 3 * t)) {
       return InvalidArgument("triangle " + std::to_string(t) + " differs: original " +
                              Triple(original.triangles, t) + ", distorted " +
                              Triple(distorted.triangles, t));
@@ -124,7 +125,7 @@ double KgFromSums(double squared_error, double spread) {
   return squared_error > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
 }
 
-Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& distorted,
+Result<QualityReport> Compare(const AnimationView& original, const AnimationView& distorted,
                               const MetricOptions& options) {
   DDC_RETURN_IF_ERROR(CheckOptions(options));
   DDC_RETURN_IF_ERROR(CheckPair(original, distorted));
@@ -155,8 +156,11 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
   const unsigned num_workers =
       std::min({ResolveThreadCount(options.threads), kMaxThreads, std::max(1u, num_frames)});
 
-  const metrics::EdgeGraph graph =
-      metrics::BuildEdgeGraph(num_vertices, original.triangles, sted.spatial_width);
+  // A copy of the triangles only (the graph built from them is several times larger).
+  const metrics::EdgeGraph graph = metrics::BuildEdgeGraph(
+      num_vertices,
+      std::vector<uint32_t>(original.triangles, original.triangles + 3 * original.num_triangles),
+      sted.spatial_width);
 
   // Pass 1, per frame.
   std::vector<FrameStats> frames(num_frames);
@@ -186,7 +190,7 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
   const Status chunk_pass = ParallelFor(num_chunks, num_workers, [&](size_t i, unsigned worker) {
     const uint64_t begin = i * chunk;
     const uint64_t end = std::min<uint64_t>(num_vertices, begin + chunk);
-    metrics::AddTemporalTerms(temporal, original.positions.data(), distorted.positions.data(),
+    metrics::AddTemporalTerms(temporal, original.positions, distorted.positions,
                               static_cast<uint32_t>(begin), static_cast<uint32_t>(end),
                               chunk_sums.data() + i * num_frames, &scratch[worker]);
     return OkStatus();
@@ -234,13 +238,25 @@ Result<QualityReport> Compare(const AnimatedMesh& original, const AnimatedMesh& 
 
 }  // namespace
 
-Result<QualityReport> CompareAnimations(const AnimatedMesh& original, const AnimatedMesh& distorted,
+Result<QualityReport> CompareAnimations(const AnimationView& original,
+                                        const AnimationView& distorted,
                                         const MetricOptions& options) {
   try {
     return Compare(original, distorted, options);
   } catch (const std::bad_alloc&) {
     return OutOfMemory(kOutOfMemory);
   }
+}
+
+Result<QualityReport> CompareAnimations(const AnimatedMesh& original, const AnimatedMesh& distorted,
+                                        const MetricOptions& options) {
+  // Options first, as the view overload checks them before the animations.
+  DDC_RETURN_IF_ERROR(CheckOptions(options));
+  if (Status s = base::CheckAnimationStorage(original); !s.ok())
+    return InvalidArgument("original: " + s.message());
+  if (Status s = base::CheckAnimationStorage(distorted); !s.ok())
+    return InvalidArgument("distorted: " + s.message());
+  return CompareAnimations(ViewOf(original), ViewOf(distorted), options);
 }
 
 }  // namespace ddc

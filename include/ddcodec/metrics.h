@@ -90,7 +90,11 @@ struct QualityReport {
 //   4 bytes per neighbourhood edge: 9 w^2 + 15 w + 6 at spatial_width w (30 at w = 1)
 //   on a regular mesh; and 16 bytes per edge per thread).
 // Safe on untrusted animations (validated first). Thread-safe: no global state; spawns up
-// to options.threads short-lived threads.
+// to options.threads short-lived threads. Views (ddcodec/animation.h) give the same report as
+// AnimatedMeshes holding the same arrays; their positions are read in place.
+DDC_EXPORT Result<QualityReport> CompareAnimations(const AnimationView& original,
+                                                   const AnimationView& distorted,
+                                                   const MetricOptions& options = {});
 DDC_EXPORT Result<QualityReport> CompareAnimations(const AnimatedMesh& original,
                                                    const AnimatedMesh& distorted,
                                                    const MetricOptions& options = {});
