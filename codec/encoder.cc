@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/animation_storage.h"
 #include "base/frame_names.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
@@ -164,8 +165,8 @@ double PcaKgTargetOfReferencedRows(const pca::TrajectoryRows& trajectories,
 // Meshes whose decode would take minutes (a vertex with more than kMaxVertexNeighbours
 // neighbours, pipeline_shared.h) are refused before any work, with the vertex named. Faces
 // around one vertex are not limited: 10^6 copies of one triangle are fine.
-Status CheckVertexNeighbourhoods(const AnimatedMesh& input) {
-  const BusyVertex busy = FindVertexWithTooManyNeighbours(input.num_vertices, input.triangles);
+Status CheckVertexNeighbourhoods(uint32_t num_vertices, const std::vector<uint32_t>& triangles) {
+  const BusyVertex busy = FindVertexWithTooManyNeighbours(num_vertices, triangles);
   DDC_FAIL_IF(busy.neighbours > 0, kInvalidArgument,
               "vertex " + std::to_string(busy.vertex) + " (0-based) has " +
                   std::to_string(busy.neighbours) + " neighbours, more than the " +
@@ -197,17 +198,20 @@ struct Model {
   Eigen::MatrixXd average_frame;    // V x 3
 };
 
-Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& options) {
+Result<Model> BuildModel(const AnimationView& input, const EncoderOptions& options) {
   DDC_RETURN_IF_ERROR(ValidateAnimation(input));
-  // Names the decoder would refuse (they become file names): refused here, not in the self-check.
-  DDC_RETURN_IF_ERROR(base::CheckFrameNames(input.frame_names));
-  DDC_RETURN_IF_ERROR(ValidateEncoderOptions(options));
-  DDC_RETURN_IF_ERROR(CheckVertexNeighbourhoods(input));
   Model model;
+  if (input.frame_names != nullptr) model.frame_names = *input.frame_names;
+  // Names the decoder would refuse (they become file names): refused here, not in the self-check.
+  DDC_RETURN_IF_ERROR(base::CheckFrameNames(model.frame_names));
+  DDC_RETURN_IF_ERROR(ValidateEncoderOptions(options));
+  // The one copy of the input the encoder makes: the triangles (the connectivity coder and the
+  // model keep vectors of them), never the positions, which are read in place.
+  std::vector<uint32_t> input_triangles(input.triangles, input.triangles + 3 * input.num_triangles);
+  DDC_RETURN_IF_ERROR(CheckVertexNeighbourhoods(input.num_vertices, input_triangles));
   StageTimer timer(&model.stats);
   model.num_vertices = input.num_vertices;
   model.num_frames = input.num_frames;
-  model.frame_names = input.frame_names;
   const ReferenceExtent extent = FirstFrameReferenceExtent(input);
   model.stats.reference_diagonal = extent.diagonal;
   model.stats.unreferenced_vertices = extent.unreferenced_vertices;
@@ -217,16 +221,15 @@ Result<Model> BuildModel(const AnimatedMesh& input, const EncoderOptions& option
   connectivity_options.keep_order = options.keep_vertex_order;
   DDC_ASSIGN_OR_RETURN(
       connectivity::ConnectivityEncoding connectivity,
-      connectivity::EncodeConnectivity(input.num_vertices, input.triangles, connectivity_options));
+      connectivity::EncodeConnectivity(input.num_vertices, input_triangles, connectivity_options));
   DDC_ASSIGN_OR_RETURN(connectivity::DecodedConnectivity view,
                        connectivity::DecodeConnectivity(connectivity.payload.data(),
                                                         connectivity.payload.size(), {}));
   // The mesh in the order the decoder will see it: the input itself when the order is kept,
   // otherwise the connectivity coder's order. Trajectories are gathered from the float input
   // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
-  const std::vector<uint32_t>& triangles =
-      options.keep_vertex_order ? input.triangles : view.triangles;
-  model.triangles = triangles;
+  model.triangles = options.keep_vertex_order ? std::move(input_triangles) : view.triangles;
+  const std::vector<uint32_t>& triangles = model.triangles;
   DDC_ASSIGN_OR_RETURN(
       const pca::TrajectoryRows trajectories,
       pca::TrajectoryRows::OfAnimation(
@@ -469,7 +472,7 @@ Result<EncodedStream> FinishWithWeightBits(Model* model, const EncoderOptions& o
 }  // namespace
 }  // namespace codec
 
-Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options) {
+Result<EncodedStream> Encode(const AnimationView& animation, const EncoderOptions& options) {
   try {
     DDC_ASSIGN_OR_RETURN(codec::Model model, codec::BuildModel(animation, options));
     return codec::FinishWithWeightBits(&model, options);
@@ -478,10 +481,16 @@ Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions
   }
 }
 
+Result<EncodedStream> Encode(const AnimatedMesh& animation, const EncoderOptions& options) {
+  DDC_RETURN_IF_ERROR(base::CheckAnimationStorage(animation));
+  return Encode(ViewOf(animation), options);
+}
+
 Result<EncodedStream> Encode(AnimatedMesh&& animation, const EncoderOptions& options) {
   try {
     AnimatedMesh input = std::exchange(animation, AnimatedMesh());
-    DDC_ASSIGN_OR_RETURN(codec::Model model, codec::BuildModel(input, options));
+    DDC_RETURN_IF_ERROR(base::CheckAnimationStorage(input));
+    DDC_ASSIGN_OR_RETURN(codec::Model model, codec::BuildModel(ViewOf(input), options));
     std::vector<float>().swap(input.positions);  // the model holds all the later stages read
     return codec::FinishWithWeightBits(&model, options);
   } catch (const std::bad_alloc&) {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <utility>
 
+#include "base/animation_storage.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "codec/pattern_search_encoder.h"
@@ -72,7 +73,7 @@ struct Candidate {
 
 class Searcher {
  public:
-  Searcher(const AnimatedMesh& animation, const EncoderOptions& base, const RateControlOptions& rc)
+  Searcher(const AnimationView& animation, const EncoderOptions& base, const RateControlOptions& rc)
       : animation_(animation), base_(base), rc_(rc) {}
 
   Status Run();
@@ -117,7 +118,8 @@ class Searcher {
   // effort and the search_* options allow.
   Status RunPatternSearch();
 
-  const AnimatedMesh& animation_;
+  // The caller's arrays, read by every trial in place: the search never copies the input.
+  const AnimationView animation_;
   const EncoderOptions base_;
   const RateControlOptions rc_;
   double diagonal_ = 0;
@@ -190,7 +192,7 @@ Status Searcher::Measure(Evaluated* e) {
   const auto t0 = Clock::now();
   DDC_ASSIGN_OR_RETURN(const AnimatedMesh decoded,
                        Decode(e->stream.bytes.data(), e->stream.bytes.size()));
-  DDC_ASSIGN_OR_RETURN(e->quality, CompareAnimations(animation_, decoded, rc_.metrics));
+  DDC_ASSIGN_OR_RETURN(e->quality, CompareAnimations(animation_, ViewOf(decoded), rc_.metrics));
   e->trial.measured = true;
   e->trial.sted = e->quality.sted;
   e->trial.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -491,6 +493,12 @@ RateControlResult Searcher::TakeResult() {
 }  // namespace codec
 
 Result<RateControlResult> EncodeToTarget(const AnimatedMesh& animation, const EncoderOptions& base,
+                                         const RateControlOptions& rc) {
+  DDC_RETURN_IF_ERROR(base::CheckAnimationStorage(animation));
+  return EncodeToTarget(ViewOf(animation), base, rc);
+}
+
+Result<RateControlResult> EncodeToTarget(const AnimationView& animation, const EncoderOptions& base,
                                          const RateControlOptions& rc) {
   DDC_RETURN_IF_ERROR(ValidateAnimation(animation));
   DDC_RETURN_IF_ERROR(ValidateEncoderOptions(base));

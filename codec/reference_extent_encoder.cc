@@ -7,10 +7,12 @@
 
 namespace ddc::codec {
 
-ReferenceExtent FirstFrameReferenceExtent(const AnimatedMesh& animation) {
+ReferenceExtent FirstFrameReferenceExtent(const AnimationView& animation) {
   const uint32_t V = animation.num_vertices;
-  std::vector<uint8_t> referenced(V, animation.triangles.empty() ? 1 : 0);
-  for (const uint32_t v : animation.triangles) {
+  const size_t num_indices = animation.triangles ? animation.num_triangles * 3 : 0;
+  std::vector<uint8_t> referenced(V, num_indices == 0 ? 1 : 0);
+  for (size_t i = 0; i < num_indices; ++i) {
+    const uint32_t v = animation.triangles[i];
     if (v < V) referenced[v] = 1;
   }
   ReferenceExtent extent;

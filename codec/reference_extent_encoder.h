@@ -19,7 +19,7 @@ struct ReferenceExtent {
 // unreferenced vertices behind (a stray point far away would otherwise coarsen every step);
 // they are still coded, but do not set the scale. With no triangles (not a valid animation),
 // every vertex counts. Precondition: num_vertices >= 1 and positions hold frame 0.
-ReferenceExtent FirstFrameReferenceExtent(const AnimatedMesh& animation);
+ReferenceExtent FirstFrameReferenceExtent(const AnimationView& animation);
 
 }  // namespace ddc::codec
 

@@ -23,9 +23,13 @@ struct EncodedStream {
 // fail ValidateEncoderOptions(); kNumericalFailure when a fit or factorization fails;
 // kResourceExhausted when memory runs out.
 // Deterministic: the same animation and options give the same bytes, whatever
-// options.threads is. Thread-safe: calls share no state.
+// options.threads is, and whether it is given as an AnimatedMesh or as a view of the same
+// arrays. Thread-safe: calls share no state.
 // Peak memory: the animation plus the larger of the PCA's working set and the self-check's
 // (the model plus the decoder's working set); measured figures: codec/README.md ("Memory").
+// A view's positions are read in place, never copied whole.
+DDC_EXPORT Result<EncodedStream> Encode(const AnimationView& animation,
+                                        const EncoderOptions& options);
 DDC_EXPORT Result<EncodedStream> Encode(const AnimatedMesh& animation,
                                         const EncoderOptions& options);
 

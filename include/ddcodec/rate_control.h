@@ -131,8 +131,12 @@ DDC_EXPORT Status ValidateRateControlOptions(const RateControlOptions& rc,
 // Errors: kInvalidArgument: the animation fails ValidateAnimation, `base` fails
 //   ValidateEncoderOptions, or `rc` fails ValidateRateControlOptions; any error of Encode,
 //   Decode or CompareAnimations.
-// Deterministic: the same inputs give the same trials and bytes, whatever the thread counts.
-// Thread-safe: calls share no state.
+// Deterministic: the same inputs give the same trials and bytes, whatever the thread counts,
+// and for an AnimatedMesh or a view of the same arrays (whose positions are read in place by
+// every trial, never copied). Thread-safe: calls share no state.
+DDC_EXPORT Result<RateControlResult> EncodeToTarget(const AnimationView& animation,
+                                                    const EncoderOptions& base,
+                                                    const RateControlOptions& rc);
 DDC_EXPORT Result<RateControlResult> EncodeToTarget(const AnimatedMesh& animation,
                                                     const EncoderOptions& base,
                                                     const RateControlOptions& rc);

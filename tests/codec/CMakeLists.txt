@@ -4,6 +4,7 @@ ddc_add_gtest(NAME codec_tests SOURCES
   coding_blocks_test.cc
   dd_weight_coding_test.cc
   decode_robustness_test.cc
+  encode_view_test.cc
   frame_decoder_test.cc
   reference_extent_test.cc
   stream_section_test.cc)
