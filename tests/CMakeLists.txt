@@ -34,7 +34,8 @@ function(ddc_add_gtest)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_library(ddc_test_support STATIC support/test_meshes.cc support/test_paths.cc)
+add_library(ddc_test_support STATIC support/procedural_fixture.cc support/test_meshes.cc
+  support/test_paths.cc)
 target_link_libraries(ddc_test_support PUBLIC ddc_internal GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(ddc_test_support PRIVATE
   DDC_TEST_DATA_DIR="${DDC_TEST_DATA_DIR}"

@@ -11,19 +11,12 @@
 #include "ddcodec/encoder.h"
 #include "ddcodec/procedural.h"
 #include "ddcodec/rate_control.h"
+#include "tests/support/procedural_fixture.h"
 
 namespace ddc {
 namespace {
 
-AnimatedMesh Procedural(ProceduralKind kind, uint32_t frames, uint32_t resolution) {
-  ProceduralOptions p;
-  p.frames = frames;
-  p.resolution = resolution;
-  p.seed = 5;
-  Result<AnimatedMesh> animation = MakeProceduralAnimation(kind, p);
-  EXPECT_TRUE(animation.ok()) << animation.status().ToString();
-  return std::move(animation).value();
-}
+using ddc::testing::Procedural;
 
 // An AnimatedMesh holding frames [first, first + count) of `whole`, as a caller would copy them.
 AnimatedMesh FramesOf(const AnimatedMesh& whole, uint32_t first, uint32_t count) {
@@ -42,7 +35,7 @@ std::vector<uint8_t> BytesOrDie(Result<EncodedStream> stream) {
 }
 
 TEST(EncodeViewTest, SameBytesAsTheMesh) {
-  const AnimatedMesh tube = Procedural(ProceduralKind::kTube, 20, 10);
+  const AnimatedMesh tube = Procedural(ProceduralKind::kTube, 20, 10, /*seed=*/5);
   for (const LaplacianKind kind : {LaplacianKind::kDd, LaplacianKind::kMeanValueAverage}) {
     for (const bool keep_order : {true, false}) {
       EncoderOptions options;
@@ -58,7 +51,7 @@ TEST(EncodeViewTest, SameBytesAsTheMesh) {
 }
 
 TEST(EncodeViewTest, FrameNamesComeThroughTheView) {
-  AnimatedMesh cloth = Procedural(ProceduralKind::kCloth, 6, 6);
+  AnimatedMesh cloth = Procedural(ProceduralKind::kCloth, 6, 6, /*seed=*/5);
   for (uint32_t f = 0; f < cloth.num_frames; ++f)
     cloth.frame_names.push_back("f" + std::to_string(f));
   const std::vector<uint8_t> named = BytesOrDie(Encode(ViewOf(cloth), EncoderOptions()));
@@ -72,7 +65,7 @@ TEST(EncodeViewTest, FrameNamesComeThroughTheView) {
 }
 
 TEST(EncodeViewTest, ViewIntoALargerBufferEncodesLikeAMeshOfThoseFrames) {
-  const AnimatedMesh whole = Procedural(ProceduralKind::kTwoComponent, 30, 9);
+  const AnimatedMesh whole = Procedural(ProceduralKind::kTwoComponent, 30, 9, /*seed=*/5);
   // Triangles from a buffer of their own too, as a caller's separate faces array would be.
   const std::vector<uint32_t> faces = whole.triangles;
   AnimationView middle;
@@ -86,7 +79,7 @@ TEST(EncodeViewTest, ViewIntoALargerBufferEncodesLikeAMeshOfThoseFrames) {
 }
 
 TEST(EncodeViewTest, EncodeToTargetGivesTheMeshResult) {
-  const AnimatedMesh tube = Procedural(ProceduralKind::kTube, 24, 10);
+  const AnimatedMesh tube = Procedural(ProceduralKind::kTube, 24, 10, /*seed=*/5);
   RateControlOptions rc;
   rc.target = RateMeasure::kBpfv;
   rc.value = 3.0;

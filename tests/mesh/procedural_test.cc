@@ -13,6 +13,7 @@
 
 #include "ddcodec/animation_io.h"
 #include "tests/mesh/mesh_test_util.h"
+#include "tests/support/procedural_fixture.h"
 
 namespace ddc {
 namespace {
@@ -22,13 +23,7 @@ constexpr ProceduralKind kKinds[] = {ProceduralKind::kTube, ProceduralKind::kClo
 
 AnimatedMesh Make(ProceduralKind kind, uint32_t frames = 8, uint64_t seed = 1,
                   uint32_t resolution = 0) {
-  ProceduralOptions options;
-  options.frames = frames;
-  options.seed = seed;
-  options.resolution = resolution;
-  Result<AnimatedMesh> made = MakeProceduralAnimation(kind, options);
-  EXPECT_TRUE(made.ok()) << made.status().ToString();
-  return made.ok() ? std::move(made).value() : AnimatedMesh();
+  return ddc::testing::Procedural(kind, frames, resolution, seed);
 }
 
 // Signed volume of frame f (divergence theorem), > 0 for a closed surface oriented outward.
