@@ -51,8 +51,8 @@ struct AnimationView {
 };
 
 // A view of `animation` (valid while it lives and is not modified). Explicit on purpose: no
-// AnimatedMesh converts to a view implicitly, so a call with an AnimatedMesh always picks the
-// AnimatedMesh overload.
+// AnimatedMesh converts to a view implicitly, so a call with an AnimatedMesh (or a braced one
+// with its vectors) always picks the AnimatedMesh overload; a bare `{}` matches both.
 inline AnimationView ViewOf(const AnimatedMesh& animation) {
   AnimationView view;
   view.num_vertices = animation.num_vertices;

@@ -66,6 +66,9 @@ static_assert(std::is_same_v<decltype(CompareAnimations(std::declval<const Anima
                              Result<QualityReport>>);
 static_assert(std::is_same_v<decltype(EncodeToTarget(std::declval<const AnimatedMesh&>(), {}, {})),
                              Result<RateControlResult>>);
+// A braced mesh with its vectors cannot be a view (a vector is no pointer), so it picks the
+// AnimatedMesh overload too. (An empty `{}` matches both aggregates: ambiguous, a compile error.)
+static_assert(std::is_same_v<decltype(ValidateAnimation({3u, 1u, {0, 1, 2}, {0.f}})), Status>);
 
 TEST(AnimationViewTest, ViewOfPointsAtTheMeshArrays) {
   const AnimatedMesh a = TwoFrameTriangle();
