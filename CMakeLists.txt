@@ -33,6 +33,7 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(DdcCompileOptions)
 include(DdcDependencies)
 
+include(DdcPython)
 include(DdcLayers)
 
 # The layers, lowest first (each module's CMakeLists.txt defines its own with ddc_add_layer,
@@ -82,6 +83,9 @@ endif()
 if(DDC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DDC_PYTHON_ENABLED)
+  add_subdirectory(python)
 endif()
 if(DDC_BUILD_BENCH AND EXISTS "${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt")
   add_subdirectory(bench)

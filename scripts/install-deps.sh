@@ -18,6 +18,8 @@ packages=(
   clang-14 libclang-rt-14-dev  # libFuzzer targets
   clang-format-14        # the format check (scripts/check-format.sh, ctest "format")
   python3-numpy python3-matplotlib  # bench scripts (run with /usr/bin/python3)
+  python3-dev pybind11-dev           # the Python module (python/, DDC_BUILD_PYTHON)
+  python3-pytest python3-venv python3-setuptools python3-wheel  # its tests and `pip install .`
 )
 
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Everything the test suite needs on a fresh Debian 12 machine: installs the dependencies,
-# builds, runs every test, builds the golden tests at -O0 (Debug) and runs them (the encoder
-# must give the same symbols in both build types, docs/DETERMINISM.md), then rebuilds with
+# builds, runs every test (C++, and pytest on the Python module), builds the golden tests at
+# -O0 (Debug) and runs them (the encoder must give the same symbols in both build types,
+# docs/DETERMINISM.md), then rebuilds with
 # AddressSanitizer + UndefinedBehaviorSanitizer and runs the suite again (the install
 # consumers, benchmarks and the rate-control property sweep, ctest label property, are left
 # out of that last run). DDC_SKIP_DEBUG=1 and
@@ -16,15 +17,18 @@ bash "$root/scripts/build.sh" "$root/build"
 ctest --test-dir "$root/build" -j "$jobs" --output-on-failure
 
 if [ "${DDC_SKIP_DEBUG:-0}" != 1 ]; then
-  cmake -S "$root" -B "$root/build-debug" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DDDC_BUILD_BENCH=OFF
+  cmake -S "$root" -B "$root/build-debug" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DDDC_BUILD_BENCH=OFF \
+    -DDDC_BUILD_PYTHON=OFF
   cmake --build "$root/build-debug" -j "$jobs" --target codec_golden_tests bitstream_golden_tests \
     connectivity_golden_tests
   ctest --test-dir "$root/build-debug" -j "$jobs" --output-on-failure -L golden
 fi
 
 if [ "${DDC_SKIP_SANITIZERS:-0}" != 1 ]; then
+  # The Python module stays out: an ASan-built extension needs the sanitizer runtime preloaded
+  # into the interpreter; the decoder's safety on any bytes is the C++ tests' and fuzzers' job.
   bash "$root/scripts/build.sh" "$root/build-asan" -DDDC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DDDC_BUILD_BENCH=OFF
+    -DDDC_BUILD_BENCH=OFF -DDDC_BUILD_PYTHON=OFF
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure -LE 'install|bench|property'
 fi

@@ -1,0 +1,66 @@
+# SPDX-License-Identifier: Apache-2.0
+"""ddcodec: compression of animated triangle meshes (one connectivity, many frames) with
+trajectory PCA and data-dependent discrete Laplacians -- the library behind the ddenc,
+dddec, ddinfo and ddcmp tools, on numpy arrays.
+
+Arrays
+    positions  float32 or float64 (frames, vertices, 3); C-contiguous float32 is read where
+               it is, never copied. Decoded positions are float32 (F, V, 3).
+    faces      integer (triangles, 3), 0-based vertex indices; returned as int32.
+
+Reading and writing
+    read_animation(path)            a folder with one OBJ/PLY/OFF file per frame (what ddenc
+                                    reads), or one mesh file -> Animation
+    write_animation(folder, anim)   one file per frame (OBJ, PLY, OFF), all or nothing
+    procedural(kind, frames=60)     generated animations: tube, cloth, two-component, sphere
+                                    (what ddgen writes)
+
+Encoding (ddenc)
+    data, stats = encode(positions, faces)          preset 'balanced'
+    encode(anim, preset='small', laplacian='mv-average')
+    encode(anim, target_bpfv=1.0)                   rate control: least KG at that rate
+    encode(anim, target_kg=0.5)                     least rate at that KG (also target_sted)
+    encode(anim, basis_size=55, basis_bits=14, delta_step=0.002)
+  Keywords: every ddc::EncoderOptions field (laplacian, basis_size, target_pca_kg,
+  basis_bits, delta_step, delta_bits, anchor_count, weight_bits, dd_ridge,
+  average_frame_bits, keep_vertex_order, threads) and every ddc::RateControlOptions field
+  (target + value, or target_bpfv / target_kg / target_sted; tolerance, minimize, effort,
+  search_basis_size, search_basis_bits, search_anchors, max_trials, metrics). A preset fills
+  the fields not given; with a target, rate control searches the basis size, basis bits,
+  anchor count and step, holding those given fixed. The same request gives the same bytes as
+  ddenc.
+
+Decoding (dddec)
+    anim = decode(data)             all frames; positions, faces = decode(data) also works
+    dec = FrameDecoder(data)        solve once, then dec.frame(10), dec.frames(20, 40), dec[5:9]
+
+Measuring (ddcmp, ddinfo)
+    compare(original, decoded, faces)  {'kg', 'sted', 'rmse', 'max_error', ...}
+    inspect(data)                      what `ddinfo --json` prints, as a dict
+    peek(data)                         the stream header only
+
+Errors are ddcodec.Error subclasses: InvalidInput (also a ValueError), IoError (an OSError),
+CorruptStream (TruncatedStream, UnsupportedVersion), LimitExceeded (ResourceExhausted),
+NumericalFailure, InternalError; each has .code (StatusCode) and .message. Wrong shapes or
+dtypes raise ValueError or TypeError naming the argument.
+
+Every function is thread-safe and releases the GIL while the library works; the arrays given
+must not be modified until the call returns.
+"""
+
+from ._errors import (CorruptStream, Error, InternalError, InvalidInput, IoError,
+                      LimitExceeded, NumericalFailure, ResourceExhausted, StatusCode,
+                      TruncatedStream, UnsupportedVersion)
+from ._api import (Animation, FrameDecoder, compare, decode, encode, inspect, laplacians, peek,
+                   presets, procedural, read_animation, write_animation)
+from ._ddcodec import (DecoderLimits, EncoderOptions, MetricOptions, RateControlOptions,
+                       StedOptions, __version__, mesh_formats, procedural_kinds)
+
+__all__ = [
+    "Animation", "FrameDecoder", "compare", "decode", "encode", "inspect", "laplacians", "peek",
+    "presets", "procedural", "read_animation", "write_animation", "DecoderLimits",
+    "EncoderOptions", "MetricOptions", "RateControlOptions", "StedOptions", "mesh_formats",
+    "procedural_kinds", "Error", "InvalidInput", "IoError", "CorruptStream", "TruncatedStream",
+    "UnsupportedVersion", "LimitExceeded", "ResourceExhausted", "NumericalFailure",
+    "InternalError", "StatusCode", "__version__",
+]

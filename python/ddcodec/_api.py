@@ -1,0 +1,341 @@
+# SPDX-License-Identifier: Apache-2.0
+"""The functions of the ddcodec package (documented in the package docstring and each
+function's own)."""
+
+import time
+
+import numpy as np
+
+from . import _ddcodec
+from ._arguments import (assign_fields, faces_array, frame_index, frame_names_list,
+                         positions_array, split_keywords, stream_bytes)
+
+_ALL_FRAMES = 2**32 - 1  # DecodeFrames' "every frame"
+_TARGET_KEYWORDS = {"target_bpfv": "bpfv", "target_kg": "kg", "target_sted": "sted"}
+
+
+class Animation:
+    """An animated triangle mesh: ``positions`` float32 (F, V, 3), ``faces`` int32 (T, 3),
+    ``frame_names`` (one str per frame, or empty) and, when read from files, ``report`` (what
+    the reader found: counts, components, boundary and non-manifold edges).
+
+    Unpacks as ``positions, faces = animation``.
+    """
+
+    __slots__ = ("positions", "faces", "frame_names", "report")
+
+    def __init__(self, positions, faces, frame_names=(), report=None):
+        self.positions = positions
+        self.faces = faces
+        self.frame_names = list(frame_names)
+        self.report = report
+
+    @property
+    def num_frames(self):
+        return self.positions.shape[0]
+
+    @property
+    def num_vertices(self):
+        return self.positions.shape[1]
+
+    @property
+    def num_triangles(self):
+        return self.faces.shape[0]
+
+    def __iter__(self):
+        return iter((self.positions, self.faces))
+
+    def __repr__(self):
+        return (f"Animation({self.num_frames} frames x {self.num_vertices} vertices, "
+                f"{self.num_triangles} triangles)")
+
+
+def _animation_arguments(positions, faces, frame_names):
+    """(positions, faces, frame_names) from an Animation or from arrays."""
+    if isinstance(positions, Animation):
+        animation = positions
+        faces = animation.faces if faces is None else faces
+        frame_names = animation.frame_names if frame_names is None else frame_names
+        positions = animation.positions
+    return positions, faces, frame_names
+
+
+def _decoder_limits(limits):
+    """DecoderLimits from None (the defaults), a DecoderLimits, or a dict of its fields."""
+    if limits is None:
+        return _ddcodec.DecoderLimits()
+    if isinstance(limits, _ddcodec.DecoderLimits):
+        return limits
+    if isinstance(limits, dict):
+        (fields,) = split_keywords(limits, "limits", _ddcodec.DecoderLimits)
+        return assign_fields(_ddcodec.DecoderLimits(), fields, "limits")
+    raise TypeError(f"limits: expected a DecoderLimits or a dict, got {type(limits).__name__}")
+
+
+def _metric_options(keywords, owner):
+    """MetricOptions from threads= and the StedOptions fields (spatial_width=, ...)."""
+    metric_fields, sted_fields = split_keywords(keywords, owner, _ddcodec.MetricOptions,
+                                                _ddcodec.StedOptions)
+    options = _ddcodec.MetricOptions()
+    sted = metric_fields.pop("sted", None)
+    if sted is not None:
+        if not isinstance(sted, dict):
+            raise TypeError(f"{owner}: sted: expected a dict of StedOptions fields")
+        sted_fields = {**sted, **sted_fields}
+    assign_fields(options, metric_fields, owner)
+    sted_options = options.sted
+    (checked,) = split_keywords(sted_fields, owner, _ddcodec.StedOptions)
+    assign_fields(sted_options, checked, owner)
+    options.sted = sted_options
+    return options
+
+
+def read_animation(path, *, threads=0):
+    """Reads an animation: a folder with one OBJ, PLY or OFF file per frame (the input of
+    ddenc; frames in natural order of their names, which become ``frame_names``), or one mesh
+    file as a one-frame animation. Polygons are fan-triangulated.
+
+    Returns an Animation with ``report``. Raises IoError (missing or unreadable path) or
+    InvalidInput (parse error, mismatched frames, NaN coordinate, ...), naming the file.
+    """
+    positions, faces, names, report = _ddcodec.read_animation(str(path), threads)
+    return Animation(positions, faces, names, report)
+
+
+def write_animation(folder, positions, faces=None, *, frame_names=None, format="obj",
+                    overwrite=False, threads=0):
+    """Writes one mesh file per frame into ``folder`` (format: obj, ply, ply-ascii, ply-be,
+    off), named by ``frame_names`` or 0000, 0001, ...; read_animation returns the same
+    positions bit for bit. All or nothing: on error no file is left behind. An existing
+    non-empty folder is replaced only with ``overwrite=True``.
+
+    ``positions`` may be an Animation (its faces and frame names are then used).
+    """
+    positions, faces, frame_names = _animation_arguments(positions, faces, frame_names)
+    positions = positions_array(positions)
+    faces = faces_array(faces)
+    names = frame_names_list(frame_names, positions.shape[0])
+    if not isinstance(format, str):
+        raise TypeError(f"format: expected str, got {type(format).__name__}")
+    _ddcodec.write_animation(str(folder), positions, faces, names, format, bool(overwrite),
+                             threads)
+
+
+def procedural(kind, frames=60, resolution=0, seed=1):
+    """A generated animation (what ``ddgen`` writes): kind 'tube', 'cloth', 'two-component' or
+    'sphere'; ``resolution`` 0 is the kind's default. Deterministic for given arguments."""
+    positions, faces, names = _ddcodec.procedural(kind, frames, resolution, seed)
+    return Animation(positions, faces, names)
+
+
+def presets():
+    """The encoder presets, smallest stream first, as dicts of the fields each sets."""
+    return _ddcodec.presets()
+
+
+def laplacians():
+    """The names of the Laplacians a stream can use (``laplacian=`` of encode)."""
+    return _ddcodec.laplacian_names()
+
+
+def _rate_control(targets, rc_fields, encoder_fields, options):
+    """RateControlOptions for the target, searching what the caller did not fix (ddenc's
+    rule: an option given explicitly is held fixed)."""
+    rc = _ddcodec.RateControlOptions()
+    if targets:
+        ((keyword, value),) = targets.items()
+        rc.target = _TARGET_KEYWORDS[keyword]
+        rc_fields = {**rc_fields, "value": value}
+    rc.search_basis_size = not ({"basis_size", "target_pca_kg"} & encoder_fields.keys())
+    rc.search_basis_bits = "basis_bits" not in encoder_fields
+    rc.search_anchors = "anchor_count" not in encoder_fields
+    metrics = rc_fields.pop("metrics", None)
+    assign_fields(rc, rc_fields, "encode")
+    if metrics is None:
+        metrics = {"threads": options.threads}
+    if isinstance(metrics, dict):
+        metrics = _metric_options(metrics, "encode: metrics")
+    if not isinstance(metrics, _ddcodec.MetricOptions):
+        raise TypeError("encode: metrics: expected a dict or a MetricOptions")
+    rc.metrics = metrics
+    return rc
+
+
+def encode(positions, faces=None, *, frame_names=None, preset=None, target_bpfv=None,
+           target_kg=None, target_sted=None, **options):
+    """Encodes an animation into one .ddm stream, as ddenc does.
+
+    ``positions``: float32/float64 (F, V, 3) or an Animation (then ``faces`` and
+    ``frame_names`` default to its own). ``faces``: integer (T, 3). ``frame_names``: stored
+    in the stream, returned by decode.
+
+    Fixed parameters: ``preset`` ('small', 'balanced' (default) or 'high') fills every preset
+    field not given. Rate control: one of ``target_bpfv``, ``target_kg``, ``target_sted`` (or
+    ``target=`` and ``value=``) searches the basis size, basis bits, anchor count and step,
+    holding fixed those given; a preset cannot be combined with a target.
+
+    Other keywords: the ddc::EncoderOptions and ddc::RateControlOptions fields by their C++
+    names (see help(ddcodec)).
+
+    Returns ``(data, stats)``: the stream as bytes and a dict of what the encoder reports
+    (total_bytes, total_bpfv, sections, timings, basis_size, anchor_count, kg, ...; with rate
+    control also stats['rate_control']: target_met, trials, quality, the options that
+    reproduce the stream). Deterministic: the same arguments give the same bytes as ddenc
+    with the same options, whatever ``threads``.
+    """
+    positions, faces, frame_names = _animation_arguments(positions, faces, frame_names)
+    positions = positions_array(positions)
+    faces = faces_array(faces)
+    names = frame_names_list(frame_names, positions.shape[0])
+    encoder_fields, rc_fields = split_keywords(options, "encode", _ddcodec.EncoderOptions,
+                                               _ddcodec.RateControlOptions)
+    given_targets = {k: v for k, v in (("target_bpfv", target_bpfv), ("target_kg", target_kg),
+                                       ("target_sted", target_sted)) if v is not None}
+    if len(given_targets) + ("target" in rc_fields) > 1:
+        raise ValueError("give one target: target_bpfv, target_kg, target_sted or target=")
+    if ("target" in rc_fields) != ("value" in rc_fields) and not given_targets:
+        raise ValueError("target= and value= go together")
+    targeted = bool(given_targets) or "target" in rc_fields
+    encoder_options = assign_fields(_ddcodec.EncoderOptions(), encoder_fields, "encode")
+    if targeted:
+        if preset is not None:
+            raise ValueError("preset cannot be combined with a target")
+        if {"delta_bits", "delta_step"} & encoder_fields.keys():
+            raise ValueError("delta_bits / delta_step cannot be combined with a target: rate "
+                             "control chooses the step")
+        rate_control = _rate_control(given_targets, rc_fields, encoder_fields, encoder_options)
+    else:
+        if rc_fields:
+            raise ValueError(f"{', '.join(sorted(rc_fields))}: rate control options need a "
+                             "target (target_bpfv, target_kg or target_sted)")
+        if preset is not None and not isinstance(preset, str):
+            raise TypeError(f"preset: expected str, got {type(preset).__name__}")
+        encoder_options = _ddcodec.apply_preset(preset or _ddcodec.default_preset,
+                                                set(encoder_fields), positions.shape[1],
+                                                encoder_options)
+        rate_control = None
+    return _ddcodec.encode(positions, faces, names, encoder_options, rate_control)
+
+
+def decode(data, first_frame=0, frame_count=None, *, limits=None):
+    """Decodes a .ddm stream (bytes-like) into an Animation (positions float32 (F, V, 3),
+    faces int32 (T, 3), frame_names); only frames [first_frame, first_frame + frame_count)
+    when frame_count is given. ``limits``: a DecoderLimits or a dict of its fields.
+
+    Safe on any bytes: a malformed stream raises CorruptStream (TruncatedStream,
+    UnsupportedVersion) or LimitExceeded, never crashes.
+    """
+    data = stream_bytes(data)
+    count = _ALL_FRAMES if frame_count is None else frame_count
+    positions, faces, names = _ddcodec.decode(data, first_frame, count, _decoder_limits(limits))
+    return Animation(positions, faces, names)
+
+
+class FrameDecoder:
+    """A stream decoded up to its model: the sparse solve is done once, then frames are
+    synthesized on demand (O(V r) each) without holding the whole animation. For players and
+    random access:
+
+        dec = FrameDecoder(data); dec.frame(10); dec.frames(20, 40); dec[-1]; dec[::10]
+
+    Thread-safe: one FrameDecoder may serve several threads.
+    """
+
+    def __init__(self, data, *, limits=None):
+        self._decoder = _ddcodec.FrameDecoder(stream_bytes(data), _decoder_limits(limits))
+        self._faces = None
+
+    @property
+    def num_frames(self):
+        return self._decoder.num_frames
+
+    @property
+    def num_vertices(self):
+        return self._decoder.num_vertices
+
+    @property
+    def faces(self):
+        """int32 (T, 3)."""
+        if self._faces is None:
+            self._faces = self._decoder.faces
+        return self._faces
+
+    @property
+    def frame_names(self):
+        return self._decoder.frame_names
+
+    def frame(self, index):
+        """Frame ``index`` (negative counts from the end) as float32 (V, 3)."""
+        i = frame_index(index, self.num_frames)
+        return self._decoder.decode_frames(i, 1)[0]
+
+    def frames(self, start=0, stop=None):
+        """Frames [start, stop) as float32 (stop - start, V, 3), Python range rules (negative
+        indices count from the end, out-of-range bounds are clipped)."""
+        first, last, _ = slice(start, stop).indices(self.num_frames)
+        if last <= first:
+            return np.empty((0, self.num_vertices, 3), dtype=np.float32)
+        return self._decoder.decode_frames(first, last - first)
+
+    def __len__(self):
+        return self.num_frames
+
+    def __getitem__(self, key):
+        if isinstance(key, slice):
+            first, last, step = key.indices(self.num_frames)
+            if step == 1:
+                return self.frames(first, last)
+            return np.stack([self.frame(i) for i in range(first, last, step)]) if range(
+                first, last, step) else np.empty((0, self.num_vertices, 3), dtype=np.float32)
+        return self.frame(key)
+
+    def __iter__(self):
+        for i in range(self.num_frames):
+            yield self.frame(i)
+
+    def __repr__(self):
+        return f"FrameDecoder({self.num_frames} frames x {self.num_vertices} vertices)"
+
+
+def compare(original, distorted, faces=None, **options):
+    """Errors of ``distorted`` against ``original`` (same vertices, frames and faces), as
+    ddcmp reports them: a dict with kg (percent), sted, sted_spatial, sted_temporal, rmse and
+    max_error (relative to the original's first-frame bounding-box diagonal), the reference
+    sizes, and per-frame series (frame_kg, frame_rmse, ... as float64 arrays).
+
+    ``original`` and ``distorted`` may be Animations; keywords: ``threads`` and the
+    ddc::StedOptions fields (spatial_width, temporal_window, dt, c, diameter, ...).
+    """
+    if isinstance(original, Animation):
+        faces = original.faces if faces is None else faces
+        original = original.positions
+    if isinstance(distorted, Animation):
+        distorted = distorted.positions
+    a = positions_array(original, "original")
+    b = positions_array(distorted, "distorted")
+    return _ddcodec.compare(a, b, faces_array(faces), _metric_options(options, "compare"))
+
+
+def peek(data):
+    """The stream header (format_version, vertices, triangles, frames, basis_size, laplacian,
+    vertex_order_kept) without reading the payload."""
+    return _ddcodec.peek(stream_bytes(data))
+
+
+def inspect(data, *, verify=False, limits=None):
+    """What ``ddinfo --json`` prints of a stream, as a dict (less its 'file' key): size and
+    bpfv, the header, the encoder options stored (metadata), frame_names and every chunk's
+    offset, bytes and bpfv. Verifies the container's checksums; with ``verify=True`` also
+    decodes every frame (adds 'decoded' and 'decode_seconds')."""
+    data = stream_bytes(data)
+    limits = _decoder_limits(limits)
+    report = _ddcodec.inspect(data, limits)
+    if verify:
+        start = time.monotonic()
+        decoder = _ddcodec.FrameDecoder(data, limits)
+        block = max(1, min(decoder.num_frames, (1 << 21) // max(1, 3 * decoder.num_vertices)))
+        for first in range(0, decoder.num_frames, block):
+            decoder.decode_frames(first, min(block, decoder.num_frames - first))
+        report["decoded"] = True
+        report["decode_seconds"] = time.monotonic() - start
+    return report

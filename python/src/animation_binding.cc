@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: Apache-2.0
+// Animations from and to files (ddcodec/animation_io.h) and the procedural ones
+// (ddcodec/procedural.h), as numpy arrays.
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "arrays.h"
+#include "bindings.h"
+#include "ddcodec/animation_io.h"
+#include "ddcodec/procedural.h"
+#include "report_dicts.h"
+#include "status_error.h"
+
+namespace py = pybind11;
+
+namespace ddc::python {
+namespace {
+
+py::tuple AnimationTuple(AnimatedMesh&& mesh) {
+  py::array faces = FacesToArray(mesh.triangles);
+  const uint32_t frames = mesh.num_frames;
+  const uint32_t vertices = mesh.num_vertices;
+  return py::make_tuple(PositionsToArray(std::move(mesh.positions), frames, vertices), faces,
+                        mesh.frame_names);
+}
+
+// A folder of frames, or one mesh file as a one-frame animation.
+py::tuple ReadAnimationPath(const std::string& path, unsigned threads) {
+  Result<AnimationReadResult> read = [&] {
+    py::gil_scoped_release release;
+    std::error_code error;
+    if (!std::filesystem::is_directory(path, error) &&
+        std::filesystem::is_regular_file(path, error)) {
+      return ReadMeshFile(path);
+    }
+    ReadOptions options;
+    options.threads = threads;
+    return ReadAnimationFolder(path, options);
+  }();
+  AnimationReadResult result = ValueOrThrow(std::move(read));
+  const py::dict report = MeshReportDict(result.report);
+  py::tuple animation = AnimationTuple(std::move(result.animation));
+  return py::make_tuple(animation[0], animation[1], animation[2], report);
+}
+
+void WriteAnimationArrays(const std::string& dir, const PositionsArray& positions,
+                          const FacesArray& faces, const std::vector<std::string>& frame_names,
+                          const std::string& format_name, bool overwrite, unsigned threads) {
+  const MeshFormat format = ValueOrThrow(ParseMeshFormat(format_name));
+  const AnimationView view = ViewOfArrays(positions, faces, nullptr);
+  const std::vector<uint32_t> triangles(view.triangles, view.triangles + view.num_triangles * 3);
+  WriteOptions options;
+  options.overwrite = overwrite;
+  options.threads = threads;
+  // Frames are copied out of the caller's array one at a time, as the writer asks for them.
+  const FrameProducer produce = [&view](uint32_t f, float* out) {
+    std::copy_n(view.frame(f), size_t{view.num_vertices} * 3, out);
+    return OkStatus();
+  };
+  const Status status = [&] {
+    py::gil_scoped_release release;
+    return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names,
+                                produce, dir, format, options);
+  }();
+  ThrowIfError(status);
+}
+
+py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t resolution,
+                         uint64_t seed) {
+  const ProceduralKind kind = ValueOrThrow(ParseProceduralKind(kind_name));
+  ProceduralOptions options;
+  options.frames = frames;
+  options.resolution = resolution;
+  options.seed = seed;
+  Result<AnimatedMesh> made = [&] {
+    py::gil_scoped_release release;
+    return MakeProceduralAnimation(kind, options);
+  }();
+  return AnimationTuple(ValueOrThrow(std::move(made)));
+}
+
+}  // namespace
+
+void RegisterAnimation(py::module_& m) {
+  m.def("read_animation", &ReadAnimationPath, py::arg("path"), py::arg("threads"),
+        "read_animation(folder or mesh file, threads) -> (positions, faces, frame_names, "
+        "report dict)");
+  m.def("write_animation", &WriteAnimationArrays, py::arg("dir"), py::arg("positions").noconvert(),
+        py::arg("faces").noconvert(), py::arg("frame_names"), py::arg("format"),
+        py::arg("overwrite"), py::arg("threads"),
+        "ddc::WriteAnimationFolder from arrays, one frame copied at a time.");
+  m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),
+        py::arg("seed"), "ddc::MakeProceduralAnimation -> (positions, faces, frame_names)");
+  py::list kinds;
+  for (const ProceduralKind kind : {ProceduralKind::kTube, ProceduralKind::kCloth,
+                                    ProceduralKind::kTwoComponent, ProceduralKind::kSphere}) {
+    kinds.append(ProceduralKindName(kind));
+  }
+  m.attr("procedural_kinds") = kinds;
+  py::list formats;
+  for (const MeshFormat format :
+       {MeshFormat::kObj, MeshFormat::kPlyBinaryLittleEndian, MeshFormat::kPlyAscii,
+        MeshFormat::kPlyBinaryBigEndian, MeshFormat::kOff}) {
+    formats.append(MeshFormatName(format));
+  }
+  m.attr("mesh_formats") = formats;
+}
+
+}  // namespace ddc::python

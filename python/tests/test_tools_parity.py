@@ -1,0 +1,91 @@
+# SPDX-License-Identifier: Apache-2.0
+"""The module gives what the tools give: the same bytes as ddenc for the same request, the
+same positions as dddec, the same report as ddinfo --json and ddcmp --json."""
+
+import json
+
+import numpy as np
+import pytest
+
+import ddcodec
+
+
+def test_procedural_is_what_ddgen_writes(cloth_folder):
+    made = ddcodec.procedural("cloth", frames=24, resolution=12)
+    read = ddcodec.read_animation(cloth_folder)
+    assert read.positions.dtype == np.float32 and read.positions.shape == (24, 169, 3)
+    np.testing.assert_array_equal(made.positions, read.positions)  # bit for bit
+    np.testing.assert_array_equal(made.faces, read.faces)
+    assert read.frame_names == [f"{i:04d}" for i in range(24)]
+    assert read.report["num_vertices"] == 169 and read.report["num_components"] == 1
+
+
+@pytest.mark.parametrize("ddenc_args, keywords", [
+    ([], {}),
+    (["--preset", "small", "--laplacian", "mv-average"], {"preset": "small",
+                                                          "laplacian": "mv-average"}),
+    (["--basis-size", 6, "--basis-bits", 12, "--delta-step", 0.004, "--anchors", 5,
+      "--laplacian", "dd-asym"],
+     {"basis_size": 6, "basis_bits": 12, "delta_step": 0.004, "anchor_count": 5,
+      "laplacian": "dd-asym"}),
+    (["--no-keep-order", "--laplacian", "tutte"], {"keep_vertex_order": False,
+                                                   "laplacian": "tutte"}),
+    (["--target-bpfv", 2.0], {"target_bpfv": 2.0}),
+    (["--target-kg", 1.0, "--basis-bits", 12, "--effort", 0], {"target_kg": 1.0,
+                                                               "basis_bits": 12, "effort": 0}),
+], ids=["default", "preset", "explicit", "no-keep-order", "target-bpfv", "target-kg"])
+def test_encode_gives_the_bytes_of_ddenc(tools, cloth_folder, tmp_path, ddenc_args, keywords):
+    stream = tmp_path / "tool.ddm"
+    tools.run("ddenc", cloth_folder, "-o", stream, "--quiet", *ddenc_args)
+    data, stats = ddcodec.encode(ddcodec.read_animation(cloth_folder), **keywords)
+    assert data == stream.read_bytes()
+    assert stats["total_bytes"] == len(data)
+    assert stats["total_bpfv"] == pytest.approx(8 * len(data) / (24 * 169))
+    if any(k.startswith("target") for k in keywords):
+        assert stats["rate_control"]["trials"], "rate control ran no trial"
+
+
+def test_decode_gives_the_positions_of_dddec(tools, cloth_folder, tmp_path):
+    stream = tmp_path / "a.ddm"
+    tools.run("ddenc", cloth_folder, "-o", stream, "--quiet")
+    tools.run("dddec", stream, "-o", tmp_path / "decoded", "--quiet")
+    by_tool = ddcodec.read_animation(tmp_path / "decoded")
+    decoded = ddcodec.decode(stream.read_bytes())
+    np.testing.assert_array_equal(decoded.positions, by_tool.positions)
+    np.testing.assert_array_equal(decoded.faces, by_tool.faces)
+    assert decoded.frame_names == by_tool.frame_names
+
+
+def test_inspect_is_what_ddinfo_prints(tools, cloth_folder, tmp_path):
+    stream = tmp_path / "a.ddm"
+    tools.run("ddenc", cloth_folder, "-o", stream, "--quiet")
+    printed = json.loads(tools.run("ddinfo", stream, "--json"))
+    del printed["file"]
+    report = ddcodec.inspect(stream.read_bytes())
+    assert report.keys() == printed.keys()
+    for key, value in printed.items():
+        if key == "chunks":
+            assert len(report[key]) == len(value)
+            for mine, theirs in zip(report[key], value):
+                assert mine.keys() == theirs.keys()
+                assert mine["bpfv"] == pytest.approx(theirs["bpfv"], rel=1e-8)
+                assert {k: v for k, v in mine.items() if k != "bpfv"} == \
+                    {k: v for k, v in theirs.items() if k != "bpfv"}
+        elif isinstance(value, float):
+            assert report[key] == pytest.approx(value, rel=1e-8), key
+        else:
+            assert report[key] == value, key
+    verified = ddcodec.inspect(stream.read_bytes(), verify=True)
+    assert verified["decoded"] is True and verified["decode_seconds"] >= 0
+    assert ddcodec.peek(stream.read_bytes())["frames"] == 24
+
+
+def test_compare_is_what_ddcmp_reports(tools, cloth_folder, tmp_path):
+    stream = tmp_path / "a.ddm"
+    tools.run("ddenc", cloth_folder, "-o", stream, "--quiet", "--preset", "small")
+    printed = json.loads(tools.run("ddcmp", cloth_folder, stream, "--json"))
+    original = ddcodec.read_animation(cloth_folder)
+    report = ddcodec.compare(original, ddcodec.decode(stream.read_bytes()))
+    for key in ("kg", "sted", "rmse", "max_error"):
+        assert report[key] == pytest.approx(printed[key], rel=1e-8), key
+    assert report["frame_kg"].shape == (24,)
