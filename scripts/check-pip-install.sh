@@ -27,8 +27,8 @@ import ddcodec
 
 venv = Path(sys.argv[1]).resolve()
 assert venv in Path(ddcodec.__file__).resolve().parents, f"imported {ddcodec.__file__}"
-anim = ddcodec.procedural("sphere", frames=12, resolution=4)
-data, stats = ddcodec.encode(anim, target_bpfv=2.0)
+anim = ddcodec.procedural("sphere", frames=30)
+data, stats = ddcodec.encode(anim)
 decoded = ddcodec.decode(data)
 assert decoded.positions.shape == anim.positions.shape
 errors = ddcodec.compare(anim, decoded)

@@ -9,6 +9,8 @@ import numbers
 
 import numpy as np
 
+from ._errors import InvalidInput
+
 _UINT32_MAX = 2**32 - 1
 
 
@@ -122,6 +124,8 @@ def assign_fields(target, values, owner):
             setattr(target, field, checked)
         except TypeError as e:  # e.g. an integer beyond the field's 32 bits
             raise ValueError(f"{owner}: {field}: {value!r} is out of range ({e})") from None
+        except InvalidInput as e:  # a name the library does not know (laplacian, target)
+            raise InvalidInput(f"{owner}: {field}: {e.message}") from None
     return target
 
 

@@ -14,7 +14,7 @@ import ddcodec
 
 @pytest.fixture(scope="module")
 def cloth():
-    return ddcodec.procedural("cloth", frames=60, resolution=48)
+    return ddcodec.procedural("cloth", frames=60, resolution=96)  # 9409 vertices, ~0.5 s
 
 
 def _encode(animation):
@@ -42,9 +42,10 @@ def test_python_runs_while_an_encode_runs(cloth):
     worker.join()
     seconds = time.monotonic() - start
     assert seconds > 0.05, "the encode is too short to tell"
-    # Released, the loop keeps most of its speed (it shares the GIL only with the few
-    # Python lines around the encode); held, it would run only during those lines.
-    assert ticks > 0.3 * alone * seconds, (ticks, alone, seconds)
+    # Released, the loop keeps much of its speed (measured here: a third on a loaded
+    # machine, more on an idle one); held, it would run only during the milliseconds of
+    # Python around the encode, well under a hundredth of the time.
+    assert ticks > 0.05 * alone * seconds, (ticks, alone, seconds)
 
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")

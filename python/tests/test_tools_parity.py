@@ -30,7 +30,7 @@ def test_procedural_is_what_ddgen_writes(cloth_folder):
       "laplacian": "dd-asym"}),
     (["--no-keep-order", "--laplacian", "tutte"], {"keep_vertex_order": False,
                                                    "laplacian": "tutte"}),
-    (["--target-bpfv", 2.0], {"target_bpfv": 2.0}),
+    (["--target-bpfv", 3.0], {"target_bpfv": 3.0}),
     (["--target-kg", 1.0, "--basis-bits", 12, "--effort", 0], {"target_kg": 1.0,
                                                                "basis_bits": 12, "effort": 0}),
 ], ids=["default", "preset", "explicit", "no-keep-order", "target-bpfv", "target-kg"])
