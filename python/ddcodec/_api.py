@@ -32,14 +32,17 @@ class Animation:
 
     @property
     def num_frames(self):
+        """F, the number of frames."""
         return self.positions.shape[0]
 
     @property
     def num_vertices(self):
+        """V, the number of vertices."""
         return self.positions.shape[1]
 
     @property
     def num_triangles(self):
+        """T, the number of triangles."""
         return self.faces.shape[0]
 
     def __iter__(self):
@@ -247,10 +250,12 @@ class FrameDecoder:
 
     @property
     def num_frames(self):
+        """F, the number of frames in the stream."""
         return self._decoder.num_frames
 
     @property
     def num_vertices(self):
+        """V, the number of vertices."""
         return self._decoder.num_vertices
 
     @property
@@ -262,6 +267,7 @@ class FrameDecoder:
 
     @property
     def frame_names(self):
+        """The names stored by the encoder (one per frame), or an empty list."""
         return self._decoder.frame_names
 
     def frame(self, index):
