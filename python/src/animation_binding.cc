@@ -65,8 +65,8 @@ void WriteAnimationArrays(const std::string& dir, const PositionsArray& position
   };
   const Status status = [&] {
     py::gil_scoped_release release;
-    return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names,
-                                produce, dir, format, options);
+    return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names, produce,
+                                dir, format, options);
   }();
   ThrowIfError(status);
 }

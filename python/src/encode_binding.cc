@@ -61,8 +61,7 @@ py::tuple EncodeArrays(const PositionsArray& positions, const FacesArray& faces,
 void RegisterEncode(py::module_& m) {
   // noconvert: an array of another dtype or layout is refused, never silently copied.
   m.def("encode", &EncodeArrays, py::arg("positions").noconvert(), py::arg("faces").noconvert(),
-        py::arg("frame_names"),
-        py::arg("options"), py::arg("rate_control"),
+        py::arg("frame_names"), py::arg("options"), py::arg("rate_control"),
         "encode(positions float32 (F, V, 3) C-contiguous, faces uint32 (T, 3) C-contiguous, "
         "frame_names, EncoderOptions, RateControlOptions or None) -> (bytes, stats dict)");
 }

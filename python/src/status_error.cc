@@ -18,8 +18,8 @@ void RegisterStatusErrors(py::module_& m) {
       if (thrown) std::rethrow_exception(thrown);
     } catch (const StatusError& e) {
       const py::object errors = py::module_::import("ddcodec._errors");
-      const py::object error = errors.attr("error_from_status")(
-          static_cast<int>(e.status().code()), e.status().message());
+      const py::object error = errors.attr("error_from_status")(static_cast<int>(e.status().code()),
+                                                                e.status().message());
       PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
     }
   });

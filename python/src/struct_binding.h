@@ -39,16 +39,17 @@ class StructBinding {
     pybind11::tuple fields(names_.size());
     for (size_t i = 0; i < names_.size(); ++i) fields[i] = pybind11::str(names_[i]);
     class_.attr("_fields") = fields;
-    class_.def("__repr__", [names = names_, type = std::string(class_.attr("__name__")
-                                                                   .template cast<std::string>())](
-                               const pybind11::object& self) {
-      std::string text = type + "(";
-      for (size_t i = 0; i < names.size(); ++i) {
-        text += (i ? ", " : "") + names[i] + "=" +
-                pybind11::repr(self.attr(names[i].c_str())).template cast<std::string>();
-      }
-      return text + ")";
-    });
+    class_.def(
+        "__repr__",
+        [names = names_, type = std::string(class_.attr("__name__").template cast<std::string>())](
+            const pybind11::object& self) {
+          std::string text = type + "(";
+          for (size_t i = 0; i < names.size(); ++i) {
+            text += (i ? ", " : "") + names[i] + "=" +
+                    pybind11::repr(self.attr(names[i].c_str())).template cast<std::string>();
+          }
+          return text + ")";
+        });
     return class_;
   }
 

@@ -44,8 +44,8 @@ def test_python_runs_while_an_encode_runs(cloth):
     assert seconds > 0.05, "the encode is too short to tell"
     # Released, the loop keeps much of its speed (measured here: a third on a loaded
     # machine, more on an idle one); held, it would run only during the milliseconds of
-    # Python around the encode, well under a hundredth of the time.
-    assert ticks > 0.05 * alone * seconds, (ticks, alone, seconds)
+    # Python around the encode (measured: 0.02).
+    assert ticks > 0.1 * alone * seconds, (ticks, alone, seconds)
 
 
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
