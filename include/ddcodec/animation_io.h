@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Reading and writing animations as folders of mesh files, one file per frame (OBJ, PLY, OFF),
-// and a report of the mesh's topology (components, boundary, defects).
+// or as point caches (PC2, MDD) beside a base mesh, and a report of the mesh's topology
+// (components, boundary, defects).
 #ifndef DDCODEC_ANIMATION_IO_H_
 #define DDCODEC_ANIMATION_IO_H_
 
@@ -161,6 +162,67 @@ DDC_EXPORT Status WriteMeshFile(const AnimatedMesh& animation, uint32_t frame,
                                 const std::string& path, MeshFormat format, bool overwrite = false,
                                 const std::vector<float>& vertex_scalars = {},
                                 const std::string& scalar_name = "quality");
+
+// Point caches: one file holding every frame's positions and no connectivity, which comes
+// from a separate base mesh. Wire-stable names (PointCacheFormatName): "pc2", "mdd". Append only.
+enum class PointCacheFormat : int {
+  kPc2 = 0,  // Blender / 3ds Max "POINTCACHE2": little endian, start frame and sample rate
+  kMdd = 1,  // LightWave / Blender MDD: big endian, one time (seconds) per frame
+};
+
+// "pc2" or "mdd". Never null.
+DDC_EXPORT const char* PointCacheFormatName(PointCacheFormat format);
+// Inverse of PointCacheFormatName. kInvalidArgument for anything else.
+DDC_EXPORT Result<PointCacheFormat> ParsePointCacheFormat(const std::string& name);
+// The format a path's extension names: .pc2 or .mdd, case-insensitive. kInvalidArgument
+// (naming the path) for any other extension.
+DDC_EXPORT Result<PointCacheFormat> PointCacheFormatForPath(const std::string& path);
+
+// Reads an animation from a point cache (format from cache_path's extension, see
+// PointCacheFormatForPath) and the base mesh file mesh_path (anything ReadMeshFile reads),
+// which gives the connectivity; its own positions are not used. frame_names is empty (caches
+// store none). PC2: signature "POINTCACHE2\0", version 1, then the point and sample counts;
+// MDD: frame and point counts, then one time per frame. The stored start frame, sample rate
+// and times are only checked to be finite. report is the base mesh's, with num_frames and
+// bytes_read (both files) of the whole animation. The cache is read whole into memory once
+// before its positions are copied out (peak about twice the positions' size).
+// Errors (each names the file concerned):
+//   kIoError: a file is missing or unreadable.
+//   kInvalidArgument: cache_path's extension is not .pc2 / .mdd; ReadMeshFile's errors for
+//     mesh_path; in the cache: a bad signature or version, a zero or negative count, counts
+//     whose size overflows, a file shorter or longer than its header says (both sizes named),
+//     a NaN or infinite time or coordinate (frame and point named); a point count that differs
+//     from the mesh's vertex count (names both files and both counts).
+//   kResourceExhausted: allocation failed.
+// Safe on untrusted files: sizes are checked against the file length before allocating.
+// options is accepted for symmetry with ReadAnimationFolder; the result does not depend on
+// it. Thread-safe: calls share no state.
+DDC_EXPORT Result<AnimationReadResult> ReadPointCache(const std::string& cache_path,
+                                                      const std::string& mesh_path,
+                                                      const ReadOptions& options = {});
+
+// Writes the animation's positions as a point cache at `path` (any extension; the content
+// follows `format`); the connectivity is not stored (write it with WriteMeshFile). Positions
+// are stored as float32 bit-exactly, so ReadPointCache returns them unchanged. PC2 stores
+// start frame 0 and sample rate 1 (one sample per frame); MDD stores frame f's time as f / 30
+// seconds. All or nothing: written into a hidden temporary sibling, flushed and renamed into
+// place, so `path` is either the complete new file or as it was; on error nothing is left
+// behind. Without overwrite an existing path is refused and never replaced (also one created
+// meanwhile).
+// Errors: kInvalidArgument: ValidateAnimation fails, or a count above 2^31 - 1 (the formats'
+//   int32). kIoError: path exists and !overwrite, is a folder, or cannot be written (names the
+//   path and the system error). Thread-safe for distinct paths.
+DDC_EXPORT Status WritePointCache(const AnimatedMesh& animation, const std::string& path,
+                                  PointCacheFormat format, bool overwrite = false);
+
+// WritePointCache for frames produced on demand (e.g. by ddc::FrameDecoder), so that the
+// whole animation is never held: produce is called once per frame, in frame order, on the
+// calling thread. Every produced coordinate must be finite (kInvalidArgument naming the frame
+// otherwise); a non-OK status from produce aborts the write (nothing left behind) and is
+// returned. Counts must be nonzero. Same format, guarantees and errors as the overload above.
+DDC_EXPORT Status WritePointCache(uint32_t num_vertices, uint32_t num_frames,
+                                  const FrameProducer& produce, const std::string& path,
+                                  PointCacheFormat format, bool overwrite = false);
 
 // Natural order of file names, as ReadAnimationFolder sorts them: digit runs compare by
 // numeric value ("2" < "10"), other characters bytewise; names equal in that sense

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: Apache-2.0
+// MDD (LightWave Motion Designer; Blender's io_shape_mdd), big endian:
+//   int32 numFrames, int32 numPoints, numFrames float32 times (seconds), then
+//   numFrames x numPoints x 3 float32.
+#include <cmath>
+#include <string>
+
+#include "base/status_builders.h"
+#include "mesh/point_cache_format.h"
+
+namespace ddc::mesh {
+namespace {
+
+constexpr size_t kCountBytes = 8;
+// Frame f is written at f / kWrittenFramesPerSecond seconds (documented in animation_io.h).
+constexpr float kWrittenFramesPerSecond = 30.0f;
+
+}  // namespace
+
+Status ParseMddHeader(const unsigned char* data, size_t size, const std::string& path,
+                      PointCacheLayout* layout) {
+  if (size < kCountBytes) {
+    return InvalidArgument(path + ": MDD file of " + std::to_string(size) +
+                           " bytes is shorter than its 8-byte header");
+  }
+  const int32_t num_frames = static_cast<int32_t>(LoadUint32(data, true));
+  const int32_t num_points = static_cast<int32_t>(LoadUint32(data + 4, true));
+  layout->big_endian = true;
+  Status status = CheckPointCacheSize(num_points, num_frames, kCountBytes, 4, size, path, layout);
+  if (!status.ok()) return status;
+  for (uint32_t f = 0; f < layout->num_frames; ++f) {
+    if (!std::isfinite(LoadFloat(data + kCountBytes + size_t{f} * 4, true))) {
+      return InvalidArgument(path + ": MDD time of frame " + std::to_string(f) +
+                             " is NaN or infinite");
+    }
+  }
+  return OkStatus();
+}
+
+std::string MddHeader(uint32_t num_points, uint32_t num_frames) {
+  std::string out;
+  out.reserve(kCountBytes + size_t{num_frames} * 4);
+  AppendUint32(&out, num_frames, true);
+  AppendUint32(&out, num_points, true);
+  for (uint32_t f = 0; f < num_frames; ++f) {
+    AppendFloat32(&out, static_cast<float>(f) / kWrittenFramesPerSecond, true);
+  }
+  return out;
+}
+
+}  // namespace ddc::mesh
