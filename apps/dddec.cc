@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// dddec: decodes a .ddm stream into a folder of mesh files, one per frame, named as the
-// encoder's input frames were (or 0000, 0001, ... when the stream holds no names).
+// dddec: decodes a .ddm stream (a file, or stdin for "-") into a folder of mesh files, one per
+// frame, named as the encoder's input frames were (or 0000, 0001, ... when the stream holds no
+// names), or into a point cache (PC2/MDD) with its base mesh beside it.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/arguments.h"
 #include "cli/decode_limits.h"
@@ -19,6 +21,7 @@
 namespace {
 
 constexpr const char* kTool = "dddec";
+constexpr const char* kFormats = "obj, ply (binary LE), ply-ascii, ply-be, off; pc2, mdd";
 using ddc::cli::ExitCode;
 using ddc::cli::Phase;
 
@@ -70,15 +73,82 @@ bool ParseFrameRange(const std::string& text, uint32_t num_frames, uint32_t* fir
   return true;
 }
 
+// Where the decoded frames go: a folder of mesh files, or a point cache plus its base mesh.
+struct Destination {
+  bool point_cache = false;
+  ddc::MeshFormat mesh_format = ddc::MeshFormat::kObj;  // folder only
+  ddc::PointCacheFormat cache_format = ddc::PointCacheFormat::kPc2;
+  std::string base_mesh;  // point cache only: OUT with its extension replaced by .obj
+};
+
+// --format (when given) or else OUT's extension decides: .pc2 / .mdd, or --format pc2|mdd,
+// make a point cache; anything else a folder. Returns false with *error on a usage error.
+bool ChooseDestination(const std::string& output, const std::string& format_name, bool format_given,
+                       Destination* out, std::string* error) {
+  const ddc::Result<ddc::PointCacheFormat> by_name = ddc::ParsePointCacheFormat(format_name);
+  const ddc::Result<ddc::PointCacheFormat> by_path = ddc::PointCacheFormatForPath(output);
+  if (by_name.ok() || (!format_given && by_path.ok())) {
+    out->point_cache = true;
+    out->cache_format = by_name.ok() ? by_name.value() : by_path.value();
+    const size_t slash = output.find_last_of('/');
+    const size_t dot = output.find_last_of('.');
+    const bool has_extension =
+        dot != std::string::npos && dot > (slash == std::string::npos ? 0 : slash + 1);
+    out->base_mesh = (has_extension ? output.substr(0, dot) : output) + ".obj";
+    if (out->base_mesh == output) {
+      *error = "-o " + output + " would be both the point cache and its base mesh: name the " +
+               "cache .pc2 or .mdd";
+      return false;
+    }
+    return true;
+  }
+  const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
+  if (!format.ok()) {
+    *error = "unknown --format '" + format_name + "' (valid: " + kFormats + ")";
+    return false;
+  }
+  if (by_path.ok()) {
+    *error = "--format " + format_name + " writes a folder, but -o " + output +
+             " names a point cache (use --format pc2 or mdd, or another output name)";
+    return false;
+  }
+  out->mesh_format = format.value();
+  return true;
+}
+
+// The point cache (frames produced one at a time) into temps[0] and the base mesh, the first
+// decoded frame with the faces, as OBJ into temps[1].
+ddc::Status WriteCacheAndBaseMesh(const ddc::FrameDecoder& decoder, uint32_t first, uint32_t count,
+                                  const ddc::FrameProducer& produce, const Destination& d,
+                                  const std::vector<std::string>& temps) {
+  if (ddc::Status s =
+          ddc::WritePointCache(decoder.num_vertices(), count, produce, temps[0], d.cache_format);
+      !s.ok()) {
+    return s;
+  }
+  ddc::AnimatedMesh base;
+  base.num_vertices = decoder.num_vertices();
+  base.num_frames = 1;
+  base.triangles = decoder.triangles();
+  base.positions.resize(size_t{base.num_vertices} * 3);
+  if (ddc::Status s = decoder.DecodeFrames(first, 1, base.positions.data()); !s.ok()) return s;
+  return ddc::WriteMeshFile(base, 0, temps[1], ddc::MeshFormat::kObj);
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{
-      "dddec: decodes a .ddm stream (written by ddenc) into a folder with one mesh file per\n"
-      "frame. Frames get the names of the encoder's input files; the folder is written\n"
-      "atomically (a temporary sibling folder renamed at the end)."};
+      "dddec: decodes a .ddm stream (written by ddenc; - reads it from stdin) into a folder\n"
+      "with one mesh file per frame. Frames get the names of the encoder's input files; the\n"
+      "folder is written atomically (a temporary sibling folder renamed at the end).\n"
+      "With -o OUT.pc2 or OUT.mdd (or --format pc2|mdd) it writes a point cache instead, and\n"
+      "beside it the base mesh OUT.obj: the first decoded frame with the faces (the cache\n"
+      "holds positions only). Both files are written atomically, frame by frame."};
   app.footer(
       "Examples:\n"
       "  dddec anim.ddm -o decoded/\n"
-      "  dddec anim.ddm -o decoded/ --format ply --frames 10:20 --force");
+      "  dddec anim.ddm -o decoded/ --format ply --frames 10:20 --force\n"
+      "  dddec anim.ddm -o out.pc2                # out.pc2 + out.obj (also .mdd)\n"
+      "  ddenc frames/ -o - | dddec - -o decoded/ # through a pipe");
   std::string input;
   std::string output;
   std::string format_name = "obj";
@@ -86,12 +156,12 @@ int Main(int argc, char** argv) {
   bool force = false;
   bool quiet = false;
   unsigned threads = 0;
-  app.add_option("IN", input, ".ddm stream")->required();
+  app.add_option("IN", input, ".ddm stream, or - for stdin")->required();
   app.add_option("-o,--output", output,
-                 "output folder (must not exist or be empty, unless --force)")
+                 "output folder (must not exist or be empty, unless --force), or a .pc2 / .mdd "
+                 "point cache (its base mesh .obj beside it; neither may exist, unless --force)")
       ->required();
-  app.add_option("--format", format_name, "obj, ply (binary LE), ply-ascii, ply-be or off")
-      ->capture_default_str();
+  auto* format_opt = app.add_option("--format", format_name, kFormats)->capture_default_str();
   app.add_option("--frames", frames, "frame range A:B (0-based, B exclusive), A:, :B or A");
   app.add_flag("-f,--force", force, "replace an existing non-empty output folder");
   app.add_flag("-q,--quiet", quiet, "no progress line and no summary");
@@ -100,16 +170,25 @@ int Main(int argc, char** argv) {
   ddc::cli::AddDecodeLimitOptions(&app, &limit_options);
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
 
-  const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
-  if (!format.ok()) return ddc::cli::Fail(kTool, format.status(), Phase::kUsage);
-  // Refuse before decoding (WriteFolderAtomically checks again).
-  if (const ddc::Status s = ddc::cli::CheckOutputFolder(output, force); !s.ok()) {
+  Destination destination;
+  if (std::string error;
+      !ChooseDestination(output, format_name, format_opt->count() > 0, &destination, &error)) {
+    return ddc::cli::Fail(kTool, ExitCode::kUsage, error);
+  }
+  // Refuse before decoding (the writers check again).
+  if (destination.point_cache) {
+    for (const std::string& path : {output, destination.base_mesh}) {
+      if (const ddc::Status s = ddc::cli::CheckOutputFile(path, force); !s.ok()) {
+        return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
+      }
+    }
+  } else if (const ddc::Status s = ddc::cli::CheckOutputFolder(output, force); !s.ok()) {
     return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
   }
 
   ddc::cli::Progress progress(quiet);
   auto start = std::chrono::steady_clock::now();
-  const ddc::Result<std::vector<uint8_t>> bytes = ddc::cli::ReadFileBytes(input);
+  const ddc::Result<std::vector<uint8_t>> bytes = ddc::cli::ReadFileOrStdin(input);
   if (!bytes.ok()) return ddc::cli::Fail(kTool, bytes.status(), Phase::kReadInput);
   const std::vector<uint8_t>& data = bytes.value();
   const ddc::Result<ddc::StreamInfo> info = ddc::PeekStreamInfo(data.data(), data.size());
@@ -166,23 +245,35 @@ int Main(int argc, char** argv) {
     return decoder.DecodeFrames(first + f, 1, positions);
   };
   ddc::Status written;
-  // The frames go into a temporary sibling folder that replaces the output only once complete;
-  // an interrupt meanwhile removes it and leaves any old output as it was.
+  // The outputs go into a temporary sibling that replaces them only once complete; an
+  // interrupt meanwhile removes it and leaves any old output as it was.
   ddc::cli::RunWithProgress(&progress, "writing", nullptr, [&] {
+    if (destination.point_cache) {
+      written = ddc::cli::WriteFilesAtomically(
+          {output, destination.base_mesh}, force, [&](const std::vector<std::string>& temps) {
+            return WriteCacheAndBaseMesh(decoder, first, count, produce, destination, temps);
+          });
+      return;
+    }
     written = ddc::cli::WriteFolderAtomically(output, force, [&](const std::string& temp) {
       return ddc::WriteAnimationFolder(decoder.num_vertices(), count, decoder.triangles(),
-                                       frame_names, produce, temp, format.value(), write_options);
+                                       frame_names, produce, temp, destination.mesh_format,
+                                       write_options);
     });
   });
   if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
   progress.Done("writing", output);
   if (!quiet) {
+    const std::string what =
+        destination.point_cache ? std::string(ddc::PointCacheFormatName(destination.cache_format)) +
+                                      " point cache, base mesh " + destination.base_mesh
+                                : ddc::MeshFormatName(destination.mesh_format);
     std::printf(
         "%s: %s -> %s: %u frames (%u..%u of %u) x %u vertices, %zu triangles, as %s "
         "(decode %.2f s, synthesize and write %.2f s)\n",
         kTool, input.c_str(), output.c_str(), count, first, first + count - 1,
         info.value().num_frames, decoder.num_vertices(), decoder.triangles().size() / 3,
-        ddc::MeshFormatName(format.value()), decode_seconds, ddc::cli::SecondsSince(start));
+        what.c_str(), decode_seconds, ddc::cli::SecondsSince(start));
   }
   return 0;
 }

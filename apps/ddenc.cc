@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
-// ddenc: encodes a folder of mesh frames (OBJ/PLY/OFF, one file per frame) into one .ddm
-// stream, with fixed parameters (a preset, or options mirroring ddc::EncoderOptions) or by
-// rate control to a target rate or distortion (ddc::EncodeToTarget).
-// Main is parse (ReadCommandLine, CheckRequest) -> read -> encode (EncodeFixed or
-// EncodeTargeted) -> write -> report (PrintJson or PrintText).
+// ddenc: encodes a folder of mesh frames (OBJ/PLY/OFF, one file per frame), or a point cache
+// (PC2/MDD) with its base mesh, into one .ddm stream (a file, or stdout for "-"), with fixed
+// parameters (a preset, or options mirroring ddc::EncoderOptions) or by rate control to a target
+// rate or distortion (ddc::EncodeToTarget). Main is parse (ReadCommandLine, CheckRequest) -> read
+// -> encode (EncodeFixed or EncodeTargeted) -> write -> report (PrintJson or PrintText).
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cinttypes>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -16,6 +19,7 @@
 #include "cli/arguments.h"
 #include "cli/exit_codes.h"
 #include "cli/failure_report.h"
+#include "cli/files.h"
 #include "cli/json.h"
 #include "cli/progress.h"
 #include "cli/run_main.h"
@@ -36,6 +40,7 @@ using ddc::cli::Phase;
 // The flags every stage reads as given.
 struct Flags {
   std::string input;
+  std::string mesh;  // --mesh: the base mesh of a point-cache input
   std::string output;
   bool force = false;
   bool quiet = false;
@@ -73,7 +78,9 @@ struct CommandLine {
 // What to do, checked.
 struct Request {
   Flags flags;
-  ddc::EncoderOptions options;  // the base options of rate control when targeted
+  bool point_cache = false;       // the input is a .pc2 / .mdd file read against flags.mesh
+  bool stream_to_stdout = false;  // -o -
+  ddc::EncoderOptions options;    // the base options of rate control when targeted
   bool targeted = false;
   ddc::RateControlOptions rc;  // targeted only
   // Fixed parameters: the preset and the fields given explicitly. ReadInput applies it again
@@ -107,7 +114,9 @@ struct Encoding {
 int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   CLI::App app{
       "ddenc: encodes an animated mesh (a folder with one OBJ/PLY/OFF file per frame, all with\n"
-      "the same connectivity) into one .ddm stream. Fixed parameters come from a preset\n"
+      "the same connectivity, or a .pc2 / .mdd point cache with --mesh giving the connectivity)\n"
+      "into one .ddm stream (-o - writes it to stdout; the summary then goes to stderr). Fixed "
+      "parameters come from a preset\n"
       "(default: balanced) and the options below; with --target-bpfv, --target-kg or\n"
       "--target-sted, rate control searches the basis size, basis bits, anchor count and step\n"
       "for the least distortion at that rate (or the least rate at that distortion); options\n"
@@ -118,15 +127,23 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
       "  ddenc frames/ -o anim.ddm --preset small --laplacian mv-average\n"
       "  ddenc frames/ -o anim.ddm --target-bpfv 1.0     # rate control, prints KG and STED\n"
       "  ddenc frames/ -o anim.ddm --target-kg 0.5 --json\n"
-      "  ddenc frames/ -o anim.ddm --basis-size 55 --basis-bits 14 --delta-step 0.002 --force");
+      "  ddenc frames/ -o anim.ddm --basis-size 55 --basis-bits 14 --delta-step 0.002 --force\n"
+      "  ddenc cache.pc2 --mesh base.obj -o anim.ddm     # point cache (also .mdd)\n"
+      "  ddenc frames/ -o - | dddec - -o decoded/        # through a pipe");
 
   ddc::EncoderOptions& options = line->options;
   ddc::RateControlOptions& rc = line->rc;
-  app.add_option("INPUT_DIR", line->flags.input, "folder of mesh frames")->required();
-  app.add_option("-o,--output", line->flags.output, "output .ddm file")->required();
+  app.add_option("INPUT", line->flags.input,
+                 "folder of mesh frames, or a .pc2 / .mdd point cache (with --mesh)")
+      ->required();
+  app.add_option("--mesh", line->flags.mesh,
+                 "base mesh (OBJ/PLY/OFF) giving a point cache's connectivity");
+  app.add_option("-o,--output", line->flags.output, "output .ddm file, or - for stdout")
+      ->required();
   app.add_flag("-f,--force", line->flags.force, "replace an existing output file");
   app.add_flag("-q,--quiet", line->flags.quiet, "no progress line and no summary (errors only)");
-  app.add_flag("--json", line->flags.json, "print the summary as one JSON object on stdout");
+  app.add_flag("--json", line->flags.json,
+               "print the summary as one JSON object on stdout (not with -o -)");
   auto* preset_opt = app.add_option("--preset", line->preset_name, "small, balanced or high")
                          ->capture_default_str();
   app.add_option("--laplacian", line->laplacian_name,
@@ -261,10 +278,35 @@ int CheckRateControl(const CommandLine& line, const ddc::EncoderOptions& options
   return -1;
 }
 
+// The input's kind (a point cache needs --mesh, a folder takes none) and a stdout output.
+int CheckInputAndOutput(const Flags& flags, const ddc::cli::FailureReport& fail, Request* request) {
+  request->point_cache =
+      ddc::PointCacheFormatForPath(flags.input).ok() && !ddc::cli::IsDirectory(flags.input);
+  if (request->point_cache && flags.mesh.empty()) {
+    return fail(ExitCode::kUsage, "point cache input " + flags.input +
+                                      " needs --mesh BASE (an OBJ/PLY/OFF file with its faces)");
+  }
+  if (!request->point_cache && !flags.mesh.empty()) {
+    return fail(ExitCode::kUsage, "--mesh is only for a point cache input (.pc2 / .mdd); " +
+                                      flags.input + " is read as a folder of frames");
+  }
+  request->stream_to_stdout = ddc::cli::IsStandardStream(flags.output);
+  if (request->stream_to_stdout && flags.json) {
+    return fail(ExitCode::kUsage,
+                "--json cannot be combined with -o - (stdout carries the stream)");
+  }
+  if (request->stream_to_stdout && ::isatty(STDOUT_FILENO)) {
+    return fail(ExitCode::kUsage,
+                "-o - would write a binary stream to a terminal: redirect or pipe stdout");
+  }
+  return -1;
+}
+
 // The checks CLI11 cannot make alone, in the order their errors are reported. Returns -1 when
 // the tool should go on, otherwise the exit code to return now (the failure reported).
 int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, Request* request) {
   request->flags = line.flags;
+  if (const int code = CheckInputAndOutput(line.flags, fail, request); code >= 0) return code;
   ddc::EncoderOptions& options = request->options;
   options = line.options;
   ddc::RateControlOptions& rc = request->rc;
@@ -319,7 +361,9 @@ ddc::Status ReadInput(Request* request, ddc::cli::Progress* progress, Input* inp
   read_options.threads = request->options.threads;
   std::optional<ddc::Result<ddc::AnimationReadResult>> read;
   ddc::cli::RunWithProgress(progress, "reading", nullptr, [&] {
-    read.emplace(ddc::ReadAnimationFolder(request->flags.input, read_options));
+    read.emplace(request->point_cache
+                     ? ddc::ReadPointCache(request->flags.input, request->flags.mesh, read_options)
+                     : ddc::ReadAnimationFolder(request->flags.input, read_options));
   });
   if (!read->ok()) return read->status();
   input->animation = std::move(read->value().animation);
@@ -532,61 +576,69 @@ void PrintJson(const Request& request, const Input& input, const Encoding& encod
   std::printf("%s\n", j.str().c_str());
 }
 
+// out: stdout, or stderr when stdout carries the stream.
 void PrintText(const Request& request, const Input& input, const Encoding& encoding,
-               double write_seconds) {
+               double write_seconds, std::FILE* out) {
   const ddc::EncodeStats& stats = encoding.stream.stats;
   const ddc::EncoderOptions& used = encoding.options;
   const ddc::QualityReport& quality = encoding.quality;
-  std::printf("%s: %s -> %s: %u frames x %u vertices, %zu triangles\n", kTool,
-              request.flags.input.c_str(), request.flags.output.c_str(), input.num_frames,
-              input.num_vertices, input.num_triangles);
-  std::printf("  %s, r=%u, basis bits %u, step %.6g, %u anchors, PCA KG %.4f %%\n",
-              ddc::LaplacianKindName(used.laplacian), stats.basis_size, used.basis_bits,
-              stats.delta_step, stats.anchor_count, stats.pca_kg);
-  std::printf("  relative steps in frame 0's bbox diagonal %.6g", stats.reference_diagonal);
+  std::fprintf(out, "%s: %s -> %s: %u frames x %u vertices, %zu triangles\n", kTool,
+               request.flags.input.c_str(), request.flags.output.c_str(), input.num_frames,
+               input.num_vertices, input.num_triangles);
+  std::fprintf(out, "  %s, r=%u, basis bits %u, step %.6g, %u anchors, PCA KG %.4f %%\n",
+               ddc::LaplacianKindName(used.laplacian), stats.basis_size, used.basis_bits,
+               stats.delta_step, stats.anchor_count, stats.pca_kg);
+  std::fprintf(out, "  relative steps in frame 0's bbox diagonal %.6g", stats.reference_diagonal);
   if (stats.unreferenced_vertices > 0) {
-    std::printf(" (%u unreferenced vertices left out of the box, still coded)",
-                stats.unreferenced_vertices);
+    std::fprintf(out, " (%u unreferenced vertices left out of the box, still coded)",
+                 stats.unreferenced_vertices);
   }
-  std::printf("\n");
+  std::fprintf(out, "\n");
   for (const ddc::SectionSize& s : stats.sections) {
-    std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", ddc::StreamSectionName(s.id), s.bytes,
-                s.bpfv);
+    std::fprintf(out, "  %-14s %10" PRIu64 " B %8.4f bpfv\n", ddc::StreamSectionName(s.id), s.bytes,
+                 s.bpfv);
   }
-  std::printf("  %-14s %10" PRIu64 " B %8.4f bpfv\n", "total", stats.total_bytes, stats.total_bpfv);
+  std::fprintf(out, "  %-14s %10" PRIu64 " B %8.4f bpfv\n", "total", stats.total_bytes,
+               stats.total_bpfv);
   if (encoding.search) {
     const ddc::RateControlResult& r = *encoding.search;
-    std::printf("  target %s %g%s: reached %.4f bpfv after %zu trials in %.1f s\n",
-                ddc::RateMeasureName(request.rc.target), request.rc.value,
-                r.target_met ? " met" : " MISSED", stats.total_bpfv, r.trials.size(), r.seconds);
+    std::fprintf(out, "  target %s %g%s: reached %.4f bpfv after %zu trials in %.1f s\n",
+                 ddc::RateMeasureName(request.rc.target), request.rc.value,
+                 r.target_met ? " met" : " MISSED", stats.total_bpfv, r.trials.size(), r.seconds);
   }
   if (encoding.have_quality) {
-    std::printf(
-        "  KG %.4f %%  STED %.5f (spatial %.5f, temporal %.4f)  RMSE %.3g  max %.3g "
-        "(of the bbox diagonal)\n",
-        quality.kg, quality.sted, quality.sted_spatial, quality.sted_temporal, quality.rmse,
-        quality.max_error);
+    std::fprintf(out,
+                 "  KG %.4f %%  STED %.5f (spatial %.5f, temporal %.4f)  RMSE %.3g  max %.3g "
+                 "(of the bbox diagonal)\n",
+                 quality.kg, quality.sted, quality.sted_spatial, quality.sted_temporal,
+                 quality.rmse, quality.max_error);
   } else {
-    std::printf("  KG %.4f %% (the encoder's own measure)%s\n", stats.kg,
-                request.options.keep_vertex_order
-                    ? ""
-                    : "; STED not measured: the vertex order was not kept");
+    std::fprintf(out, "  KG %.4f %% (the encoder's own measure)%s\n", stats.kg,
+                 request.options.keep_vertex_order
+                     ? ""
+                     : "; STED not measured: the vertex order was not kept");
   }
-  std::printf("  read %.2f s, encode %.2f s, write %.3f s\n", input.seconds, encoding.seconds,
-              write_seconds);
+  std::fprintf(out, "  read %.2f s, encode %.2f s, write %.3f s\n", input.seconds, encoding.seconds,
+               write_seconds);
 }
 
 int Main(int argc, char** argv) {
   CommandLine line;
   if (const int code = ReadCommandLine(argc, argv, &line); code >= 0) return code;
-  // From here on every failure also reaches stdout as JSON with --json.
-  const ddc::cli::FailureReport fail(kTool, line.flags.json);
+  // From here on every failure also reaches stdout as JSON with --json (refused with -o -:
+  // stdout is then the stream's, and a reader must see nothing there on failure).
+  const ddc::cli::FailureReport fail(
+      kTool, line.flags.json && !ddc::cli::IsStandardStream(line.flags.output));
   Request request;
   if (const int code = CheckRequest(line, fail, &request); code >= 0) return code;
 
   // Refuse an existing output before doing any work.
-  if (const ddc::Status s = ddc::cli::CheckOutputFile(request.flags.output, request.flags.force);
-      !s.ok()) {
+  if (request.stream_to_stdout) {
+    // A reader that goes away (dddec refusing its output) is a write error, not a kill.
+    std::signal(SIGPIPE, SIG_IGN);
+  } else if (const ddc::Status s =
+                 ddc::cli::CheckOutputFile(request.flags.output, request.flags.force);
+             !s.ok()) {
     return fail(s, Phase::kWriteOutput);
   }
 
@@ -606,18 +658,20 @@ int Main(int argc, char** argv) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  if (const ddc::Status s = ddc::cli::WriteFileAtomically(
-          request.flags.output, encoding.stream.bytes, request.flags.force);
-      !s.ok()) {
-    return fail(s, Phase::kWriteOutput);
-  }
+  // To stdout only once the stream is complete: a failure before writes nothing there.
+  const ddc::Status written =
+      request.stream_to_stdout
+          ? ddc::cli::WriteToStdout(encoding.stream.bytes)
+          : ddc::cli::WriteFileAtomically(request.flags.output, encoding.stream.bytes,
+                                          request.flags.force);
+  if (!written.ok()) return fail(written, Phase::kWriteOutput);
   const double write_seconds = ddc::cli::SecondsSince(start);
   progress.Done("writing", request.flags.output);
 
   if (request.flags.json) {
     PrintJson(request, input, encoding, write_seconds);
   } else if (!request.flags.quiet) {
-    PrintText(request, input, encoding, write_seconds);
+    PrintText(request, input, encoding, write_seconds, request.stream_to_stdout ? stderr : stdout);
   }
   return 0;
 }

@@ -72,18 +72,19 @@ int Main(int argc, char** argv) {
   app.footer(
       "Examples:\n"
       "  ddinfo anim.ddm\n"
-      "  ddinfo anim.ddm --json --verify");
+      "  ddinfo anim.ddm --json --verify\n"
+      "  ddenc frames/ -o - | ddinfo -              # - reads the stream from stdin");
   std::string input;
   bool json = false;
   bool verify = false;
-  app.add_option("IN", input, ".ddm stream")->required();
+  app.add_option("IN", input, ".ddm stream, or - for stdin")->required();
   app.add_flag("--json", json, "print one JSON object");
   app.add_flag("--verify", verify, "also decode the whole stream (slower; proves it decodes)");
   ddc::cli::DecodeLimitOptions limit_options;  // --verify only: inspecting sizes nothing
   ddc::cli::AddDecodeLimitOptions(&app, &limit_options);
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
 
-  const ddc::Result<std::vector<uint8_t>> bytes = ddc::cli::ReadFileBytes(input);
+  const ddc::Result<std::vector<uint8_t>> bytes = ddc::cli::ReadFileOrStdin(input);
   if (!bytes.ok()) return ddc::cli::Fail(kTool, bytes.status(), Phase::kReadInput);
   const std::vector<uint8_t>& data = bytes.value();
   const ddc::Result<ddc::StreamLayout> layout = ddc::InspectStream(data.data(), data.size());

@@ -41,12 +41,10 @@ bool IsMissingOrEmptyDirectory(const std::string& path) {
   return empty;
 }
 
-Result<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
-  if (IsDirectory(path)) {
-    return Status(StatusCode::kInvalidArgument, path + " is a folder, not a .ddm file");
-  }
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return IoError("cannot open", path, errno);
+namespace {
+
+// Everything fd holds, until end of file; closes fd unless it is the standard input.
+Result<std::vector<uint8_t>> ReadAll(int fd, const std::string& path) {
   std::vector<uint8_t> bytes;
   struct stat st;
   if (::fstat(fd, &st) == 0 && st.st_size > 0) bytes.reserve(static_cast<size_t>(st.st_size));
@@ -56,14 +54,43 @@ Result<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
     if (n < 0) {
       if (errno == EINTR) continue;
       const int error = errno;
-      ::close(fd);
+      if (fd != STDIN_FILENO) ::close(fd);
       return IoError("cannot read", path, error);
     }
     if (n == 0) break;
     bytes.insert(bytes.end(), buffer, buffer + n);
   }
-  ::close(fd);
+  if (fd != STDIN_FILENO) ::close(fd);
   return bytes;
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
+  if (IsDirectory(path)) {
+    return Status(StatusCode::kInvalidArgument, path + " is a folder, not a .ddm file");
+  }
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return IoError("cannot open", path, errno);
+  return ReadAll(fd, path);
+}
+
+Result<std::vector<uint8_t>> ReadFileOrStdin(const std::string& path) {
+  if (IsStandardStream(path)) return ReadAll(STDIN_FILENO, "stdin");
+  return ReadFileBytes(path);
+}
+
+Status WriteToStdout(const std::vector<uint8_t>& bytes) {
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(STDOUT_FILENO, bytes.data() + done, bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return IoError("cannot write", "stdout", errno);
+    }
+    done += static_cast<size_t>(n);
+  }
+  return OkStatus();
 }
 
 std::string ParentFolder(const std::string& path) {

@@ -15,6 +15,16 @@ namespace ddc::cli {
 // path and the system error), kInvalidArgument when it is a folder.
 Result<std::vector<uint8_t>> ReadFileBytes(const std::string& path);
 
+// "-" names the standard input or output (a pipe): `ddenc ... -o - | dddec - -o out/`.
+inline bool IsStandardStream(const std::string& path) { return path == "-"; }
+
+// ReadFileBytes, or for "-" the whole standard input (until end of file), as stdin.
+Result<std::vector<uint8_t>> ReadFileOrStdin(const std::string& path);
+
+// All of bytes to the standard output, flushed. kIoError "cannot write stdout: …" on failure
+// (a closed pipe included, once SIGPIPE is ignored).
+Status WriteToStdout(const std::vector<uint8_t>& bytes);
+
 bool PathExists(const std::string& path);  // anything, a dangling symbolic link included
 bool IsDirectory(const std::string& path);
 bool IsRegularFile(const std::string& path);

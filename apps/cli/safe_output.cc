@@ -55,6 +55,20 @@ Status MoveFolderIntoPlace(const std::string& temp, const std::string& path, boo
   return OkStatus();
 }
 
+// Creates the private hidden folder "PARENT/.LEAF.tmp-PID[-N]" (mode 0700).
+Status MakePrivateHolder(const std::string& parent, const std::string& leaf, std::string* holder) {
+  const std::string pid = std::to_string(::getpid());
+  *holder = parent + "/." + leaf + ".tmp-" + pid;
+  int error = 0;
+  for (int n = 1; n < 1000; ++n) {
+    if (::mkdir(holder->c_str(), 0700) == 0) return OkStatus();
+    error = errno;
+    if (error != EEXIST) break;
+    *holder = parent + "/." + leaf + ".tmp-" + pid + "-" + std::to_string(n);
+  }
+  return IoError("cannot create a temporary folder in", parent, error);
+}
+
 }  // namespace
 
 unsigned TestPauseMs() {
@@ -200,21 +214,10 @@ Status WriteFolderAtomically(const std::string& path, bool force,
   }
   // A private hidden folder holds everything being written (the writer's own temporaries
   // too), so that one removal undoes it all, also from the signal watcher.
-  const std::string pid = std::to_string(::getpid());
-  std::string holder = parent + "/." + leaf + ".tmp-" + pid;
-  int error = 0;
-  for (int n = 1; n < 1000; ++n) {
-    if (::mkdir(holder.c_str(), 0700) == 0) {
-      error = 0;
-      break;
-    }
-    error = errno;
-    if (error != EEXIST) break;
-    holder = parent + "/." + leaf + ".tmp-" + pid + "-" + std::to_string(n);
-  }
-  if (error != 0) {
+  std::string holder;
+  if (Status s = MakePrivateHolder(parent, leaf, &holder); !s.ok()) {
     for (auto it = created.rbegin(); it != created.rend(); ++it) ::rmdir(it->c_str());
-    return IoError("cannot create a temporary folder in", parent, error);
+    return s;
   }
   SetSignalCleanupFolder(holder, created);
   const auto clean_up = [&] {
@@ -248,6 +251,58 @@ Status WriteFolderAtomically(const std::string& path, bool force,
       clean_up();
     }
   }
+  return status;
+}
+
+Status WriteFilesAtomically(
+    const std::vector<std::string>& paths, bool force,
+    const std::function<Status(const std::vector<std::string>& temps)>& write) {
+  if (paths.empty()) return Status(StatusCode::kInternal, "WriteFilesAtomically: no paths");
+  for (const std::string& path : paths) {
+    if (Status s = CheckOutputFile(path, force); !s.ok()) return s;
+  }
+  const auto leaf_of = [](const std::string& path) {
+    const size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+  };
+  std::string holder;
+  if (Status s = MakePrivateHolder(ParentFolder(paths[0]), leaf_of(paths[0]), &holder); !s.ok()) {
+    return s;
+  }
+  SetSignalCleanupFolder(holder, {});
+  const auto clean_up = [&] {
+    SetSignalCleanupFolder("", {});
+    std::error_code ec;
+    std::filesystem::remove_all(holder, ec);
+  };
+  std::vector<std::string> temps;
+  for (const std::string& path : paths) temps.push_back(holder + "/" + leaf_of(path));
+  Status status = write(temps);  // a signal now ends the process and removes holder
+  for (size_t i = 0; status.ok() && i < temps.size(); ++i) {
+    if (!IsRegularFile(temps[i])) {
+      status = Status(StatusCode::kInternal, "the file writer created no " + temps[i]);
+    }
+  }
+  if (!status.ok()) {
+    clean_up();
+    return status;
+  }
+  if (const unsigned ms = TestPauseMs(); ms > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+  }
+  CriticalSection section(nullptr);  // the moves complete (or are undone) before a signal acts
+  for (size_t i = 0; i < paths.size() && status.ok(); ++i) {
+    const bool moved = force ? ::rename(temps[i].c_str(), paths[i].c_str()) == 0
+                             : ::link(temps[i].c_str(), paths[i].c_str()) == 0;
+    if (moved) continue;
+    const int error = errno;
+    status = !force && error == EEXIST
+                 ? Status(StatusCode::kIoError,
+                          "output " + paths[i] + " exists (use --force to replace it)")
+                 : IoError("cannot create", paths[i], error);
+    for (size_t j = 0; j < i; ++j) ::unlink(paths[j].c_str());
+  }
+  clean_up();
   return status;
 }
 

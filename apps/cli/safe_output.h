@@ -47,6 +47,18 @@ Status CheckOutputFolder(const std::string& path, bool force);
 Status WriteFolderAtomically(const std::string& path, bool force,
                              const std::function<Status(const std::string& temp)>& write);
 
+// Writes several files of one folder as a unit (dddec's point cache and its base mesh): each
+// path is checked as CheckOutputFile does; write(temps) must create temps[i] for paths[i],
+// inside a fresh private hidden folder beside them (".NAME.tmp-PID[-N]", NAME the first
+// path's), removed on error or signal as WriteFolderAtomically's. Then each file is moved
+// into place in order (rename with force, link(2) without, so an existing file is never
+// replaced), as one critical section: if one move fails, the files already moved are
+// removed again (with force, the old files they replaced are then gone too).
+// Errors: CheckOutputFile's, write()'s, and kIoError when a move fails (naming the path).
+Status WriteFilesAtomically(
+    const std::vector<std::string>& paths, bool force,
+    const std::function<Status(const std::vector<std::string>& temps)>& write);
+
 // Test hook: the value of the environment variable DDC_TEST_PAUSE_WRITE_MS (0 when unset or
 // not a number of ms up to 600000). When positive, WriteFileAtomically sleeps that long after
 // the first 4 KiB (at most half) of its temporary file are written, and WriteFolderAtomically
