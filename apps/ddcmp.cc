@@ -27,8 +27,21 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// A folder of frames, or a .ddm stream (decoded in memory).
-ddc::Result<ddc::AnimatedMesh> Load(const std::string& path, unsigned threads, Phase* phase) {
+// A folder of frames, a .ddm stream (decoded in memory), or a .pc2 / .mdd point cache read
+// against base_mesh (a usage error when there is none).
+ddc::Result<ddc::AnimatedMesh> Load(const std::string& path, const std::string& base_mesh,
+                                    unsigned threads, Phase* phase) {
+  if (ddc::cli::IsRegularFile(path) && ddc::PointCacheFormatForPath(path).ok()) {
+    if (base_mesh.empty()) {
+      *phase = Phase::kUsage;
+      return ddc::Status(ddc::StatusCode::kInvalidArgument,
+                         "point cache " + path + " needs --mesh BASE (its connectivity)");
+    }
+    *phase = Phase::kReadInput;
+    ddc::Result<ddc::AnimationReadResult> read = ddc::ReadPointCache(path, base_mesh);
+    if (!read.ok()) return read.status();
+    return std::move(read.value().animation);
+  }
   if (ddc::cli::IsRegularFile(path) && EndsWith(path, ".ddm")) {
     *phase = Phase::kReadInput;
     ddc::Result<std::vector<uint8_t>> bytes = ddc::cli::ReadFileBytes(path);
@@ -54,28 +67,41 @@ int Main(int argc, char** argv) {
       "error (Karni & Gotsman, percent), STED (Vasa & Skala; spatial and temporal parts), and\n"
       "RMSE and maximum vertex error relative to ORIG's first-frame bounding-box diagonal.\n"
       "Both must have the same vertices, triangles (same list, same order) and frames.\n"
-      "Either may be a folder of frames or a .ddm stream (decoded in memory)."};
+      "Either may be a folder of frames, a .ddm stream (decoded in memory), or a .pc2 / .mdd\n"
+      "point cache with --mesh naming the base mesh (the connectivity, shared by both)."};
   app.footer(
       "Examples:\n"
       "  ddcmp frames/ decoded/\n"
-      "  ddcmp frames/ anim.ddm --json --per-frame");
+      "  ddcmp frames/ anim.ddm --json --per-frame\n"
+      "  ddcmp cache.pc2 decoded.mdd --mesh base.obj");
   std::string original_path;
   std::string test_path;
   bool json = false;
   bool per_frame = false;
   unsigned threads = 0;
-  app.add_option("ORIG_DIR", original_path, "original animation (folder or .ddm)")->required();
-  app.add_option("TEST_DIR", test_path, "animation to compare (folder or .ddm)")->required();
+  std::string base_mesh;
+  app.add_option("ORIG_DIR", original_path, "original animation (folder, .ddm, or .pc2 / .mdd)")
+      ->required();
+  app.add_option("TEST_DIR", test_path, "animation to compare (folder, .ddm, or .pc2 / .mdd)")
+      ->required();
+  app.add_option("--mesh", base_mesh, "base mesh (OBJ/PLY/OFF) of ORIG / TEST point caches");
   app.add_flag("--json", json, "print one JSON object");
   app.add_flag("--per-frame", per_frame, "also print the per-frame KG, RMSE and max error");
   app.add_option("--threads", threads, "reader and metric threads; 0 = all cores")
       ->capture_default_str();
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
 
+  const auto is_cache = [](const std::string& path) {
+    return ddc::PointCacheFormatForPath(path).ok();
+  };
+  if (!base_mesh.empty() && !is_cache(original_path) && !is_cache(test_path)) {
+    return ddc::cli::Fail(kTool, ExitCode::kUsage,
+                          "--mesh is only for a point cache ORIG or TEST (.pc2 / .mdd)");
+  }
   Phase phase = Phase::kReadInput;
-  ddc::Result<ddc::AnimatedMesh> original = Load(original_path, threads, &phase);
+  ddc::Result<ddc::AnimatedMesh> original = Load(original_path, base_mesh, threads, &phase);
   if (!original.ok()) return ddc::cli::Fail(kTool, original.status(), phase);
-  ddc::Result<ddc::AnimatedMesh> test = Load(test_path, threads, &phase);
+  ddc::Result<ddc::AnimatedMesh> test = Load(test_path, base_mesh, threads, &phase);
   if (!test.ok()) return ddc::cli::Fail(kTool, test.status(), phase);
   const ddc::AnimatedMesh& a = original.value();
   const ddc::AnimatedMesh& b = test.value();

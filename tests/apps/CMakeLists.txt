@@ -26,6 +26,11 @@ if(TARGET ddenc AND TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ddtools_test.sh
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/ddtools_work)
   set_tests_properties(ddtools_cli PROPERTIES LABELS cli TIMEOUT 300)
+  # Point caches (PC2, MDD) in and out, and pipes (-o - | dddec -).
+  add_test(NAME point_cache_pipe_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/point_cache_pipe_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/point_cache_pipe_work)
+  set_tests_properties(point_cache_pipe_cli PROPERTIES LABELS cli TIMEOUT 120)
   add_test(NAME ddenc_targets_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ddenc_targets_test.sh
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/ddenc_targets_work)
