@@ -104,7 +104,7 @@ bool ChooseDestination(const std::string& output, const std::string& format_name
   }
   const ddc::Result<ddc::MeshFormat> format = ddc::ParseMeshFormat(format_name);
   if (!format.ok()) {
-    *error = "unknown --format '" + format_name + "' (valid: " + kFormats + ")";
+    *error = "unknown mesh format '" + format_name + "' (valid: " + kFormats + ")";
     return false;
   }
   if (by_path.ok()) {

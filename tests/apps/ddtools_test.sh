@@ -71,8 +71,8 @@ expect 1 "cannot be combined" "$ddenc" "$work/orig" -o "$work/x.ddm" --target-bp
 expect 1 "Excludes\|excludes" "$ddenc" "$work/orig" -o "$work/x.ddm" --target-bpfv 1 --target-kg 1
 expect 1 "selects no frames" "$dddec" "$work/a.ddm" -o "$work/x" --frames 8:5
 expect 1 "malformed --frames" "$dddec" "$work/a.ddm" -o "$work/x" --frames a:b
-"$ddenc" --help | grep -q "Exit status" || fail "--help lacks the exit codes"
-"$ddenc" --help | grep -q "Examples" || fail "--help lacks examples"
+grep -q "Exit status" <<<"$("$ddenc" --help)" || fail "--help lacks the exit codes"
+grep -q "Examples" <<<"$("$ddenc" --help)" || fail "--help lacks examples"
 for tool in "$ddenc" "$dddec" "$ddinfo" "$ddcmp"; do
   "$tool" --version | grep -q "ddcodec [0-9]" || fail "$tool --version"
 done
