@@ -21,6 +21,7 @@
 #include "base/parallel.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
+#include "mesh/copy_frames.h"
 
 namespace ddc::mesh {
 namespace {
@@ -489,13 +490,9 @@ Status WriteAnimationFolder(const AnimatedMesh& animation, const std::string& di
                             MeshFormat format, const WriteOptions& options) {
   const Status valid = ValidateAnimation(animation);
   if (!valid.ok()) return valid;
-  const size_t floats_per_frame = size_t{animation.num_vertices} * 3;
-  const FrameProducer copy = [&animation, floats_per_frame](uint32_t f, float* positions) {
-    std::copy_n(animation.frame(f), floats_per_frame, positions);
-    return OkStatus();
-  };
   return WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
-                              animation.frame_names, copy, dir, format, options);
+                              animation.frame_names, mesh::CopyFramesOf(animation), dir, format,
+                              options);
 }
 
 Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,

@@ -19,10 +19,7 @@ constexpr float kWrittenFramesPerSecond = 30.0f;
 
 Status ParseMddHeader(const unsigned char* data, size_t size, const std::string& path,
                       PointCacheLayout* layout) {
-  if (size < kCountBytes) {
-    return InvalidArgument(path + ": MDD file of " + std::to_string(size) +
-                           " bytes is shorter than its 8-byte header");
-  }
+  if (Status s = CheckHeaderFits(size, kCountBytes, "MDD", path); !s.ok()) return s;
   const int32_t num_frames = static_cast<int32_t>(LoadUint32(data, true));
   const int32_t num_points = static_cast<int32_t>(LoadUint32(data + 4, true));
   layout->big_endian = true;

@@ -19,10 +19,7 @@ constexpr size_t kHeaderBytes = 32;
 
 Status ParsePc2Header(const unsigned char* data, size_t size, const std::string& path,
                       PointCacheLayout* layout) {
-  if (size < kHeaderBytes) {
-    return InvalidArgument(path + ": PC2 file of " + std::to_string(size) +
-                           " bytes is shorter than its 32-byte header");
-  }
+  if (Status s = CheckHeaderFits(size, kHeaderBytes, "PC2", path); !s.ok()) return s;
   if (std::memcmp(data, kSignature, sizeof kSignature) != 0) {
     return InvalidArgument(path + ": not a PC2 file (no \"POINTCACHE2\" signature)");
   }

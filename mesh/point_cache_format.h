@@ -32,6 +32,11 @@ Status ParseMddHeader(const unsigned char* data, size_t size, const std::string&
 std::string Pc2Header(uint32_t num_points, uint32_t num_frames);
 std::string MddHeader(uint32_t num_points, uint32_t num_frames);
 
+// kInvalidArgument "PATH: FORMAT file of N bytes is shorter than its H-byte header" when
+// size < header_bytes.
+Status CheckHeaderFits(size_t size, size_t header_bytes, const char* format,
+                       const std::string& path);
+
 // The shared checks of both parsers: nonzero counts that fit the formats' int32, and a file
 // of exactly header_bytes + frames x points x 12 bytes (per_frame_header_bytes more per frame
 // before the positions: MDD's times). Overflow-safe.

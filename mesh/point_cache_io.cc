@@ -18,6 +18,7 @@
 
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
+#include "mesh/copy_frames.h"
 #include "mesh/file_buffer.h"
 #include "mesh/point_cache_format.h"
 
@@ -48,6 +49,14 @@ void AppendFloat32(std::string* out, float value, bool big_endian) {
   uint32_t bits;
   std::memcpy(&bits, &value, sizeof bits);
   AppendUint32(out, bits, big_endian);
+}
+
+Status CheckHeaderFits(size_t size, size_t header_bytes, const char* format,
+                       const std::string& path) {
+  if (size >= header_bytes) return OkStatus();
+  return InvalidArgument(path + ": " + format + " file of " + std::to_string(size) +
+                         " bytes is shorter than its " + std::to_string(header_bytes) +
+                         "-byte header");
 }
 
 Status CheckPointCacheSize(int32_t num_points, int32_t num_frames, size_t header_bytes,
@@ -257,13 +266,8 @@ Status WritePointCache(const AnimatedMesh& animation, const std::string& path,
                        PointCacheFormat format, bool overwrite) {
   const Status valid = ValidateAnimation(animation);
   if (!valid.ok()) return valid;
-  const size_t floats_per_frame = size_t{animation.num_vertices} * 3;
-  const FrameProducer copy = [&animation, floats_per_frame](uint32_t f, float* positions) {
-    std::copy_n(animation.frame(f), floats_per_frame, positions);
-    return OkStatus();
-  };
-  return WritePointCache(animation.num_vertices, animation.num_frames, copy, path, format,
-                         overwrite);
+  return WritePointCache(animation.num_vertices, animation.num_frames,
+                         mesh::CopyFramesOf(animation), path, format, overwrite);
 }
 
 Status WritePointCache(uint32_t num_vertices, uint32_t num_frames, const FrameProducer& produce,

@@ -2,6 +2,11 @@
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+# Numbers from --json output and their comparisons (awk: floating point).
+json_number() { grep -o "\"$1\":[-0-9.eE+]*" | head -1 | cut -d: -f2; }  # first "KEY":NUMBER
+within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a / b - 1; exit !(d <= t && d >= -t) }'; }
+below() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
+
 # expect CODE PATTERN COMMAND...: the command exits with CODE and its stderr matches PATTERN.
 expect() {
   local code="$1" pattern="$2"; shift 2

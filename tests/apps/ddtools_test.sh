@@ -10,9 +10,6 @@ rm -rf "$work"; mkdir -p "$work"
 ddgen="$bin/ddgen"; ddenc="$bin/ddenc"; dddec="$bin/dddec"; ddinfo="$bin/ddinfo"; ddcmp="$bin/ddcmp"
 # shellcheck source=tests/apps/cli_test_lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/cli_test_lib.sh"
-json_number() { grep -o "\"$1\":[-0-9.eE+]*" | head -1 | cut -d: -f2; }  # first "KEY":NUMBER
-within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a / b - 1; exit !(d <= t && d >= -t) }'; }
-below() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
 
 "$ddgen" "$work/orig" --kind tube --frames 40 --resolution 12 --seed 3 > /dev/null
 "$ddgen" "$work/other" --kind tube --frames 40 --resolution 10 --seed 3 > /dev/null

@@ -11,8 +11,6 @@ rm -rf "$work"; mkdir -p "$work"
 ddgen="$bin/ddgen"; ddenc="$bin/ddenc"; dddec="$bin/dddec"; ddinfo="$bin/ddinfo"; ddcmp="$bin/ddcmp"
 # shellcheck source=tests/apps/cli_test_lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/cli_test_lib.sh"
-json_number() { grep -o "\"$1\":[-0-9.eE+]*" | head -1 | cut -d: -f2; }  # first "KEY":NUMBER
-below() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
 
 "$ddgen" "$work/orig" --kind cloth --frames 20 --resolution 12 --seed 5 > /dev/null
 "$ddenc" "$work/orig" -o "$work/a.ddm" -q

@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -69,6 +70,49 @@ TEST_F(AtomicWriteTest, FailuresLeaveNothing) {
             StatusCode::kIoError);
   EXPECT_EQ(WriteFileAtomically(dir_, {1}, true).code(), StatusCode::kIoError);  // a folder
   EXPECT_EQ(WriteFileAtomically("", {1}, true).code(), StatusCode::kIoError);
+  EXPECT_TRUE(Entries().empty());
+}
+
+// Writes `text` into each temporary, as dddec's cache + base mesh writer does.
+std::function<Status(const std::vector<std::string>&)> WriteEach(const std::string& text) {
+  return [text](const std::vector<std::string>& temps) {
+    for (const std::string& temp : temps) std::ofstream(temp, std::ios::binary) << text;
+    return OkStatus();
+  };
+}
+
+TEST_F(AtomicWriteTest, FileSetIsWrittenWholeRefusedWhenAnyExistsAndReplacedWithForce) {
+  const std::vector<std::string> paths = {dir_ + "/out.pc2", dir_ + "/out.obj"};
+  ASSERT_TRUE(WriteFilesAtomically(paths, false, WriteEach("one")).ok());
+  EXPECT_EQ(Read(paths[0]), "one");
+  EXPECT_EQ(Read(paths[1]), "one");
+  EXPECT_EQ(Entries().size(), 2u);  // the two files, no hidden holder left
+  ::unlink(paths[0].c_str());
+  // One of the set exists: refused before writing, nothing created.
+  const Status refused = WriteFilesAtomically(paths, false, WriteEach("two"));
+  EXPECT_EQ(refused.code(), StatusCode::kIoError);
+  EXPECT_NE(refused.message().find("out.obj exists"), std::string::npos) << refused.ToString();
+  EXPECT_EQ(Entries(), std::vector<std::string>{"out.obj"});
+  ASSERT_TRUE(WriteFilesAtomically(paths, true, WriteEach("three")).ok());
+  EXPECT_EQ(Read(paths[0]), "three");
+  EXPECT_EQ(Read(paths[1]), "three");
+  EXPECT_EQ(Entries().size(), 2u);
+}
+
+TEST_F(AtomicWriteTest, FailedFileSetWriteLeavesNothing) {
+  const std::vector<std::string> paths = {dir_ + "/a.pc2", dir_ + "/a.obj"};
+  const Status failed = WriteFilesAtomically(paths, false, [](const std::vector<std::string>& t) {
+    std::ofstream(t[0]) << "half";
+    return Status(StatusCode::kCorruptData, "stream broke");
+  });
+  EXPECT_EQ(failed.code(), StatusCode::kCorruptData);
+  EXPECT_TRUE(Entries().empty());
+  // A writer that forgets a file is a bug, reported, and leaves nothing either.
+  const Status forgot = WriteFilesAtomically(paths, false, [](const std::vector<std::string>& t) {
+    std::ofstream(t[0]) << "only one";
+    return OkStatus();
+  });
+  EXPECT_EQ(forgot.code(), StatusCode::kInternal);
   EXPECT_TRUE(Entries().empty());
 }
 
