@@ -93,16 +93,42 @@ def _metric_options(keywords, owner):
     return options
 
 
-def read_animation(path, *, threads=0):
-    """Reads an animation: a folder with one OBJ, PLY or OFF file per frame (the input of
-    ddenc; frames in natural order of their names, which become ``frame_names``), or one mesh
+_POINT_CACHE_SUFFIXES = (".pc2", ".mdd")
+
+
+def read_animation(path, *, mesh=None, threads=0):
+    """Reads an animation, as ddenc does: a folder with one OBJ, PLY or OFF file per frame
+    (frames in natural order of their names, which become ``frame_names``); a point cache
+    (.pc2, .mdd) with ``mesh=`` the base mesh file that gives the connectivity; or one mesh
     file as a one-frame animation. Polygons are fan-triangulated.
 
     Returns an Animation with ``report``. Raises IoError (missing or unreadable path) or
-    InvalidInput (parse error, mismatched frames, NaN coordinate, ...), naming the file.
+    InvalidInput (parse error, mismatched frames or point counts, NaN coordinate, ...),
+    naming the file.
     """
-    positions, faces, names, report = _ddcodec.read_animation(str(path), threads)
+    path = str(path)
+    if mesh is not None:
+        positions, faces, names, report = _ddcodec.read_point_cache(path, str(mesh), threads)
+    elif path.lower().endswith(_POINT_CACHE_SUFFIXES):
+        raise ValueError(f"{path}: a point cache holds no faces: give mesh= (the base mesh "
+                         "file)")
+    else:
+        positions, faces, names, report = _ddcodec.read_animation(path, threads)
     return Animation(positions, faces, names, report)
+
+
+def write_point_cache(path, positions, *, format=None, overwrite=False):
+    """Writes the positions (an array or an Animation) as a point cache for Blender or 3ds
+    Max: ``format`` 'pc2' or 'mdd', by default from the path's extension. Positions are stored
+    as float32 exactly; the connectivity is not (write a base mesh with write_animation or
+    keep the original). All or nothing; an existing file is replaced only with
+    ``overwrite=True``."""
+    if isinstance(positions, Animation):
+        positions = positions.positions
+    positions = positions_array(positions)
+    if format is not None and not isinstance(format, str):
+        raise TypeError(f"format: expected str, got {type(format).__name__}")
+    _ddcodec.write_point_cache(str(path), positions, format or "", bool(overwrite))
 
 
 def write_animation(folder, positions, faces=None, *, frame_names=None, format="obj",

@@ -71,6 +71,39 @@ void WriteAnimationArrays(const std::string& dir, const PositionsArray& position
   ThrowIfError(status);
 }
 
+py::tuple ReadPointCacheFiles(const std::string& cache_path, const std::string& mesh_path,
+                              unsigned threads) {
+  ReadOptions options;
+  options.threads = threads;
+  Result<AnimationReadResult> read = [&] {
+    py::gil_scoped_release release;
+    return ReadPointCache(cache_path, mesh_path, options);
+  }();
+  AnimationReadResult result = ValueOrThrow(std::move(read));
+  const py::dict report = MeshReportDict(result.report);
+  py::tuple animation = AnimationTuple(std::move(result.animation));
+  return py::make_tuple(animation[0], animation[1], animation[2], report);
+}
+
+// The cache from the caller's positions, one frame copied at a time; format "" = from the
+// path's extension.
+void WritePointCacheArray(const std::string& path, const PositionsArray& positions,
+                          const std::string& format_name, bool overwrite) {
+  const PointCacheFormat format = ValueOrThrow(
+      format_name.empty() ? PointCacheFormatForPath(path) : ParsePointCacheFormat(format_name));
+  const FacesArray no_faces(std::vector<py::ssize_t>{0, 3});
+  const AnimationView view = ViewOfArrays(positions, no_faces, nullptr);
+  const FrameProducer produce = [&view](uint32_t f, float* out) {
+    std::copy_n(view.frame(f), size_t{view.num_vertices} * 3, out);
+    return OkStatus();
+  };
+  const Status status = [&] {
+    py::gil_scoped_release release;
+    return WritePointCache(view.num_vertices, view.num_frames, produce, path, format, overwrite);
+  }();
+  ThrowIfError(status);
+}
+
 py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t resolution,
                          uint64_t seed) {
   const ProceduralKind kind = ValueOrThrow(ParseProceduralKind(kind_name));
@@ -95,6 +128,13 @@ void RegisterAnimation(py::module_& m) {
         py::arg("faces").noconvert(), py::arg("frame_names"), py::arg("format"),
         py::arg("overwrite"), py::arg("threads"),
         "ddc::WriteAnimationFolder from arrays, one frame copied at a time.");
+  m.def("read_point_cache", &ReadPointCacheFiles, py::arg("cache"), py::arg("mesh"),
+        py::arg("threads"),
+        "read_point_cache(PC2/MDD file, base mesh file, threads) -> (positions, faces, "
+        "frame_names, report dict)");
+  m.def("write_point_cache", &WritePointCacheArray, py::arg("path"),
+        py::arg("positions").noconvert(), py::arg("format"), py::arg("overwrite"),
+        "ddc::WritePointCache from an array, one frame copied at a time.");
   m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),
         py::arg("seed"), "ddc::MakeProceduralAnimation -> (positions, faces, frame_names)");
   py::list kinds;

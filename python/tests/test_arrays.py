@@ -127,3 +127,14 @@ def test_write_then_read_gives_the_same_animation(tube, tmp_path):
         read = ddcodec.read_animation(folder)
         np.testing.assert_array_equal(read.positions, tube.positions)
         np.testing.assert_array_equal(read.faces, tube.faces)
+
+
+def test_point_cache_round_trip(tube, tmp_path):
+    ddcodec.write_animation(tmp_path / "base", tube)
+    for format in ("pc2", "mdd"):
+        cache = tmp_path / f"tube.{format}"
+        ddcodec.write_point_cache(cache, tube.positions)
+        read = ddcodec.read_animation(cache, mesh=tmp_path / "base" / "0000.obj")
+        np.testing.assert_array_equal(read.positions, tube.positions)
+        np.testing.assert_array_equal(read.faces, tube.faces)
+        assert read.report["num_frames"] == 30

@@ -139,3 +139,23 @@ def test_no_prefix_and_no_bit_flip_crashes_the_interpreter(stream):
             ddcodec.inspect(bytes(damaged))
         except ddcodec.Error:
             pass
+
+
+def test_point_cache_errors(tmp_path, tube):
+    cache = tmp_path / "a.pc2"
+    ddcodec.write_point_cache(cache, tube)
+    with pytest.raises(ddcodec.IoError):
+        ddcodec.write_point_cache(cache, tube)  # exists: overwrite=True replaces it
+    ddcodec.write_point_cache(cache, tube, overwrite=True)
+    with pytest.raises(ValueError, match="give mesh="):
+        ddcodec.read_animation(cache)
+    other = ddcodec.procedural("tube", frames=2, resolution=5)
+    ddcodec.write_animation(tmp_path / "base", other)
+    with pytest.raises(ddcodec.InvalidInput, match="a.pc2"):
+        ddcodec.read_animation(cache, mesh=tmp_path / "base" / "0000.obj")
+    cache.write_bytes(cache.read_bytes()[:-4])
+    ddcodec.write_animation(tmp_path / "own", tube, frame_names=[f"f{i:02d}" for i in range(30)])
+    with pytest.raises(ddcodec.InvalidInput, match="a.pc2"):
+        ddcodec.read_animation(cache, mesh=tmp_path / "own" / "f00.obj")
+    with pytest.raises(ddcodec.InvalidInput, match="pc3"):
+        ddcodec.write_point_cache(tmp_path / "x.pc3", tube)

@@ -89,3 +89,23 @@ def test_compare_is_what_ddcmp_reports(tools, cloth_folder, tmp_path):
     for key in ("kg", "sted", "rmse", "max_error"):
         assert report[key] == pytest.approx(printed[key], rel=1e-8), key
     assert report["frame_kg"].shape == (24,)
+
+
+def test_point_caches_are_what_the_tools_read_and_write(tools, cloth_folder, tmp_path):
+    stream = tmp_path / "a.ddm"
+    tools.run("ddenc", cloth_folder, "-o", stream, "--quiet")
+    data = stream.read_bytes()
+    decoded = ddcodec.decode(data)
+    for format in ("pc2", "mdd"):
+        cache = tmp_path / f"by_tool.{format}"
+        tools.run("dddec", stream, "-o", cache, "--quiet")  # the cache and by_tool.obj
+        mine = tmp_path / f"mine.{format}"
+        ddcodec.write_point_cache(mine, decoded)
+        assert mine.read_bytes() == cache.read_bytes()
+        read = ddcodec.read_animation(cache, mesh=tmp_path / "by_tool.obj")
+        np.testing.assert_array_equal(read.positions, decoded.positions)
+        np.testing.assert_array_equal(read.faces, decoded.faces)
+        again = tmp_path / f"again.{format}.ddm"
+        tools.run("ddenc", cache, "--mesh", tmp_path / "by_tool.obj", "-o", again, "--quiet")
+        assert ddcodec.encode(read)[0] == again.read_bytes()
+        (tmp_path / "by_tool.obj").unlink()
