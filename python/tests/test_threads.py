@@ -51,16 +51,23 @@ def test_python_runs_while_an_encode_runs(cloth):
 @pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
 def test_two_encodes_at_once_take_less_time_than_in_turn(cloth):
     expected = _encode(cloth)
-    start = time.monotonic()
-    serial = [_encode(cloth), _encode(cloth)]
-    serial_seconds = time.monotonic() - start
-    with ThreadPoolExecutor(2) as pool:
+    timings = []
+    # Up to three tries: another process on the machine can take a core for a while, but a
+    # held GIL fails every try.
+    for _ in range(3):
         start = time.monotonic()
-        parallel = list(pool.map(_encode, [cloth, cloth]))
-        parallel_seconds = time.monotonic() - start
-    assert serial == [expected, expected] and parallel == [expected, expected]
-    # Ideal is 0.5 on two idle cores; the GIL held throughout would give 1.0.
-    assert parallel_seconds < 0.8 * serial_seconds, (parallel_seconds, serial_seconds)
+        serial = [_encode(cloth), _encode(cloth)]
+        serial_seconds = time.monotonic() - start
+        with ThreadPoolExecutor(2) as pool:
+            start = time.monotonic()
+            parallel = list(pool.map(_encode, [cloth, cloth]))
+            parallel_seconds = time.monotonic() - start
+        assert serial == [expected, expected] and parallel == [expected, expected]
+        timings.append((parallel_seconds, serial_seconds))
+        # Ideal is 0.5 on two idle cores; the GIL held throughout would give 1.0.
+        if parallel_seconds < 0.8 * serial_seconds:
+            return
+    pytest.fail(f"two threads were not faster than one: (parallel, serial) seconds {timings}")
 
 
 def test_bytes_do_not_depend_on_threads(cloth):
