@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // ReadPointCache and WritePointCache: a PC2 / MDD file of positions beside a base mesh file
 // of connectivity. The layouts are in pc2_format.cc and mdd_format.cc.
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,7 +12,6 @@
 #include <limits>
 #include <new>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "base/status_builders.h"
@@ -21,6 +19,7 @@
 #include "mesh/copy_frames.h"
 #include "mesh/file_buffer.h"
 #include "mesh/point_cache_format.h"
+#include "mesh/temporary_file.h"
 
 namespace ddc::mesh {
 
@@ -90,12 +89,6 @@ Status CheckPointCacheSize(int32_t num_points, int32_t num_frames, size_t header
 
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string ErrnoText(int error) {
-  return std::error_code(error, std::generic_category()).message();
-}
-
 Result<AnimationReadResult> ReadCache(const std::string& cache_path, const std::string& mesh_path) {
   const Result<PointCacheFormat> format = PointCacheFormatForPath(cache_path);
   if (!format.ok()) return format.status();
@@ -137,27 +130,14 @@ Result<AnimationReadResult> ReadCache(const std::string& cache_path, const std::
   return result;
 }
 
-// Writes all of bytes to fd; errno on failure.
-bool WriteAll(int fd, const std::string& bytes) {
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    done += static_cast<size_t>(n);
-  }
-  return true;
-}
-
 // The frames into an open temporary file: the header, then each frame as produced.
 Status WriteFrames(int fd, uint32_t num_vertices, uint32_t num_frames, const FrameProducer& produce,
                    const std::string& path, PointCacheFormat format) {
   const bool big_endian = format == PointCacheFormat::kMdd;
   const std::string header = format == PointCacheFormat::kPc2 ? Pc2Header(num_vertices, num_frames)
                                                               : MddHeader(num_vertices, num_frames);
-  if (!WriteAll(fd, header)) return IoError("cannot write " + path + ": " + ErrnoText(errno));
+  if (!WriteAll(fd, header.data(), header.size()))
+    return IoError("cannot write " + path + ": " + ErrnoText(errno));
   const size_t floats_per_frame = size_t{num_vertices} * 3;
   std::vector<float> positions(floats_per_frame);
   std::string bytes;
@@ -172,9 +152,9 @@ Status WriteFrames(int fd, uint32_t num_vertices, uint32_t num_frames, const Fra
       }
       AppendFloat32(&bytes, positions[i], big_endian);
     }
-    if (!WriteAll(fd, bytes)) return IoError("cannot write " + path + ": " + ErrnoText(errno));
+    if (!WriteAll(fd, bytes.data(), bytes.size()))
+      return IoError("cannot write " + path + ": " + ErrnoText(errno));
   }
-  if (::fsync(fd) != 0) return IoError("cannot flush " + path + ": " + ErrnoText(errno));
   return OkStatus();
 }
 
@@ -189,42 +169,9 @@ Status WriteCache(uint32_t num_vertices, uint32_t num_frames, const FrameProduce
                            std::to_string(num_vertices) +
                            " vertices do not fit a point cache's int32 counts");
   }
-  std::error_code ec;
-  const fs::path target(path);
-  if (fs::is_directory(target, ec)) return IoError(path + " is a folder");
-  if (fs::exists(fs::symlink_status(target, ec)) && !overwrite) {
-    return IoError(path + " exists (not overwritten)");
-  }
-  const std::string parent = target.has_parent_path() ? target.parent_path().string() : ".";
-  const std::string base = parent + "/." + target.filename().string() + ".tmp-" +
-                           std::to_string(static_cast<long>(::getpid())) + "-";
-  std::string temp;
-  int fd = -1;
-  for (unsigned n = 0; n < 10000 && fd < 0; ++n) {
-    temp = base + std::to_string(n);
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) {
-      return IoError("cannot create a temporary file beside " + path + ": " + ErrnoText(errno));
-    }
-  }
-  if (fd < 0) return IoError("cannot find a free temporary name beside " + path);
-  Status status = WriteFrames(fd, num_vertices, num_frames, produce, path, format);
-  if (::close(fd) != 0 && status.ok()) {
-    status = IoError("cannot write " + path + ": " + ErrnoText(errno));
-  }
-  if (status.ok()) {
-    if (overwrite) {
-      if (::rename(temp.c_str(), path.c_str()) != 0) {
-        status = IoError("cannot rename into " + path + ": " + ErrnoText(errno));
-      }
-    } else if (::link(temp.c_str(), path.c_str()) != 0) {
-      // link(2) never replaces: a file created meanwhile is not clobbered.
-      status = errno == EEXIST ? IoError(path + " exists (not overwritten)")
-                               : IoError("cannot create " + path + ": " + ErrnoText(errno));
-    }
-  }
-  ::unlink(temp.c_str());  // after rename it is gone already; after link, a second name
-  return status;
+  return WriteFileViaTemporary(path, overwrite, [&](int fd) {
+    return WriteFrames(fd, num_vertices, num_frames, produce, path, format);
+  });
 }
 
 }  // namespace
