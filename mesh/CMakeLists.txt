@@ -5,6 +5,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   animation_writer.cc
   face_sink.cc
   file_buffer.cc
+  glb_writer.cc
   mdd_format.cc
   mesh_format.cc
   obj_parser.cc
@@ -13,4 +14,5 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   ply_parser.cc
   point_cache_io.cc
   procedural.cc
+  temporary_file.cc
   topology_report.cc)

@@ -224,6 +224,50 @@ DDC_EXPORT Status WritePointCache(uint32_t num_vertices, uint32_t num_frames,
                                   const FrameProducer& produce, const std::string& path,
                                   PointCacheFormat format, bool overwrite = false);
 
+// Options of WriteGltfAnimation.
+struct GltfWriteOptions {
+  // Frames per second: frame f is shown at f / fps seconds. Finite and positive.
+  double fps = 30.0;
+  bool overwrite = false;  // replace an existing file at the path
+};
+
+// The most frames WriteGltfAnimation writes: the weights animation holds F x (F - 1) floats
+// (16 MiB at this limit). Longer animations: a point cache, or a frame range.
+inline constexpr uint32_t kMaxGltfFrames = 2048;
+
+// Writes the animation as one binary glTF 2.0 file (.glb, any extension accepted) that
+// standard viewers play: one node, one mesh, one TRIANGLES primitive (indices UNSIGNED_SHORT
+// when V < 65536, else UNSIGNED_INT) whose POSITION is frame 0, and, for F > 1, F - 1 morph
+// targets (target f - 1 = frame f - frame 0, as float32) driven by one animation: a LINEAR
+// "weights" sampler with key times f / fps and one-hot weights (at key f only target f - 1
+// is 1; at key 0 all are 0), so that playback interpolates consecutive frames linearly.
+// mesh.weights are zeros. No normals, materials or names (viewers compute normals).
+// Precision: a viewer's position at key f, frame 0 + 1 * target, is computed in float32 and
+// equals frame f bit for bit when each coordinate of frame f and of frame 0 are within a
+// factor 2 of each other (same sign); otherwise it is within one ulp of the larger of the
+// two magnitudes (the displacement is chosen, among floats next to frame f - frame 0, to
+// reproduce frame f when one does). A single frame gives a static mesh without animation.
+// All or nothing: written into a hidden temporary sibling, flushed and renamed into place;
+// without overwrite an existing path is never replaced (also one created meanwhile).
+// Memory: frames are written as produced (one frame held); only the JSON part, the indices
+// and the weights are built in memory.
+// Errors: kInvalidArgument: ValidateAnimation fails; more than kMaxGltfFrames frames (the
+//   limit named); fps not finite and positive, or so large that key times repeat in float32;
+//   a non-finite produced coordinate (frame named). kIoError: the path exists and
+//   !options.overwrite, is a folder, its folder is missing, or it cannot be written (naming
+//   the path and the system error). Thread-safe for distinct paths.
+DDC_EXPORT Status WriteGltfAnimation(const AnimatedMesh& animation, const std::string& path,
+                                     const GltfWriteOptions& options = {});
+
+// WriteGltfAnimation for frames produced on demand (e.g. by ddc::FrameDecoder): produce is
+// called once per frame, in frame order, on the calling thread; a non-OK status from it
+// aborts the write (nothing left behind) and is returned. triangles: 3 indices per triangle,
+// each below num_vertices; counts nonzero. Same content, guarantees and errors as above.
+DDC_EXPORT Status WriteGltfAnimation(uint32_t num_vertices, uint32_t num_frames,
+                                     const std::vector<uint32_t>& triangles,
+                                     const FrameProducer& produce, const std::string& path,
+                                     const GltfWriteOptions& options = {});
+
 // Natural order of file names, as ReadAnimationFolder sorts them: digit runs compare by
 // numeric value ("2" < "10"), other characters bytewise; names equal in that sense
 // ("01" and "1") are ordered bytewise, so the order is total. Returns true when a < b.
