@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // dddec: decodes a .ddm stream (a file, or stdin for "-") into a folder of mesh files, one per
 // frame, named as the encoder's input frames were (or 0000, 0001, ... when the stream holds no
-// names), or into a point cache (PC2/MDD) with its base mesh beside it.
+// names), into a point cache (PC2/MDD) with its base mesh beside it, or into one binary glTF
+// file (.glb) whose morph targets replay the frames.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -21,7 +24,7 @@
 namespace {
 
 constexpr const char* kTool = "dddec";
-constexpr const char* kFormats = "obj, ply (binary LE), ply-ascii, ply-be, off; pc2, mdd";
+constexpr const char* kFormats = "obj, ply (binary LE), ply-ascii, ply-be, off; pc2, mdd; glb";
 using ddc::cli::ExitCode;
 using ddc::cli::Phase;
 
@@ -75,16 +78,30 @@ bool ParseFrameRange(const std::string& text, uint32_t num_frames, uint32_t* fir
 
 // Where the decoded frames go: a folder of mesh files, or a point cache plus its base mesh.
 struct Destination {
+  bool gltf = false;  // one .glb file
   bool point_cache = false;
   ddc::MeshFormat mesh_format = ddc::MeshFormat::kObj;  // folder only
   ddc::PointCacheFormat cache_format = ddc::PointCacheFormat::kPc2;
   std::string base_mesh;  // point cache only: OUT with its extension replaced by .obj
 };
 
-// --format (when given) or else OUT's extension decides: .pc2 / .mdd, or --format pc2|mdd,
-// make a point cache; anything else a folder. Returns false with *error on a usage error.
+bool HasGlbExtension(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string tail = path.substr(path.size() - 4);
+  std::transform(tail.begin(), tail.end(), tail.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return tail == ".glb";
+}
+
+// --format (when given) or else OUT's extension decides: .glb or --format glb make a glTF
+// file; .pc2 / .mdd, or --format pc2|mdd, a point cache; anything else a folder. Returns false with
+// *error on a usage error.
 bool ChooseDestination(const std::string& output, const std::string& format_name, bool format_given,
                        Destination* out, std::string* error) {
+  if (format_name == "glb" || (!format_given && HasGlbExtension(output))) {
+    out->gltf = true;
+    return true;
+  }
   const ddc::Result<ddc::PointCacheFormat> by_name = ddc::ParsePointCacheFormat(format_name);
   const ddc::Result<ddc::PointCacheFormat> by_path = ddc::PointCacheFormatForPath(output);
   if (by_name.ok() || (!format_given && by_path.ok())) {
@@ -142,12 +159,15 @@ int Main(int argc, char** argv) {
       "folder is written atomically (a temporary sibling folder renamed at the end).\n"
       "With -o OUT.pc2 or OUT.mdd (or --format pc2|mdd) it writes a point cache instead, and\n"
       "beside it the base mesh OUT.obj: the first decoded frame with the faces (the cache\n"
-      "holds positions only). Both files are written atomically, frame by frame."};
+      "holds positions only). Both files are written atomically, frame by frame.\n"
+      "With -o OUT.glb (or --format glb) it writes one binary glTF 2.0 file: frame 0 as the\n"
+      "mesh, the other frames as morph targets played by a weights animation at --fps."};
   app.footer(
       "Examples:\n"
       "  dddec anim.ddm -o decoded/\n"
       "  dddec anim.ddm -o decoded/ --format ply --frames 10:20 --force\n"
       "  dddec anim.ddm -o out.pc2                # out.pc2 + out.obj (also .mdd)\n"
+      "  dddec anim.ddm -o out.glb --fps 24       # glTF morph-target animation\n"
       "  ddenc frames/ -o - | dddec - -o decoded/ # through a pipe");
   std::string input;
   std::string output;
@@ -156,15 +176,21 @@ int Main(int argc, char** argv) {
   bool force = false;
   bool quiet = false;
   unsigned threads = 0;
+  double fps = 30.0;
   app.add_option("IN", input, ".ddm stream, or - for stdin")->required();
-  app.add_option("-o,--output", output,
-                 "output folder (must not exist or be empty, unless --force), or a .pc2 / .mdd "
-                 "point cache (its base mesh .obj beside it; neither may exist, unless --force)")
+  app.add_option(
+         "-o,--output", output,
+         "output folder (must not exist or be empty, unless --force), or a .pc2 / .mdd "
+         "point cache (its base mesh .obj beside it; neither may exist, unless --force), or a "
+         ".glb file")
       ->required();
   auto* format_opt = app.add_option("--format", format_name, kFormats)->capture_default_str();
   app.add_option("--frames", frames, "frame range A:B (0-based, B exclusive), A:, :B or A");
   app.add_flag("-f,--force", force, "replace an existing non-empty output folder");
   app.add_flag("-q,--quiet", quiet, "no progress line and no summary");
+  app.add_option("--fps", fps, "glb only: frames per second of the animation")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--threads", threads, "writer threads; 0 = all cores")->capture_default_str();
   ddc::cli::DecodeLimitOptions limit_options;
   ddc::cli::AddDecodeLimitOptions(&app, &limit_options);
@@ -176,7 +202,11 @@ int Main(int argc, char** argv) {
     return ddc::cli::Fail(kTool, ExitCode::kUsage, error);
   }
   // Refuse before decoding (the writers check again).
-  if (destination.point_cache) {
+  if (destination.gltf) {
+    if (const ddc::Status s = ddc::cli::CheckOutputFile(output, force); !s.ok()) {
+      return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
+    }
+  } else if (destination.point_cache) {
     for (const std::string& path : {output, destination.base_mesh}) {
       if (const ddc::Status s = ddc::cli::CheckOutputFile(path, force); !s.ok()) {
         return ddc::cli::Fail(kTool, s, Phase::kWriteOutput);
@@ -208,6 +238,12 @@ int Main(int argc, char** argv) {
       return ddc::cli::Fail(kTool, ExitCode::kUsage, error);
     }
     if (!note.empty()) std::fprintf(stderr, "%s: note: %s\n", kTool, note.c_str());
+  }
+  if (destination.gltf && count > ddc::kMaxGltfFrames) {
+    return ddc::cli::Fail(kTool, ExitCode::kUsage,
+                          "a .glb holds at most " + std::to_string(ddc::kMaxGltfFrames) +
+                              " frames (its weights grow as frames squared), the request has " +
+                              std::to_string(count) + ": use --frames or a point cache (.pc2)");
   }
   // Decoding proper (parse, solve) happens once here; frames are synthesized one at a time
   // by the writer threads, so the whole animation is never held in memory.
@@ -248,6 +284,16 @@ int Main(int argc, char** argv) {
   // The outputs go into a temporary sibling that replaces them only once complete; an
   // interrupt meanwhile removes it and leaves any old output as it was.
   ddc::cli::RunWithProgress(&progress, "writing", nullptr, [&] {
+    if (destination.gltf) {
+      written = ddc::cli::WriteFilesAtomically(
+          {output}, force, [&](const std::vector<std::string>& temps) {
+            ddc::GltfWriteOptions gltf_options;
+            gltf_options.fps = fps;
+            return ddc::WriteGltfAnimation(decoder.num_vertices(), count, decoder.triangles(),
+                                           produce, temps[0], gltf_options);
+          });
+      return;
+    }
     if (destination.point_cache) {
       written = ddc::cli::WriteFilesAtomically(
           {output, destination.base_mesh}, force, [&](const std::vector<std::string>& temps) {
@@ -265,9 +311,11 @@ int Main(int argc, char** argv) {
   progress.Done("writing", output);
   if (!quiet) {
     const std::string what =
-        destination.point_cache ? std::string(ddc::PointCacheFormatName(destination.cache_format)) +
-                                      " point cache, base mesh " + destination.base_mesh
-                                : ddc::MeshFormatName(destination.mesh_format);
+        destination.gltf ? "glTF binary (morph targets at " + std::to_string(fps) + " fps)"
+        : destination.point_cache
+            ? std::string(ddc::PointCacheFormatName(destination.cache_format)) +
+                  " point cache, base mesh " + destination.base_mesh
+            : ddc::MeshFormatName(destination.mesh_format);
     std::printf(
         "%s: %s -> %s: %u frames (%u..%u of %u) x %u vertices, %zu triangles, as %s "
         "(decode %.2f s, synthesize and write %.2f s)\n",

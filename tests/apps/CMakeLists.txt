@@ -66,3 +66,11 @@ if(TARGET ddgen AND TARGET ddenc AND TARGET dddec AND TARGET ddmeshinfo AND TARG
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/no_data_loss_work)
   set_tests_properties(no_data_loss_cli PROPERTIES LABELS cli TIMEOUT 300)
 endif()
+if(TARGET ddgen AND TARGET ddenc AND TARGET dddec)
+  # dddec -o x.glb, checked by the Khronos glTF-Validator (npm; skipped when unavailable).
+  add_test(NAME gltf_output_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_output_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_BINARY_DIR}/gltf-validator
+      ${CMAKE_CURRENT_BINARY_DIR}/gltf_output_work)
+  set_tests_properties(gltf_output_cli PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
