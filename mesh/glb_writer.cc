@@ -150,23 +150,6 @@ void AppendFloat(std::string* out, float value) {
   AppendUint32(out, bits);
 }
 
-// The float32 displacement d from `base` that makes base + d (as a viewer computes it in
-// float32) closest to `target`: target - base rounded, or one of its float neighbours.
-float Displacement(float target, float base) {
-  float best = target - base;
-  float best_error = std::fabs((base + best) - target);
-  float up = best, down = best;
-  for (int step = 0; step < 2 && best_error != 0.0f; ++step) {
-    up = std::nextafter(up, std::numeric_limits<float>::infinity());
-    down = std::nextafter(down, -std::numeric_limits<float>::infinity());
-    for (const float d : {up, down}) {
-      const float error = std::fabs((base + d) - target);
-      if (error < best_error) best = d, best_error = error;
-    }
-  }
-  return best;
-}
-
 // The index, key time and weight data that precede the frames in the BIN chunk.
 std::string StaticBinData(const GlbLayout& l, const std::vector<uint32_t>& triangles,
                           const std::vector<float>& times) {
@@ -267,7 +250,8 @@ Status WriteGlb(int fd, const GlbLayout& l, const std::vector<uint32_t>& triangl
         return InvalidArgument("frame " + std::to_string(f) + ", vertex " + std::to_string(i / 3) +
                                ": coordinate is NaN or infinite");
       }
-      const float value = f == 0 ? positions[i] : Displacement(positions[i], frame0[i]);
+      // Rounded once; a viewer's frame0 + 1 * value rounds again (bounds in the header).
+      const float value = f == 0 ? positions[i] : positions[i] - frame0[i];
       if (!std::isfinite(value)) {
         return InvalidArgument("frame " + std::to_string(f) + ", vertex " + std::to_string(i / 3) +
                                ": displacement from frame 0 overflows float32");

@@ -243,19 +243,22 @@ inline constexpr uint32_t kMaxGltfFrames = 2048;
 // is 1; at key 0 all are 0), so that playback interpolates consecutive frames linearly.
 // mesh.weights are zeros. No normals, materials or names (viewers compute normals).
 // Precision: a viewer's position at key f, frame 0 + 1 * target, is computed in float32 and
-// equals frame f bit for bit when each coordinate of frame f and of frame 0 are within a
-// factor 2 of each other (same sign); otherwise it is within one ulp of the larger of the
-// two magnitudes (the displacement is chosen, among floats next to frame f - frame 0, to
-// reproduce frame f when one does). A single frame gives a static mesh without animation.
+// equals frame f bit for bit where a coordinate of frame f and of frame 0 are within a factor
+// 2 of each other (same sign: Sterbenz), and is otherwise within one ulp of the larger of the
+// two magnitudes (the displacement is frame f - frame 0 rounded to float32).
+// A single frame gives a static mesh without animation.
 // All or nothing: written into a hidden temporary sibling, flushed and renamed into place;
 // without overwrite an existing path is never replaced (also one created meanwhile).
-// Memory: frames are written as produced (one frame held); only the JSON part, the indices
-// and the weights are built in memory.
-// Errors: kInvalidArgument: ValidateAnimation fails; more than kMaxGltfFrames frames (the
-//   limit named); fps not finite and positive, or so large that key times repeat in float32;
-//   a non-finite produced coordinate (frame named). kIoError: the path exists and
-//   !options.overwrite, is a folder, its folder is missing, or it cannot be written (naming
-//   the path and the system error). Thread-safe for distinct paths.
+// Memory: frames are written as produced, holding frame 0 and the current one; the JSON part,
+// the indices and the weights are built in memory.
+// Errors:
+//   kInvalidArgument: ValidateAnimation fails; more than kMaxGltfFrames frames (the limit
+//     named); fps not finite and positive, or so large that key times repeat in float32; a
+//     file above the format's 4 GiB; a non-finite produced coordinate, or a displacement from
+//     frame 0 that overflows float32 (frame and vertex named).
+//   kIoError: the path exists and !options.overwrite, is a folder, its folder is missing, or
+//     it cannot be written (naming the path and the system error).
+// Thread-safe for distinct paths.
 DDC_EXPORT Status WriteGltfAnimation(const AnimatedMesh& animation, const std::string& path,
                                      const GltfWriteOptions& options = {});
 
