@@ -129,6 +129,11 @@ bool ChooseDestination(const std::string& output, const std::string& format_name
              " names a point cache (use --format pc2 or mdd, or another output name)";
     return false;
   }
+  if (HasGlbExtension(output)) {
+    *error = "--format " + format_name + " writes a folder, but -o " + output +
+             " names a glTF file (use --format glb, or another output name)";
+    return false;
+  }
   out->mesh_format = format.value();
   return true;
 }

@@ -31,6 +31,7 @@ cmp -s "$work/a.glb" "$work/a.orig" || fail "a refused dddec changed a.glb"
 cmp -s "$work/a.glb" "$work/b.bin" || fail "--force did not replace a.glb"
 expect 4 "no-such-folder" "$dddec" "$work/a.ddm" -o "$work/no-such-folder/x.glb"
 [ ! -e "$work/no-such-folder" ] || fail "a failed dddec created no-such-folder"
+expect 1 "names a glTF file" "$dddec" "$work/a.ddm" -o "$work/c.glb" --format obj
 expect 1 "fps" "$dddec" "$work/a.ddm" -o "$work/c.glb" --fps 0
 expect 1 "fps" "$dddec" "$work/a.ddm" -o "$work/c.glb" --fps -3
 "$ddgen" "$work/long" --kind tube --frames 2049 --resolution 4 > /dev/null
