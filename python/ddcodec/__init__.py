@@ -14,6 +14,7 @@ Reading and writing
     read_animation(cache, mesh=m)   a PC2/MDD point cache with its base mesh
     write_animation(folder, anim)   one file per frame (OBJ, PLY, OFF), all or nothing
     write_point_cache(path, anim)   a PC2/MDD point cache (Blender, 3ds Max)
+    write_gltf(path, anim, fps=30)  a .glb with the frames as morph targets (web viewers)
     procedural(kind, frames=60)     generated animations: tube, cloth, two-component, sphere
                                     (what ddgen writes)
 
@@ -54,13 +55,15 @@ from ._errors import (CorruptStream, Error, InternalError, InvalidInput, IoError
                       LimitExceeded, NumericalFailure, ResourceExhausted, StatusCode,
                       TruncatedStream, UnsupportedVersion)
 from ._api import (Animation, FrameDecoder, compare, decode, encode, inspect, laplacians, peek,
-                   presets, procedural, read_animation, write_animation, write_point_cache)
+                   presets, procedural, read_animation, write_animation, write_gltf,
+                   write_point_cache)
 from ._ddcodec import (DecoderLimits, EncoderOptions, MetricOptions, RateControlOptions,
                        StedOptions, __version__, mesh_formats, procedural_kinds)
 
 __all__ = [
     "Animation", "FrameDecoder", "compare", "decode", "encode", "inspect", "laplacians", "peek",
-    "presets", "procedural", "read_animation", "write_animation", "write_point_cache",
+    "presets", "procedural", "read_animation", "write_animation", "write_gltf",
+    "write_point_cache",
     "DecoderLimits",
     "EncoderOptions", "MetricOptions", "RateControlOptions", "StedOptions", "mesh_formats",
     "procedural_kinds", "Error", "InvalidInput", "IoError", "CorruptStream", "TruncatedStream",

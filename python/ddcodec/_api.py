@@ -131,6 +131,18 @@ def write_point_cache(path, positions, *, format=None, overwrite=False):
     _ddcodec.write_point_cache(str(path), positions, format or "", bool(overwrite))
 
 
+def write_gltf(path, positions, faces=None, *, fps=30, overwrite=False):
+    """Writes the animation (an Animation, or positions and faces) as one binary glTF 2.0
+    file (.glb) that three.js, Blender and the Khronos viewer play: frame 0 as the mesh, each
+    later frame as a morph target, one weights animation with frame f at f / ``fps`` s. At
+    most 2048 frames (InvalidInput beyond; use write_point_cache). All or nothing; an
+    existing file is replaced only with ``overwrite=True``."""
+    positions, faces, _ = _animation_arguments(positions, faces, None)
+    positions = positions_array(positions)
+    faces = faces_array(faces)
+    _ddcodec.write_gltf(str(path), positions, faces, float(fps), bool(overwrite))
+
+
 def write_animation(folder, positions, faces=None, *, frame_names=None, format="obj",
                     overwrite=False, threads=0):
     """Writes one mesh file per frame into ``folder`` (format: obj, ply, ply-ascii, ply-be,

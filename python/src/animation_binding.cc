@@ -104,6 +104,26 @@ void WritePointCacheArray(const std::string& path, const PositionsArray& positio
   ThrowIfError(status);
 }
 
+// The glTF binary from the caller's arrays, one frame copied at a time.
+void WriteGltfArrays(const std::string& path, const PositionsArray& positions,
+                     const FacesArray& faces, double fps, bool overwrite) {
+  const AnimationView view = ViewOfArrays(positions, faces, nullptr);
+  const std::vector<uint32_t> triangles(view.triangles, view.triangles + view.num_triangles * 3);
+  GltfWriteOptions options;
+  options.fps = fps;
+  options.overwrite = overwrite;
+  const FrameProducer produce = [&view](uint32_t f, float* out) {
+    std::copy_n(view.frame(f), size_t{view.num_vertices} * 3, out);
+    return OkStatus();
+  };
+  const Status status = [&] {
+    py::gil_scoped_release release;
+    return WriteGltfAnimation(view.num_vertices, view.num_frames, triangles, produce, path,
+                              options);
+  }();
+  ThrowIfError(status);
+}
+
 py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t resolution,
                          uint64_t seed) {
   const ProceduralKind kind = ValueOrThrow(ParseProceduralKind(kind_name));
@@ -135,6 +155,9 @@ void RegisterAnimation(py::module_& m) {
   m.def("write_point_cache", &WritePointCacheArray, py::arg("path"),
         py::arg("positions").noconvert(), py::arg("format"), py::arg("overwrite"),
         "ddc::WritePointCache from an array, one frame copied at a time.");
+  m.def("write_gltf", &WriteGltfArrays, py::arg("path"), py::arg("positions").noconvert(),
+        py::arg("faces").noconvert(), py::arg("fps"), py::arg("overwrite"),
+        "ddc::WriteGltfAnimation from arrays, one frame copied at a time.");
   m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),
         py::arg("seed"), "ddc::MakeProceduralAnimation -> (positions, faces, frame_names)");
   py::list kinds;

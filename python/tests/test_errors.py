@@ -159,3 +159,19 @@ def test_point_cache_errors(tmp_path, tube):
         ddcodec.read_animation(cache, mesh=tmp_path / "own" / "f00.obj")
     with pytest.raises(ddcodec.InvalidInput, match="pc3"):
         ddcodec.write_point_cache(tmp_path / "x.pc3", tube)
+
+
+def test_gltf_errors(tmp_path, tube):
+    path = tmp_path / "a.glb"
+    ddcodec.write_gltf(path, tube)
+    with pytest.raises(ddcodec.IoError, match="exists"):
+        ddcodec.write_gltf(path, tube)
+    ddcodec.write_gltf(path, tube, fps=12, overwrite=True)
+    with pytest.raises(ddcodec.InvalidInput, match="fps"):
+        ddcodec.write_gltf(tmp_path / "b.glb", tube, fps=0)
+    long = ddcodec.procedural("tube", frames=2049, resolution=4)
+    with pytest.raises(ddcodec.InvalidInput, match="2048"):
+        ddcodec.write_gltf(tmp_path / "c.glb", long)
+    with pytest.raises(ddcodec.IoError):
+        ddcodec.write_gltf(tmp_path / "missing" / "d.glb", tube)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.glb"]

@@ -109,3 +109,15 @@ def test_point_caches_are_what_the_tools_read_and_write(tools, cloth_folder, tmp
         tools.run("ddenc", cache, "--mesh", tmp_path / "by_tool.obj", "-o", again, "--quiet")
         assert ddcodec.encode(read)[0] == again.read_bytes()
         (tmp_path / "by_tool.obj").unlink()
+
+
+def test_gltf_is_what_dddec_writes(tools, cloth_folder, tmp_path):
+    stream = tmp_path / "a.ddm"
+    tools.run("ddenc", cloth_folder, "-o", stream, "--quiet")
+    decoded = ddcodec.decode(stream.read_bytes())
+    by_tool = tmp_path / "by_tool.glb"
+    tools.run("dddec", stream, "-o", by_tool, "--fps", "24", "--quiet")
+    mine = tmp_path / "mine.glb"
+    ddcodec.write_gltf(mine, decoded, fps=24)
+    assert mine.read_bytes() == by_tool.read_bytes()
+    assert mine.read_bytes()[:4] == b"glTF"
