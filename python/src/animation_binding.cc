@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -49,26 +50,42 @@ py::tuple ReadAnimationPath(const std::string& path, unsigned threads) {
   return py::make_tuple(animation[0], animation[1], animation[2], report);
 }
 
+// Frames are copied out of the caller's array one at a time, as the writer asks for them.
+FrameProducer CopyFramesOf(const AnimationView& view) {
+  return [&view](uint32_t f, float* out) {
+    std::copy_n(view.frame(f), size_t{view.num_vertices} * 3, out);
+    return OkStatus();
+  };
+}
+
+std::vector<uint32_t> TrianglesOf(const AnimationView& view) {
+  return std::vector<uint32_t>(view.triangles, view.triangles + view.num_triangles * 3);
+}
+
+// Runs a writer with the GIL released (it only reads the caller's arrays); throws its error.
+void WriteWithoutGil(const std::function<Status()>& write) {
+  Status status;
+  {
+    py::gil_scoped_release release;
+    status = write();
+  }
+  ThrowIfError(status);
+}
+
 void WriteAnimationArrays(const std::string& dir, const PositionsArray& positions,
                           const FacesArray& faces, const std::vector<std::string>& frame_names,
                           const std::string& format_name, bool overwrite, unsigned threads) {
   const MeshFormat format = ValueOrThrow(ParseMeshFormat(format_name));
   const AnimationView view = ViewOfArrays(positions, faces, nullptr);
-  const std::vector<uint32_t> triangles(view.triangles, view.triangles + view.num_triangles * 3);
+  const std::vector<uint32_t> triangles = TrianglesOf(view);
   WriteOptions options;
   options.overwrite = overwrite;
   options.threads = threads;
-  // Frames are copied out of the caller's array one at a time, as the writer asks for them.
-  const FrameProducer produce = [&view](uint32_t f, float* out) {
-    std::copy_n(view.frame(f), size_t{view.num_vertices} * 3, out);
-    return OkStatus();
-  };
-  const Status status = [&] {
-    py::gil_scoped_release release;
+  const FrameProducer produce = CopyFramesOf(view);
+  WriteWithoutGil([&] {
     return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names, produce,
                                 dir, format, options);
-  }();
-  ThrowIfError(status);
+  });
 }
 
 py::tuple ReadPointCacheFiles(const std::string& cache_path, const std::string& mesh_path,
@@ -93,35 +110,23 @@ void WritePointCacheArray(const std::string& path, const PositionsArray& positio
       format_name.empty() ? PointCacheFormatForPath(path) : ParsePointCacheFormat(format_name));
   const FacesArray no_faces(std::vector<py::ssize_t>{0, 3});
   const AnimationView view = ViewOfArrays(positions, no_faces, nullptr);
-  const FrameProducer produce = [&view](uint32_t f, float* out) {
-    std::copy_n(view.frame(f), size_t{view.num_vertices} * 3, out);
-    return OkStatus();
-  };
-  const Status status = [&] {
-    py::gil_scoped_release release;
+  const FrameProducer produce = CopyFramesOf(view);
+  WriteWithoutGil([&] {
     return WritePointCache(view.num_vertices, view.num_frames, produce, path, format, overwrite);
-  }();
-  ThrowIfError(status);
+  });
 }
 
 // The glTF binary from the caller's arrays, one frame copied at a time.
 void WriteGltfArrays(const std::string& path, const PositionsArray& positions,
                      const FacesArray& faces, double fps, bool overwrite) {
-  const AnimationView view = ViewOfArrays(positions, faces, nullptr);
-  const std::vector<uint32_t> triangles(view.triangles, view.triangles + view.num_triangles * 3);
   GltfWriteOptions options;
   options.fps = fps;
   options.overwrite = overwrite;
-  const FrameProducer produce = [&view](uint32_t f, float* out) {
-    std::copy_n(view.frame(f), size_t{view.num_vertices} * 3, out);
-    return OkStatus();
-  };
-  const Status status = [&] {
-    py::gil_scoped_release release;
-    return WriteGltfAnimation(view.num_vertices, view.num_frames, triangles, produce, path,
-                              options);
-  }();
-  ThrowIfError(status);
+  const AnimationView view = ViewOfArrays(positions, faces, nullptr);
+  WriteWithoutGil([&] {
+    return WriteGltfAnimation(view.num_vertices, view.num_frames, TrianglesOf(view),
+                              CopyFramesOf(view), path, options);
+  });
 }
 
 py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t resolution,
