@@ -40,7 +40,9 @@ using ddc::cli::Phase;
 // The flags every stage reads as given.
 struct Flags {
   std::string input;
-  std::string mesh;  // --mesh: the base mesh of a point-cache input
+  std::string mesh;           // --mesh: the base mesh of a point-cache input
+  ddc::GltfReadOptions gltf;  // --animation, --fps: a .glb / .gltf input
+  bool gltf_options_given = false;
   std::string output;
   bool force = false;
   bool quiet = false;
@@ -79,6 +81,7 @@ struct CommandLine {
 struct Request {
   Flags flags;
   bool point_cache = false;       // the input is a .pc2 / .mdd file read against flags.mesh
+  bool gltf = false;              // the input is a .glb / .gltf animation
   bool stream_to_stdout = false;  // -o -
   ddc::EncoderOptions options;    // the base options of rate control when targeted
   bool targeted = false;
@@ -129,15 +132,27 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
       "  ddenc frames/ -o anim.ddm --target-kg 0.5 --json\n"
       "  ddenc frames/ -o anim.ddm --basis-size 55 --basis-bits 14 --delta-step 0.002 --force\n"
       "  ddenc cache.pc2 --mesh base.obj -o anim.ddm     # point cache (also .mdd)\n"
+      "  ddenc anim.glb --animation walk -o anim.ddm     # glTF 2.0 (also .gltf)\n"
       "  ddenc frames/ -o - | dddec - -o decoded/        # through a pipe");
 
   ddc::EncoderOptions& options = line->options;
   ddc::RateControlOptions& rc = line->rc;
   app.add_option("INPUT", line->flags.input,
-                 "folder of mesh frames, or a .pc2 / .mdd point cache (with --mesh)")
+                 "folder of mesh frames, a .pc2 / .mdd point cache (with --mesh), or a .glb / "
+                 ".gltf animation")
       ->required();
   app.add_option("--mesh", line->flags.mesh,
                  "base mesh (OBJ/PLY/OFF) giving a point cache's connectivity");
+  auto* animation_opt =
+      app.add_option("--animation", line->flags.gltf.animation,
+                     "glTF input: the animation to read, by name or index (default: the first)");
+  auto* fps_opt = app.add_option("--fps", line->flags.gltf.fps,
+                                 "glTF input: sample at N frames per second (default: at the "
+                                 "keyframe times, or 30 when they exceed 10000)")
+                      ->check(CLI::NonNegativeNumber);
+  app.callback([line, animation_opt, fps_opt] {
+    line->flags.gltf_options_given = animation_opt->count() > 0 || fps_opt->count() > 0;
+  });
   app.add_option("-o,--output", line->flags.output, "output .ddm file, or - for stdout")
       ->required();
   app.add_flag("-f,--force", line->flags.force, "replace an existing output file");
@@ -282,6 +297,12 @@ int CheckRateControl(const CommandLine& line, const ddc::EncoderOptions& options
 int CheckInputAndOutput(const Flags& flags, const ddc::cli::FailureReport& fail, Request* request) {
   request->point_cache =
       ddc::PointCacheFormatForPath(flags.input).ok() && !ddc::cli::IsDirectory(flags.input);
+  request->gltf = ddc::IsGltfPath(flags.input) && !ddc::cli::IsDirectory(flags.input);
+  if (!request->gltf && flags.gltf_options_given) {
+    return fail(ExitCode::kUsage,
+                "--animation and --fps are only for a glTF input (.glb / .gltf); " + flags.input +
+                    " is not one");
+  }
   if (request->point_cache && flags.mesh.empty()) {
     return fail(ExitCode::kUsage, "point cache input " + flags.input +
                                       " needs --mesh BASE (an OBJ/PLY/OFF file with its faces)");
@@ -361,9 +382,13 @@ ddc::Status ReadInput(Request* request, ddc::cli::Progress* progress, Input* inp
   read_options.threads = request->options.threads;
   std::optional<ddc::Result<ddc::AnimationReadResult>> read;
   ddc::cli::RunWithProgress(progress, "reading", nullptr, [&] {
-    read.emplace(request->point_cache
-                     ? ddc::ReadPointCache(request->flags.input, request->flags.mesh, read_options)
-                     : ddc::ReadAnimationFolder(request->flags.input, read_options));
+    if (request->gltf) {
+      read.emplace(ddc::ReadGltfAnimation(request->flags.input, request->flags.gltf));
+    } else if (request->point_cache) {
+      read.emplace(ddc::ReadPointCache(request->flags.input, request->flags.mesh, read_options));
+    } else {
+      read.emplace(ddc::ReadAnimationFolder(request->flags.input, read_options));
+    }
   });
   if (!read->ok()) return read->status();
   input->animation = std::move(read->value().animation);

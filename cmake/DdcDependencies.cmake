@@ -6,6 +6,12 @@ find_package(draco REQUIRED CONFIG)
 find_package(zstd REQUIRED CONFIG)
 find_package(XXHASH REQUIRED)
 find_package(Threads REQUIRED)
+# glTF parsing for mesh/ (ReadGltfAnimation): tinygltf's implementation is compiled into
+# mesh/gltf_tinygltf.cc with hidden symbols rather than linked from Debian's libtinygltf.so,
+# because libdraco.so exports its own, older tinygltf under the same symbol names (the two
+# clash at run time). Only its header (and nlohmann/json.hpp, which it includes) is needed.
+find_package(TinyGLTF REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
 if(DDC_WITH_CHOLMOD)
   find_package(CHOLMOD REQUIRED)
 endif()

@@ -1,11 +1,21 @@
-# mesh/: animation files (OBJ, PLY, OFF folders; PC2, MDD point caches), topology report,
-# procedural animations.
+# mesh/: animation files (OBJ, PLY, OFF folders; PC2, MDD point caches; glTF 2.0 animations),
+# topology report, procedural animations.
 ddc_add_layer(NAME mesh DEPENDS base SOURCES
   animation_reader.cc
   animation_writer.cc
   face_sink.cc
   file_buffer.cc
   glb_writer.cc
+  gltf_accessor.cc
+  gltf_draco.cc
+  gltf_evaluate.cc
+  gltf_load.cc
+  gltf_math.cc
+  gltf_reader.cc
+  gltf_sampler.cc
+  gltf_scene.cc
+  gltf_tinygltf.cc
+  gltf_weld.cc
   mdd_format.cc
   mesh_format.cc
   obj_parser.cc
@@ -16,3 +26,5 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   procedural.cc
   temporary_file.cc
   topology_report.cc)
+# tinygltf's own implementation: its warnings are not ours to fix.
+set_source_files_properties(gltf_tinygltf.cc PROPERTIES COMPILE_OPTIONS "-w")

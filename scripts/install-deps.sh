@@ -10,11 +10,12 @@ packages=(
   libdraco-dev draco     # Edgebreaker connectivity coding; draco_encoder for the baseline
   libzstd-dev zstd       # metadata chunk compression; zstd baseline
   libxxhash-dev          # XXH64 chunk checksums
+  libtinygltf-dev        # glTF 2.0 parsing (mesh/gltf_*.cc; header only, see DdcDependencies.cmake)
   libcli11-dev           # command-line parsing for the tools
   libspectra-dev         # Lanczos condition-number estimates
   libcgal-dev            # Delaunay triangulation for bench/experiments (header-only, with GMP/Boost)
   libgtest-dev libbenchmark-dev
-  nlohmann-json3-dev     # reading the golden files' expected.json in tests
+  nlohmann-json3-dev     # JSON for tinygltf (mesh/) and the golden files' expected.json in tests
   clang-14 libclang-rt-14-dev  # libFuzzer targets
   clang-format-14        # the format check (scripts/check-format.sh, ctest "format")
   python3-numpy python3-matplotlib  # bench scripts (run with /usr/bin/python3)

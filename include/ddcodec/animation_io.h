@@ -62,6 +62,12 @@ struct MeshReport {
 struct AnimationReadResult {
   AnimatedMesh animation;
   MeshReport report;
+  // ReadGltfAnimation only (empty for every other reader): face_group[t] is the index, in
+  // reading order, of the glTF primitive triangle t came from; welded_vertex_of_input[i] is
+  // the vertex of `animation` that input vertex i (primitives' vertices concatenated in
+  // reading order) became, so a writer can give back every input vertex in its order.
+  std::vector<uint32_t> face_group;
+  std::vector<uint32_t> welded_vertex_of_input;
 };
 
 struct ReadOptions {
@@ -270,6 +276,49 @@ DDC_EXPORT Status WriteGltfAnimation(uint32_t num_vertices, uint32_t num_frames,
                                      const std::vector<uint32_t>& triangles,
                                      const FrameProducer& produce, const std::string& path,
                                      const GltfWriteOptions& options = {});
+
+struct GltfReadOptions {
+  // The animation to sample: its name, or its decimal index when no animation has that name;
+  // empty = the first.
+  std::string animation;
+  // > 0: sample at start + k / fps (k = 0, 1, ...) up to the animation's end. 0: at the union
+  // of the animation's keyframe times (sorted, deduplicated), or at 30 fps when that union
+  // holds more than 10 000 times.
+  double fps = 0;
+};
+
+// Reads a glTF 2.0 animation (.glb, or .gltf with external or data-URI buffers) and samples
+// it into an AnimatedMesh, evaluated per the glTF 2.0 specification:
+//   Geometry: the meshes of the default scene's nodes (scene 0 without one; every root node
+//   without scenes), depth first in node order, each mesh's primitives in order; only mode 4
+//   (triangles, indexed or not) is accepted. KHR_draco_mesh_compression primitives are decoded
+//   with Draco (their morph targets stay plain accessors, in the decoded vertex order).
+//   Sparse and normalized integer accessors are read as the spec defines them.
+//   Morph targets: position displacements weighted by the node's (else the mesh's) default
+//   weights, overridden by the animation's "weights" channels. Skins: linear blend skinning
+//   with joint matrices = global(joint) * inverseBindMatrix over JOINTS_0/WEIGHTS_0 (and
+//   _1); a skinned mesh ignores its node's transform, other meshes get their node's global
+//   transform. Node TRS channels animate the hierarchy. Samplers: LINEAR (slerp for
+//   rotations), STEP, CUBICSPLINE; times outside the keys clamp to the first / last key.
+//   Welding: input vertices whose positions are bit-identical (float32) in every frame become
+//   one vertex, so triangle soups get connectivity; welded vertices are numbered in order of
+//   first appearance. face_group and welded_vertex_of_input are filled (see above).
+//   frame_names is empty; report is AnalyzeAnimation's of the welded mesh, with bytes_read.
+// Errors (each message names the file, and the element: "animation 'walk'", "mesh 0
+// primitive 1", "accessor 3", ...):
+//   kIoError: the file or an external buffer is missing or unreadable.
+//   kInvalidArgument: not valid glTF / truncated .glb; no animation, or none by that name or
+//     index; no triangle primitive; a non-triangle primitive mode; a primitive without
+//     POSITION; accessors out of their buffers or of an unsupported type; morph target counts
+//     that differ between primitives of one mesh; a weights channel whose size does not fit;
+//     an undecodable Draco primitive; fps negative or not finite; NaN/Inf results.
+//   kResourceExhausted: allocation failed.
+// Thread-safe: calls share no state.
+DDC_EXPORT Result<AnimationReadResult> ReadGltfAnimation(const std::string& path,
+                                                         const GltfReadOptions& options = {});
+
+// True when path ends in .glb or .gltf (case-insensitive).
+DDC_EXPORT bool IsGltfPath(const std::string& path);
 
 // Natural order of file names, as ReadAnimationFolder sorts them: digit runs compare by
 // numeric value ("2" < "10"), other characters bytewise; names equal in that sense
