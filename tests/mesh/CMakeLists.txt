@@ -11,7 +11,9 @@ ddc_add_gtest(NAME mesh_tests SOURCES
   write_mesh_file_test.cc
   frame_producer_writer_test.cc
   point_cache_test.cc
-  gltf_writer_test.cc)
+  gltf_writer_test.cc
+  gltf_test_builder.cc
+  gltf_reader_test.cc)
 
 # Reads the five shared sequences (skips visibly when ../shared/datasets is absent).
 ddc_add_gtest(NAME mesh_dataset_tests SOURCES mesh_test_util.cc dataset_test.cc
