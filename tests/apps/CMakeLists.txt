@@ -31,6 +31,12 @@ if(TARGET ddenc AND TARGET dddec AND TARGET ddinfo AND TARGET ddcmp)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/point_cache_pipe_test.sh
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/point_cache_pipe_work)
   set_tests_properties(point_cache_pipe_cli PROPERTIES LABELS cli TIMEOUT 120)
+  # glTF input (built here, and the shared Flamingo.glb / Fox.glb when present).
+  add_test(NAME gltf_input_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_input_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/gltf_input_work
+      ${DDC_SHARED_DATASETS_DIR}/gltf)
+  set_tests_properties(gltf_input_cli PROPERTIES LABELS cli TIMEOUT 120)
   add_test(NAME ddenc_targets_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ddenc_targets_test.sh
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/ddenc_targets_work)

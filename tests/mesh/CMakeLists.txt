@@ -15,6 +15,8 @@ ddc_add_gtest(NAME mesh_tests SOURCES
   gltf_test_builder.cc
   gltf_reader_test.cc)
 
-# Reads the five shared sequences (skips visibly when ../shared/datasets is absent).
+# Reads the five shared sequences and the shared glTF files (skips visibly when
+# ../shared/datasets is absent).
 ddc_add_gtest(NAME mesh_dataset_tests SOURCES mesh_test_util.cc dataset_test.cc
+  gltf_dataset_test.cc
   LABELS unit dataset TIMEOUT 600)
