@@ -111,6 +111,12 @@ TEST(GltfReader, CubicSplineWeightsUseTheTangents) {
   ExpectMorphed(r.value().animation, 2, 1, 1);
 }
 
+// An animation list holding one LINEAR sampler driving node 0's `path`.
+json OneChannel(int input, int output, const std::string& path) {
+  return {{{"samplers", {{{"input", input}, {"output", output}}}},
+           {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", path}}}}}}}};
+}
+
 TEST(GltfReader, SparseAndNormalizedTargets) {
   GltfBuilder b;
   const int position = b.AddFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
@@ -124,9 +130,7 @@ TEST(GltfReader, SparseAndNormalizedTargets) {
                    {{{"attributes", {{"POSITION", position}}},
                      {"targets", {{{"POSITION", sparse}}, {{"POSITION", normalized}}}}}}}}};
   j["nodes"] = {{{"mesh", 0}}};
-  j["animations"] = {
-      {{"samplers", {{{"input", input}, {"output", output}}}},
-       {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}}}};
+  j["animations"] = OneChannel(input, output, "weights");
   test::TempDir dir;
   auto r = ReadText(dir, "sparse.glb", b.Glb());
   ASSERT_TRUE(r.ok()) << r.status().message();
@@ -221,9 +225,7 @@ TEST(GltfReader, TriangleSoupIsWeldedWithAMapBack) {
   json& j = b.json();
   j["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", position}}}}}}}};
   j["nodes"] = {{{"mesh", 0}}};
-  j["animations"] = {
-      {{"samplers", {{{"input", input}, {"output", output}}}},
-       {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
+  j["animations"] = OneChannel(input, output, "translation");
   test::TempDir dir;
   auto r = ReadText(dir, "soup.glb", b.Glb());
   ASSERT_TRUE(r.ok()) << r.status().message();
