@@ -11,6 +11,7 @@ Arrays
 Reading and writing
     read_animation(path)            a folder with one OBJ/PLY/OFF file per frame (what ddenc
                                     reads), or one mesh file -> Animation
+    read_animation("a.glb")         a glTF 2.0 animation (morph targets, skins, Draco)
     read_animation(cache, mesh=m)   a PC2/MDD point cache with its base mesh
     write_animation(folder, anim)   one file per frame (OBJ, PLY, OFF), all or nothing
     write_point_cache(path, anim)   a PC2/MDD point cache (Blender, 3ds Max)

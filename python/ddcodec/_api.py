@@ -96,17 +96,29 @@ def _metric_options(keywords, owner):
 _POINT_CACHE_SUFFIXES = (".pc2", ".mdd")
 
 
-def read_animation(path, *, mesh=None, threads=0):
+def read_animation(path, *, mesh=None, animation=None, fps=None, threads=0):
     """Reads an animation, as ddenc does: a folder with one OBJ, PLY or OFF file per frame
-    (frames in natural order of their names, which become ``frame_names``); a point cache
+    (frames in natural order of their names, which become ``frame_names``); a glTF 2.0 file
+    (.glb, .gltf: morph targets, skins, Draco primitives; ``animation=`` its name or index,
+    default the first; ``fps=`` sampling rate, default the keyframe times); a point cache
     (.pc2, .mdd) with ``mesh=`` the base mesh file that gives the connectivity; or one mesh
     file as a one-frame animation. Polygons are fan-triangulated.
 
-    Returns an Animation with ``report``. Raises IoError (missing or unreadable path) or
+    Returns an Animation with ``report``; for glTF the report also holds ``face_group`` (the
+    primitive of each triangle) and ``welded_vertex_of_input`` (the vertex each input vertex
+    became: coincident vertices are welded). Raises IoError (missing or unreadable path) or
     InvalidInput (parse error, mismatched frames or point counts, NaN coordinate, ...),
     naming the file.
     """
     path = str(path)
+    if _ddcodec.is_gltf_path(path):
+        if mesh is not None:
+            raise ValueError(f"{path}: mesh= is for point caches; a glTF file has its own")
+        chosen = "" if animation is None else str(animation)
+        positions, faces, names, report = _ddcodec.read_gltf(path, chosen, float(fps or 0))
+        return Animation(positions, faces, names, report)
+    if animation is not None or fps is not None:
+        raise ValueError(f"{path}: animation= and fps= are for glTF files (.glb, .gltf)")
     if mesh is not None:
         positions, faces, names, report = _ddcodec.read_point_cache(path, str(mesh), threads)
     elif path.lower().endswith(_POINT_CACHE_SUFFIXES):

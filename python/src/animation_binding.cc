@@ -31,6 +31,23 @@ py::tuple AnimationTuple(AnimatedMesh&& mesh) {
                         mesh.frame_names);
 }
 
+// (positions, faces, frame_names, report) of a reader's result; the glTF reader's per-face
+// primitive index and welding map join the report as int arrays when present.
+py::tuple ReadResultTuple(Result<AnimationReadResult>&& read) {
+  AnimationReadResult result = ValueOrThrow(std::move(read));
+  py::dict report = MeshReportDict(result.report);
+  if (!result.face_group.empty()) {
+    const auto n = static_cast<py::ssize_t>(result.face_group.size());
+    report["face_group"] = OwningArray(std::move(result.face_group), {n});
+  }
+  if (!result.welded_vertex_of_input.empty()) {
+    const auto n = static_cast<py::ssize_t>(result.welded_vertex_of_input.size());
+    report["welded_vertex_of_input"] = OwningArray(std::move(result.welded_vertex_of_input), {n});
+  }
+  py::tuple animation = AnimationTuple(std::move(result.animation));
+  return py::make_tuple(animation[0], animation[1], animation[2], report);
+}
+
 // A folder of frames, or one mesh file as a one-frame animation.
 py::tuple ReadAnimationPath(const std::string& path, unsigned threads) {
   Result<AnimationReadResult> read = [&] {
@@ -44,10 +61,7 @@ py::tuple ReadAnimationPath(const std::string& path, unsigned threads) {
     options.threads = threads;
     return ReadAnimationFolder(path, options);
   }();
-  AnimationReadResult result = ValueOrThrow(std::move(read));
-  const py::dict report = MeshReportDict(result.report);
-  py::tuple animation = AnimationTuple(std::move(result.animation));
-  return py::make_tuple(animation[0], animation[1], animation[2], report);
+  return ReadResultTuple(std::move(read));
 }
 
 // Frames are copied out of the caller's array one at a time, as the writer asks for them.
@@ -96,10 +110,7 @@ py::tuple ReadPointCacheFiles(const std::string& cache_path, const std::string& 
     py::gil_scoped_release release;
     return ReadPointCache(cache_path, mesh_path, options);
   }();
-  AnimationReadResult result = ValueOrThrow(std::move(read));
-  const py::dict report = MeshReportDict(result.report);
-  py::tuple animation = AnimationTuple(std::move(result.animation));
-  return py::make_tuple(animation[0], animation[1], animation[2], report);
+  return ReadResultTuple(std::move(read));
 }
 
 // The cache from the caller's positions, one frame copied at a time; format "" = from the
@@ -127,6 +138,17 @@ void WriteGltfArrays(const std::string& path, const PositionsArray& positions,
     return WriteGltfAnimation(view.num_vertices, view.num_frames, TrianglesOf(view),
                               CopyFramesOf(view), path, options);
   });
+}
+
+py::tuple ReadGltfFile(const std::string& path, const std::string& animation, double fps) {
+  GltfReadOptions options;
+  options.animation = animation;
+  options.fps = fps;
+  Result<AnimationReadResult> read = [&] {
+    py::gil_scoped_release release;
+    return ReadGltfAnimation(path, options);
+  }();
+  return ReadResultTuple(std::move(read));
 }
 
 py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t resolution,
@@ -163,6 +185,10 @@ void RegisterAnimation(py::module_& m) {
   m.def("write_gltf", &WriteGltfArrays, py::arg("path"), py::arg("positions").noconvert(),
         py::arg("faces").noconvert(), py::arg("fps"), py::arg("overwrite"),
         "ddc::WriteGltfAnimation from arrays, one frame copied at a time.");
+  m.def("read_gltf", &ReadGltfFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
+        "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with face_group "
+        "and welded_vertex_of_input)");
+  m.def("is_gltf_path", &IsGltfPath, py::arg("path"), "ddc::IsGltfPath");
   m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),
         py::arg("seed"), "ddc::MakeProceduralAnimation -> (positions, faces, frame_names)");
   py::list kinds;

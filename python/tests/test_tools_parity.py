@@ -3,6 +3,7 @@
 same positions as dddec, the same report as ddinfo --json and ddcmp --json."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -121,3 +122,21 @@ def test_gltf_is_what_dddec_writes(tools, cloth_folder, tmp_path):
     ddcodec.write_gltf(mine, decoded, fps=24)
     assert mine.read_bytes() == by_tool.read_bytes()
     assert mine.read_bytes()[:4] == b"glTF"
+
+
+SHARED_GLTF = Path(__file__).resolve().parents[3] / "shared" / "datasets" / "gltf"
+
+
+@pytest.mark.parametrize("name", ["Flamingo.glb", "Fox.glb"])
+def test_gltf_input_is_what_ddenc_reads(tools, tmp_path, name):
+    source = SHARED_GLTF / name
+    if not source.exists():
+        pytest.skip(f"{source} absent (../shared/datasets/gltf)")
+    stream = tmp_path / "tool.ddm"
+    tools.run("ddenc", source, "-o", stream, "--quiet", "--fps", 10)
+    anim = ddcodec.read_animation(source, fps=10)
+    assert anim.report["welded_vertex_of_input"].max() == anim.num_vertices - 1
+    assert anim.report["face_group"].shape == (anim.num_triangles,)
+    assert ddcodec.encode(anim)[0] == stream.read_bytes()
+    with pytest.raises(ddcodec.InvalidInput, match="walk"):
+        ddcodec.read_animation(source, animation="walk")
