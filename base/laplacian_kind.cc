@@ -66,6 +66,13 @@ std::string LaplacianKindNames(bool (*accepts)(LaplacianKind)) {
   return names;
 }
 
+bool IsKnownLaplacian(LaplacianKind kind) {
+  for (LaplacianKind known : kAllLaplacianKinds) {
+    if (known == kind) return true;
+  }
+  return false;
+}
+
 bool IsStreamLaplacian(LaplacianKind kind) {
   return static_cast<uint8_t>(kind) <= static_cast<uint8_t>(LaplacianKind::kKirchhoff);
 }

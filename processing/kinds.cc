@@ -16,8 +16,8 @@ constexpr const char* kInterpolationNames[] = {"linear", "rotation"};
 }  // namespace
 
 bool IsProcessingLaplacian(LaplacianKind kind) {
-  return kind != LaplacianKind::kMeanValueAverage && kind != LaplacianKind::kCotanAverage &&
-         std::string(LaplacianKindName(kind)) != "unknown";
+  return IsKnownLaplacian(kind) && kind != LaplacianKind::kMeanValueAverage &&
+         kind != LaplacianKind::kCotanAverage;
 }
 
 const char* SmoothingMethodName(SmoothingMethod method) {

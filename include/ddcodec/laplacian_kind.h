@@ -63,6 +63,10 @@ DDC_EXPORT Result<LaplacianKind> ParseLaplacianKind(const std::string& name,
 // The names of the kinds `accepts` is true for, in value order, separated by ", ".
 DDC_EXPORT std::string LaplacianKindNames(bool (*accepts)(LaplacianKind));
 
+// True for the values of the enum (kAllLaplacianKinds); false for a value cast from anything
+// else.
+DDC_EXPORT bool IsKnownLaplacian(LaplacianKind kind);
+
 // True for the kinds a stream can be coded with (values 0..5): what the encoder accepts.
 DDC_EXPORT bool IsStreamLaplacian(LaplacianKind kind);
 

@@ -59,6 +59,10 @@ TEST(LaplacianKindTest, UnknownNamesAndValuesAreRefused) {
       << unknown.status().message();
   EXPECT_STREQ(LaplacianKindName(static_cast<LaplacianKind>(200)), "unknown");
   EXPECT_FALSE(IsStreamLaplacian(static_cast<LaplacianKind>(200)));
+  for (LaplacianKind kind : kAllLaplacianKinds) EXPECT_TRUE(IsKnownLaplacian(kind));
+  for (int value : {10, 11, 42, 200, 255}) {
+    EXPECT_FALSE(IsKnownLaplacian(static_cast<LaplacianKind>(value))) << value;
+  }
 }
 
 TEST(LaplacianKindTest, RestrictedParseNamesWhatItAccepts) {
