@@ -19,7 +19,7 @@ small() { awk -v x="$1" -v lim="$2" 'BEGIN { exit !(x + 0 < lim + 0) }'; }
 # curvature: PLY property and CSV; the (lobed, unit-ish) sphere's mean curvature is near 1.
 out="$("$ddmesh" curvature sphere/0000.obj -o h.ply --laplacian cotan-area)"
 grep -q "property float mean_curvature" h.ply || fail "no curvature property in h.ply"
-"$info" h.ply | grep -q "vertices *642" || fail "h.ply does not read back"
+grep -q "vertices *642" <<<"$("$info" h.ply)" || fail "h.ply does not read back"
 "$ddmesh" curvature sphere -o h.csv --frame 1 --laplacian dd --dd-frames sphere > /dev/null
 [ "$(wc -l < h.csv)" = 643 ] || fail "h.csv should have a header and 642 rows"
 mean="$(awk -F, 'NR > 1 { s += $2; n++ } END { print s / n }' h.csv)"
@@ -31,7 +31,7 @@ done
 # smooth: a file, and a folder (all frames, one operator) into a folder.
 "$ddmesh" smooth sphere/0000.obj -o s.obj --method implicit --laplacian cotan-area --dt 1e-3 > /dev/null
 "$ddmesh" smooth cloth -o smoothed --laplacian dd --format obj > /dev/null
-"$info" smoothed | grep -q "frames *3 " || fail "smoothed folder"
+grep -q "frames *3 " <<<"$("$info" smoothed)" || fail "smoothed folder"
 "$ddmesh" smooth tube/0000.off -o t.ply --method taubin --iterations 5 --laplacian mean-value > /dev/null
 
 # param: no flipped triangle for Tutte and mean value on the cloth (a disk).
@@ -55,7 +55,7 @@ small "$(rms_vs source "$out")" 1e-6 || fail "morph t=0: $out"
 out="$("$ddmesh" morph sphere/0000.obj sphere/0001.obj -o m1.obj --t 1 --laplacian dd)"
 small "$(rms_vs target "$out")" 1e-6 || fail "morph t=1: $out"
 "$ddmesh" morph sphere/0000.obj sphere/0001.obj -o mseq --frames 5 --interpolation linear > /dev/null
-"$info" mseq | grep -q "frames *5 " || fail "morph sequence"
+grep -q "frames *5 " <<<"$("$info" mseq)" || fail "morph sequence"
 awk -F, 'NR > 1 { print $1 "," ($1 % 2) }' h.csv | sed '1i vertex,t' > t.csv
 "$ddmesh" morph sphere/0000.obj sphere/0001.obj -o mp.obj --vertex-t t.csv > /dev/null
 
@@ -82,6 +82,6 @@ expect_failure "triangle lists differ\|vertex counts differ" "$ddmesh" morph sph
 expect_failure "" "$ddmesh" bogus
 [ ! -e x.obj ] || fail "a failed run left x.obj"
 "$ddmesh" smooth sphere/0000.obj -o s.obj --force > /dev/null
-"$ddmesh" --help | grep -q "Examples" || fail "--help has no examples"
-"$ddmesh" edit --help | grep -q "translate" || fail "edit --help"
+grep -q "Examples" <<<"$("$ddmesh" --help)" || fail "--help has no examples"
+grep -q "translate" <<<"$("$ddmesh" edit --help)" || fail "edit --help"
 echo "ddmesh: OK"
