@@ -3,4 +3,5 @@ ddc_add_layer(NAME metrics DEPENDS base SOURCES
   compare_animations.cc
   diameter.cc
   edge_graph.cc
-  sted.cc)
+  sted.cc
+  triangle_set.cc)

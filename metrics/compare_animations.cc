@@ -74,13 +74,13 @@ Status CheckPair(const AnimationView& original, const AnimationView& distorted) 
                            std::to_string(original.num_triangles) + ", distorted " +
                            std::to_string(distorted.num_triangles));
   }
-  for (size_t t = 0; t < original.num_triangles; ++t) {
-    if (!std::equal(original.triangles + 3 * t, original.triangles + 3 * t + 3,
-                    distorted.triangles + 3 * t)) {
-      return InvalidArgument("triangle " + std::to_string(t) + " differs: original " +
-                             Triple(original.triangles, t) + ", distorted " +
-                             Triple(distorted.triangles, t));
-    }
+  const TriangleMismatch mismatch = FindUnmatchedTriangle(
+      original.triangles, original.num_triangles, distorted.triangles, distorted.num_triangles);
+  if (mismatch.found) {
+    return InvalidArgument(std::string(mismatch.in_first ? "original" : "distorted") +
+                           " triangle " + std::to_string(mismatch.index) + " " +
+                           Triple(mismatch.corners, 0) + " is not among the " +
+                           (mismatch.in_first ? "distorted" : "original") + " triangles");
   }
   return OkStatus();
 }

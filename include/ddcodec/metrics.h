@@ -78,13 +78,32 @@ struct QualityReport {
   std::vector<double> frame_sted_temporal;
 };
 
+// A triangle of one list that the other does not hold, the lists taken as multisets of
+// oriented triangles: (a, b, c), (b, c, a) and (c, a, b) are one triangle, (a, c, b) another.
+// found = false when the lists hold the same triangles (in any order, each with any of its
+// three rotations): what a stream coded with OrderMode::kVertices gives back.
+struct TriangleMismatch {
+  bool found = false;
+  bool in_first = false;  // the triangle is first's (missing from second), else second's
+  size_t index = 0;       // its index in its list
+  uint32_t corners[3] = {0, 0, 0};
+};
+
+// first and second hold 3 indices per triangle. When a triangle occurs more often in one list,
+// one of its extra copies is reported. O(n log n); allocates 32 bytes per triangle unless the
+// lists are identical.
+DDC_EXPORT TriangleMismatch FindUnmatchedTriangle(const uint32_t* first, size_t num_first,
+                                                  const uint32_t* second, size_t num_second);
+
 // Compares two animations vertex by vertex and frame by frame.
 //   original, distorted: as documented in ddcodec/animation.h; both must pass
-//     ValidateAnimation(), have the same num_vertices, num_frames and the identical
-//     triangle list (same triples in the same order). frame_names are ignored.
+//     ValidateAnimation(), have the same num_vertices, num_frames and the same triangles
+//     (FindUnmatchedTriangle finds none: the list order and each triangle's first corner
+//     may differ, its orientation may not). frame_names are ignored.
 // Errors (all kInvalidArgument): an animation fails ValidateAnimation() (message prefixed
-//   "original: " or "distorted: "); vertex, frame or triangle counts differ, or a triangle
-//   differs (the message names the quantity and both values); the original's first frame
+//   "original: " or "distorted: "); vertex, frame or triangle counts differ (the message
+//   names the quantity and both values), or a triangle of one is not in the other (the
+//   message names it); the original's first frame
 //   has all vertices at one point (no size to relate errors to); options out of range.
 //   kResourceExhausted if memory runs out (besides the inputs it needs, per vertex, about
 //   4 bytes per neighbourhood edge: 9 w^2 + 15 w + 6 at spatial_width w (30 at w = 1)

@@ -3,6 +3,7 @@
 // per-frame series, determinism across thread counts, and every argument error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -194,7 +195,44 @@ TEST(CompareAnimationsTest, NamesTheCountsThatDiffer) {
   AnimatedMesh flipped = a;
   std::swap(flipped.triangles[3 * 2 + 1], flipped.triangles[3 * 2 + 2]);
   ExpectInvalid(CompareAnimations(a, flipped),
-                "triangle 2 differs: original (1, 2, 5), distorted (1, 5, 2)");
+                "original triangle 2 (1, 2, 5) is not among the distorted triangles");
+}
+
+// The faces of an OrderMode::kVertices stream: another order, other first corners.
+TEST(CompareAnimationsTest, AcceptsTheSameTrianglesInAnotherOrderAndRotation) {
+  const AnimatedMesh a = WavingGrid(GridWave::kRipple, 4, 3, 5);
+  AnimatedMesh b = a;
+  std::reverse(b.triangles.begin(), b.triangles.end());  // reverses the order and each face
+  for (size_t t = 0; t < b.num_triangles(); ++t) {
+    std::swap(b.triangles[3 * t], b.triangles[3 * t + 2]);  // orientation back, rotation kept
+    std::rotate(&b.triangles[3 * t], &b.triangles[3 * t] + t % 3, &b.triangles[3 * t] + 3);
+  }
+  ASSERT_NE(a.triangles, b.triangles);
+  const Result<QualityReport> same = CompareAnimations(a, a);
+  const Result<QualityReport> shuffled = CompareAnimations(a, b);
+  ASSERT_TRUE(same.ok() && shuffled.ok()) << shuffled.status().ToString();
+  EXPECT_EQ(shuffled.value().sted, same.value().sted);
+  EXPECT_EQ(shuffled.value().kg, same.value().kg);
+}
+
+TEST(FindUnmatchedTriangleTest, ComparesMultisetsOfOrientedTriangles) {
+  const std::vector<uint32_t> a = {0, 1, 2, 2, 1, 3, 0, 1, 2};
+  const std::vector<uint32_t> rotated = {1, 3, 2, 0, 1, 2, 2, 0, 1};
+  EXPECT_FALSE(FindUnmatchedTriangle(a.data(), 3, rotated.data(), 3).found);
+  const std::vector<uint32_t> one_copy = {0, 1, 2, 2, 1, 3, 3, 2, 1};
+  const TriangleMismatch m = FindUnmatchedTriangle(a.data(), 3, one_copy.data(), 3);
+  ASSERT_TRUE(m.found);
+  EXPECT_TRUE(m.in_first);  // the second copy of (0, 1, 2)
+  EXPECT_EQ(m.corners[0], 0u);
+  EXPECT_EQ(m.corners[1], 1u);
+  EXPECT_EQ(m.corners[2], 2u);
+  const std::vector<uint32_t> flipped = {0, 2, 1};
+  const TriangleMismatch f = FindUnmatchedTriangle(a.data(), 1, flipped.data(), 1);
+  ASSERT_TRUE(f.found);
+  const TriangleMismatch fewer = FindUnmatchedTriangle(a.data(), 2, a.data(), 3);
+  ASSERT_TRUE(fewer.found);
+  EXPECT_FALSE(fewer.in_first);
+  EXPECT_EQ(fewer.index, 2u);
 }
 
 TEST(CompareAnimationsTest, RejectsInvalidAnimationsNamingWhich) {
