@@ -119,19 +119,20 @@ int Main(int argc, char** argv) {
     return differ("triangle counts", a.num_triangles(), b.num_triangles());
   }
   if (a.num_frames != b.num_frames) return differ("frame counts", a.num_frames, b.num_frames);
-  for (size_t t = 0; t < a.num_triangles(); ++t) {
-    if (a.triangles[3 * t] != b.triangles[3 * t] ||
-        a.triangles[3 * t + 1] != b.triangles[3 * t + 1] ||
-        a.triangles[3 * t + 2] != b.triangles[3 * t + 2]) {
-      char text[256];
-      std::snprintf(
-          text, sizeof text,
-          "cannot compare: the triangles differ (first at triangle %zu: %u %u %u vs %u %u "
-          "%u); was TEST encoded with --no-keep-order?",
-          t, a.triangles[3 * t], a.triangles[3 * t + 1], a.triangles[3 * t + 2], b.triangles[3 * t],
-          b.triangles[3 * t + 1], b.triangles[3 * t + 2]);
-      return ddc::cli::Fail(kTool, ExitCode::kInput, text);
-    }
+  // The same oriented triangles in any order and rotation: what a stream keeping only the
+  // vertex order (ddenc --keep-order vertices, the default) gives back.
+  const ddc::TriangleMismatch mismatch = ddc::FindUnmatchedTriangle(
+      a.triangles.data(), a.num_triangles(), b.triangles.data(), b.num_triangles());
+  if (mismatch.found) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "cannot compare: triangle %zu (%u %u %u) of %s is not among the triangles of "
+                  "%s (in any order and corner rotation); was TEST encoded with --keep-order "
+                  "none?",
+                  mismatch.index, mismatch.corners[0], mismatch.corners[1], mismatch.corners[2],
+                  (mismatch.in_first ? original_path : test_path).c_str(),
+                  (mismatch.in_first ? test_path : original_path).c_str());
+    return ddc::cli::Fail(kTool, ExitCode::kInput, text);
   }
 
   ddc::MetricOptions options;

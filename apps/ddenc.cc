@@ -57,7 +57,9 @@ struct CommandLine {
   std::string preset_name = ddc::kDefaultEncoderPreset;
   std::string laplacian_name = "dd";
   ddc::EncoderOptions options;
-  bool no_keep_order = false;
+  std::string keep_order_name = "vertices";
+  bool keep_order_given = false;
+  bool no_keep_order = false;  // the older spelling of --keep-order none
   double target_bpfv = 0;
   double target_kg = 0;
   double target_sted = 0;
@@ -187,9 +189,13 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   app.add_option("--average-frame-bits", options.average_frame_bits,
                  "mv-/cotan-average: bits per average-frame coordinate, 4..24")
       ->capture_default_str();
-  app.add_flag("--no-keep-order", line->no_keep_order,
-               "let the encoder reorder vertices and faces (smaller; the decoder returns the "
-               "coder's order)");
+  auto* keep_order_opt =
+      app.add_option("--keep-order", line->keep_order_name,
+                     "the input order the decoder gives back: all (vertices and faces), "
+                     "vertices (faces in the coder's order; smaller) or none (smallest; "
+                     "vertices and faces in the coder's order)")
+          ->capture_default_str();
+  app.add_flag("--no-keep-order", line->no_keep_order, "same as --keep-order none");
   app.add_option("--threads", line->threads, "worker threads; 0 = all cores")
       ->capture_default_str();
   app.add_flag("--measure", line->flags.measure,
@@ -227,6 +233,7 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   line->delta_bits_given = delta_bits_opt->count() > 0;
   line->delta_step_given = delta_step_opt->count() > 0;
   line->anchors_given = anchors_opt->count() > 0;
+  line->keep_order_given = keep_order_opt->count() > 0;
   line->bpfv_given = bpfv_opt->count() > 0;
   line->kg_given = kg_opt->count() > 0;
   line->sted_given = sted_opt->count() > 0;
@@ -249,8 +256,8 @@ std::string RateControlUsageError(ddc::RateControlProblem problem,
     case ddc::RateControlProblem::kTooFewTrials:
       return "--max-trials must be >= 4";
     case ddc::RateControlProblem::kStedWithoutVertexOrder:
-      return "STED (--target-sted, --minimize sted) needs the vertex order: drop "
-             "--no-keep-order";
+      return "STED (--target-sted, --minimize sted) needs the vertex order: use --keep-order "
+             "vertices or all, not none";
     case ddc::RateControlProblem::kNone:
     case ddc::RateControlProblem::kUnknownTarget:
       break;
@@ -360,7 +367,15 @@ int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, R
     request->given.anchor_count = line.anchors_given;
     options = ddc::ApplyEncoderPreset(preset.value(), request->given, 0, options);
   }
-  options.keep_vertex_order = !line.no_keep_order;
+  if (line.no_keep_order && line.keep_order_given && line.keep_order_name != "none") {
+    return fail(ExitCode::kUsage,
+                "--no-keep-order cannot be combined with --keep-order " + line.keep_order_name);
+  }
+  const ddc::Result<ddc::OrderMode> keep_order =
+      ddc::ParseOrderMode(line.no_keep_order ? "none" : line.keep_order_name);
+  if (!keep_order.ok())
+    return fail(ExitCode::kUsage, "--keep-order: " + keep_order.status().message());
+  options.keep_order = keep_order.value();
   options.threads = line.threads;
   if (const ddc::Status s = ddc::ValidateEncoderOptions(options); !s.ok()) {
     return fail(s, Phase::kUsage);
@@ -369,8 +384,9 @@ int CheckRequest(const CommandLine& line, const ddc::cli::FailureReport& fail, R
     if (const int code = CheckRateControl(line, options, fail, &rc); code >= 0) return code;
   }
 
-  if (line.flags.measure && line.no_keep_order) {
-    return fail(ExitCode::kUsage, "--measure needs the vertex order: drop --no-keep-order");
+  if (line.flags.measure && !ddc::KeepsVertexOrder(options.keep_order)) {
+    return fail(ExitCode::kUsage,
+                "--measure needs the vertex order: use --keep-order vertices or all, not none");
   }
   return -1;
 }
@@ -554,7 +570,7 @@ void PrintJson(const Request& request, const Input& input, const Encoding& encod
   j.Integer("weight_bits", stats.weight_bits).Number("ridge", used.dd_ridge);
   j.Number("ridge_used", stats.dd_ridge_used);
   j.Integer("average_frame_bits", used.average_frame_bits);
-  j.Bool("keep_vertex_order", used.keep_vertex_order);
+  j.String("keep_order", ddc::OrderModeName(used.keep_order));
   j.EndObject();
   j.Number("pca_kg", stats.pca_kg).Number("decoder_kg", stats.kg);
   j.Number("reference_diagonal", stats.reference_diagonal);
@@ -639,7 +655,7 @@ void PrintText(const Request& request, const Input& input, const Encoding& encod
                  quality.rmse, quality.max_error);
   } else {
     std::fprintf(out, "  KG %.4f %% (the encoder's own measure)%s\n", stats.kg,
-                 request.options.keep_vertex_order
+                 ddc::KeepsVertexOrder(request.options.keep_order)
                      ? ""
                      : "; STED not measured: the vertex order was not kept");
   }

@@ -122,6 +122,7 @@ int Main(int argc, char** argv) {
     j.Integer("vertices", info.num_vertices).Integer("triangles", info.num_triangles);
     j.Integer("frames", info.num_frames).Integer("basis_size", info.basis_size);
     j.String("laplacian", ddc::LaplacianKindName(info.laplacian));
+    j.String("order", ddc::OrderModeName(info.order));
     j.Bool("vertex_order_kept", info.vertex_order_kept);
     j.BeginObject("metadata");
     for (const auto& [key, value] : options) j.String(key, value);
@@ -153,9 +154,9 @@ int Main(int argc, char** argv) {
   std::printf("%s: %" PRIu64 " bytes, %.4f bpfv, format version %u\n", input.c_str(), l.total_bytes,
               bpfv(l.total_bytes), info.format_version);
   std::printf(
-      "  vertices %u, triangles %u, frames %u, basis size %u, laplacian %s, vertex order %s\n",
+      "  vertices %u, triangles %u, frames %u, basis size %u, laplacian %s, order kept: %s\n",
       info.num_vertices, info.num_triangles, info.num_frames, info.basis_size,
-      ddc::LaplacianKindName(info.laplacian), info.vertex_order_kept ? "kept" : "not kept");
+      ddc::LaplacianKindName(info.laplacian), ddc::OrderModeName(info.order));
   if (!options.empty()) {
     std::printf("  stored metadata:\n");
     for (const auto& [key, value] : options) {

@@ -6,6 +6,7 @@ ddc_add_layer(NAME codec_dec DEPENDS base bitstream pca laplacian connectivity S
   anchored_solver_shared.cc
   average_frame_shared.cc
   dd_weight_coding_shared.cc
+  order_mode_shared.cc
   pipeline_shared.cc
   stream_metadata_shared.cc
   stream_parameters_shared.cc

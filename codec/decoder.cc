@@ -23,6 +23,7 @@
 #include "codec/chunk_table_decoder.h"
 #include "codec/dd_weight_decoder.h"
 #include "codec/integer_columns_decoder.h"
+#include "codec/order_mode_shared.h"
 #include "codec/pipeline_shared.h"
 #include "codec/stream_decoder.h"
 #include "codec/stream_metadata_shared.h"
@@ -142,8 +143,9 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size,
   DDC_FAIL_IF(connectivity.num_vertices != V ||
                   connectivity.triangles.size() != 3 * size_t{header.num_triangles},
               kCorruptData, "connectivity chunk disagrees with the header's counts");
-  DDC_FAIL_IF(connectivity.order_preserved != ((header.flags & kHeaderFlagVertexOrderKept) != 0),
-              kCorruptData, "connectivity chunk disagrees with the header's vertex-order flag");
+  DDC_ASSIGN_OR_RETURN(const OrderMode order, OrderModeFromHeaderFlags(header.flags));
+  DDC_FAIL_IF(FromConnectivityOrderMode(connectivity.order) != order, kCorruptData,
+              "connectivity chunk disagrees with the header's order flags");
   model.triangles = std::move(connectivity.triangles);
   // No encoder writes such a vertex; its solve would take minutes and gigabytes.
   const BusyVertex busy = FindVertexWithTooManyNeighbours(V, model.triangles);
@@ -383,7 +385,8 @@ Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size) {
   info.num_triangles = header.num_triangles;
   info.num_frames = header.num_frames;
   info.basis_size = header.basis_size;
-  info.vertex_order_kept = (header.flags & codec::kHeaderFlagVertexOrderKept) != 0;
+  DDC_ASSIGN_OR_RETURN(info.order, codec::OrderModeFromHeaderFlags(header.flags));
+  info.vertex_order_kept = KeepsVertexOrder(info.order);
   DDC_ASSIGN_OR_RETURN(info.laplacian, codec::LaplacianKindFromHeaderFlags(header.flags));
   return info;
 }

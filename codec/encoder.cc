@@ -27,6 +27,7 @@
 #include "codec/dd_weight_encoder.h"
 #include "codec/delta_quantizer_encoder.h"
 #include "codec/integer_columns_encoder.h"
+#include "codec/order_mode_shared.h"
 #include "codec/pipeline_shared.h"
 #include "codec/reference_extent_encoder.h"
 #include "codec/stream_decoder.h"
@@ -218,22 +219,23 @@ Result<Model> BuildModel(const AnimationView& input, const EncoderOptions& optio
 
   // 1. Connectivity, and the mesh exactly as the decoder will rebuild it.
   connectivity::ConnectivityOptions connectivity_options;
-  connectivity_options.keep_order = options.keep_vertex_order;
+  connectivity_options.keep_order = ToConnectivityOrderMode(options.keep_order);
   DDC_ASSIGN_OR_RETURN(
       connectivity::ConnectivityEncoding connectivity,
       connectivity::EncodeConnectivity(input.num_vertices, input_triangles, connectivity_options));
   DDC_ASSIGN_OR_RETURN(connectivity::DecodedConnectivity view,
                        connectivity::DecodeConnectivity(connectivity.payload.data(),
                                                         connectivity.payload.size(), {}));
-  // The mesh in the order the decoder will see it: the input itself when the order is kept,
-  // otherwise the connectivity coder's order. Trajectories are gathered from the float input
+  // The mesh in the order the decoder will see it: the input itself with kAll, otherwise the
+  // connectivity coder's faces (everything computed from faces, weights and edge enumeration
+  // included, must see them in the decoder's order), over the input's vertex numbering with
+  // kVertices (positions need no permutation). Trajectories are gathered from the float input
   // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
-  model.triangles = options.keep_vertex_order ? std::move(input_triangles) : view.triangles;
+  model.triangles =
+      options.keep_order == OrderMode::kAll ? std::move(input_triangles) : view.triangles;
   const std::vector<uint32_t>& triangles = model.triangles;
-  DDC_ASSIGN_OR_RETURN(
-      const pca::TrajectoryRows trajectories,
-      pca::TrajectoryRows::OfAnimation(
-          input, options.keep_vertex_order ? std::vector<uint32_t>() : connectivity.vertex_order));
+  DDC_ASSIGN_OR_RETURN(const pca::TrajectoryRows trajectories,
+                       pca::TrajectoryRows::OfAnimation(input, connectivity.vertex_order));
   model.connectivity_payload = std::move(connectivity.payload);
   timer.Lap("connectivity");
 
@@ -397,7 +399,7 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
       bitstream::EncodeMetadata(StreamMetadata(model.frame_names, options, stats));
 
   bitstream::ContainerHeader header;
-  header.flags = HeaderFlags(options.laplacian, options.keep_vertex_order);
+  header.flags = HeaderFlags(options.laplacian, options.keep_order);
   header.num_vertices = num_vertices;
   header.num_triangles = static_cast<uint32_t>(model.triangles.size() / 3);
   header.num_frames = model.num_frames;

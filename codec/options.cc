@@ -61,6 +61,10 @@ Status ValidateEncoderOptions(const EncoderOptions& o) {
   if (o.average_frame_bits < 4 || o.average_frame_bits > 24) {
     return OutOfRange("average_frame_bits", "in 4..24");
   }
+  if (o.keep_order != OrderMode::kAll && o.keep_order != OrderMode::kVertices &&
+      o.keep_order != OrderMode::kNone) {
+    return OutOfRange("keep_order", "all, vertices or none");
+  }
   return OkStatus();
 }
 

@@ -81,7 +81,7 @@ class Searcher {
 
  private:
   bool RateTarget() const { return rc_.target == RateMeasure::kBpfv; }
-  bool Measurable() const { return base_.keep_vertex_order; }
+  bool Measurable() const { return KeepsVertexOrder(base_.keep_order); }
   bool BudgetLeft() const { return trials_.size() < rc_.max_trials; }
   double Distortion(const Evaluated& e, RateMeasure m) const {
     return m == RateMeasure::kSted ? e.trial.sted : e.trial.kg;

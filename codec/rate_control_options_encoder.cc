@@ -82,7 +82,7 @@ RateControlProblem FindRateControlProblem(const RateControlOptions& rc,
   if (rc.effort > 2) return RateControlProblem::kBadEffort;
   if (!(rc.tolerance > 0 && rc.tolerance <= 0.5)) return RateControlProblem::kBadTolerance;
   if (rc.max_trials < 4) return RateControlProblem::kTooFewTrials;
-  if (RateControlUsesSted(rc) && !base.keep_vertex_order) {
+  if (RateControlUsesSted(rc) && !KeepsVertexOrder(base.keep_order)) {
     return RateControlProblem::kStedWithoutVertexOrder;
   }
   return RateControlProblem::kNone;

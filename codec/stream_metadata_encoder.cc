@@ -29,7 +29,7 @@ bitstream::Metadata StreamMetadata(const std::vector<std::string>& frame_names,
   m.emplace_back("option.weight_bits", std::to_string(options.weight_bits));
   m.emplace_back("option.dd_ridge", Number(options.dd_ridge));
   m.emplace_back("option.average_frame_bits", std::to_string(options.average_frame_bits));
-  m.emplace_back("option.keep_vertex_order", options.keep_vertex_order ? "true" : "false");
+  m.emplace_back("option.keep_order", OrderModeName(options.keep_order));
   if (!frame_names.empty()) {
     std::string joined;
     for (size_t f = 0; f < frame_names.size(); ++f) {

@@ -25,9 +25,18 @@ bool KindSendsAverageFrame(LaplacianKind kind) {
   return kind == LaplacianKind::kMeanValueAverage || kind == LaplacianKind::kCotanAverage;
 }
 
-uint32_t HeaderFlags(LaplacianKind kind, bool vertex_order_kept) {
-  return (vertex_order_kept ? kHeaderFlagVertexOrderKept : 0u) |
+uint32_t HeaderFlags(LaplacianKind kind, OrderMode order) {
+  return (KeepsVertexOrder(order) ? kHeaderFlagVertexOrderKept : 0u) |
+         (order == OrderMode::kVertices ? kHeaderFlagCoderFaceOrder : 0u) |
          (static_cast<uint32_t>(kind) << kHeaderLaplacianShift);
+}
+
+Result<OrderMode> OrderModeFromHeaderFlags(uint32_t flags) {
+  const bool vertices = (flags & kHeaderFlagVertexOrderKept) != 0;
+  const bool coder_faces = (flags & kHeaderFlagCoderFaceOrder) != 0;
+  DDC_FAIL_IF(coder_faces && !vertices, kCorruptData,
+              "header: faces in the coder's order flagged without the vertex order");
+  return !vertices ? OrderMode::kNone : coder_faces ? OrderMode::kVertices : OrderMode::kAll;
 }
 
 Result<LaplacianKind> LaplacianKindFromHeaderFlags(uint32_t flags) {

@@ -13,13 +13,17 @@
 
 namespace ddc::codec {
 
-// The container header's flags: bit 0 = vertex order kept, bits 8..15 = LaplacianKind.
+// The container header's flags: bit 0 = vertex order kept, bit 1 = faces in the coder's order
+// (only with bit 0: OrderMode::kVertices), bits 8..15 = LaplacianKind.
 inline constexpr uint32_t kHeaderFlagVertexOrderKept = 1u << 0;
+inline constexpr uint32_t kHeaderFlagCoderFaceOrder = 1u << 1;
 inline constexpr int kHeaderLaplacianShift = 8;
 inline constexpr uint32_t kHeaderKnownFlags =
-    kHeaderFlagVertexOrderKept | (0xFFu << kHeaderLaplacianShift);
+    kHeaderFlagVertexOrderKept | kHeaderFlagCoderFaceOrder | (0xFFu << kHeaderLaplacianShift);
 
-uint32_t HeaderFlags(LaplacianKind kind, bool vertex_order_kept);
+uint32_t HeaderFlags(LaplacianKind kind, OrderMode order);
+// Errors: kCorruptData for bit 1 without bit 0.
+Result<OrderMode> OrderModeFromHeaderFlags(uint32_t flags);
 // Errors: kCorruptData for unknown flag bits or an unknown Laplacian kind.
 Result<LaplacianKind> LaplacianKindFromHeaderFlags(uint32_t flags);
 

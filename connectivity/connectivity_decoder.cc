@@ -100,7 +100,7 @@ bool DecodePlacement(RangeDecoder& dec, PlacementModels& models, uint32_t kind, 
 }
 
 struct Header {
-  bool order_preserved = false;
+  OrderMode order = OrderMode::kAll;
   bool has_draco = false;
   uint32_t num_vertices = 0;
   uint32_t num_faces = 0;
@@ -123,7 +123,10 @@ Result<Header> ReadHeader(const uint8_t* data, size_t size, const ConnectivityLi
   Header h;
   DDC_ASSIGN_OR_RETURN(const uint8_t flags, in.ReadU8());
   if (flags & ~kKnownFlags) return Corrupt("reserved flag bits set");
-  h.order_preserved = (flags & kFlagOrderPreserved) != 0;
+  const bool walk = (flags & kFlagOrderPreserved) != 0;
+  const bool draco_face_order = (flags & kFlagDracoFaceOrder) != 0;
+  if (draco_face_order && !walk) return Corrupt("Draco face order flag without the vertex order");
+  h.order = !walk ? OrderMode::kNone : draco_face_order ? OrderMode::kVertices : OrderMode::kAll;
   h.has_draco = (flags & kFlagHasDraco) != 0;
   DDC_ASSIGN_OR_RETURN(h.num_vertices, ReadCount(in, "vertex count"));
   DDC_ASSIGN_OR_RETURN(h.num_faces, ReadCount(in, "face count"));
@@ -154,8 +157,8 @@ Result<Header> ReadHeader(const uint8_t* data, size_t size, const ConnectivityLi
   DDC_ASSIGN_OR_RETURN(const uint32_t vertex_size, ReadCount(in, "vertex stream size"));
   DDC_ASSIGN_OR_RETURN(const uint32_t face_size, ReadCount(in, "face stream size"));
   DDC_ASSIGN_OR_RETURN(const uint32_t side_size, ReadCount(in, "side stream size"));
-  const bool want_vertex = h.order_preserved ? h.num_points > 0 : h.num_copies > 0;
-  const bool want_face = h.order_preserved && h.has_draco;
+  const bool want_vertex = h.order != OrderMode::kNone ? h.num_points > 0 : h.num_copies > 0;
+  const bool want_face = h.order == OrderMode::kAll && h.has_draco;
   const bool want_side = h.num_side_faces() > 0;
   if ((vertex_size > 0) != want_vertex || (face_size > 0) != want_face ||
       (side_size > 0) != want_side) {
@@ -169,7 +172,7 @@ Result<Header> ReadHeader(const uint8_t* data, size_t size, const ConnectivityLi
   return h;
 }
 
-// Ordered mode: the input vertex index of every Draco point.
+// Vertex order kept (kAll, kVertices): the input vertex index of every Draco point.
 Status DecodeVertexWalk(const Header& h, const std::vector<uint32_t>& draco_faces,
                         std::vector<uint32_t>* point_to_vertex) {
   RangeDecoder dec(h.vertex.data, h.vertex.size);
@@ -220,7 +223,7 @@ Status DecodeVertexWalk(const Header& h, const std::vector<uint32_t>& draco_face
   return OkStatus();
 }
 
-// Unordered mode: the decoder's vertex index of every Draco point.
+// kNone: the decoder's vertex index of every Draco point.
 Status DecodeCopyMap(const Header& h, std::vector<uint32_t>* new_of_point) {
   new_of_point->resize(h.num_points);
   if (h.num_copies == 0) {
@@ -267,7 +270,7 @@ Status DecodeSideFaces(const Header& h, std::vector<uint32_t>* corners) {
   return dec.Finish();
 }
 
-// Ordered mode: the input face order and corner rotation over the pool.
+// kAll: the input face order and corner rotation over the pool.
 Status DecodeFaceOrder(const Header& h, const std::vector<uint32_t>& pool,
                        std::vector<uint32_t>* triangles) {
   RangeDecoder dec(h.face.data, h.face.size);
@@ -308,7 +311,7 @@ Result<DecodedConnectivity> DecodeImpl(const uint8_t* data, size_t size,
   DDC_ASSIGN_OR_RETURN(const Header h, ReadHeader(data, size, limits));
   DecodedConnectivity out;
   out.num_vertices = h.num_vertices;
-  out.order_preserved = h.order_preserved;
+  out.order = h.order;
 
   std::vector<uint32_t> draco_faces;
   if (h.has_draco) {
@@ -317,28 +320,25 @@ Result<DecodedConnectivity> DecodeImpl(const uint8_t* data, size_t size,
         DecodeDracoConnectivity(h.draco.data, h.draco.size, h.num_points, h.num_draco_faces));
     draco_faces = std::move(draco.faces);
   }
-  std::vector<uint32_t> side;
-  if (h.order_preserved) {
-    std::vector<uint32_t> point_to_vertex;
-    if (h.has_draco) DDC_RETURN_IF_ERROR(DecodeVertexWalk(h, draco_faces, &point_to_vertex));
-    DDC_RETURN_IF_ERROR(DecodeSideFaces(h, &side));
-    if (!h.has_draco) {
-      out.triangles = std::move(side);
-      return out;
-    }
-    std::vector<uint32_t> pool;
-    pool.reserve(size_t{h.num_faces} * 3);
-    for (const uint32_t p : draco_faces) pool.push_back(point_to_vertex[p]);
-    pool.insert(pool.end(), side.begin(), side.end());
-    DDC_RETURN_IF_ERROR(DecodeFaceOrder(h, pool, &out.triangles));
-    return out;
+  // The vertex index of every Draco point: the input's (walk) or the coder's (copy map).
+  std::vector<uint32_t> vertex_of_point;
+  if (h.order == OrderMode::kNone) {
+    DDC_RETURN_IF_ERROR(DecodeCopyMap(h, &vertex_of_point));
+  } else if (h.has_draco) {
+    DDC_RETURN_IF_ERROR(DecodeVertexWalk(h, draco_faces, &vertex_of_point));
   }
-  std::vector<uint32_t> new_of_point;
-  DDC_RETURN_IF_ERROR(DecodeCopyMap(h, &new_of_point));
+  std::vector<uint32_t> side;
   DDC_RETURN_IF_ERROR(DecodeSideFaces(h, &side));
-  out.triangles.reserve(size_t{h.num_faces} * 3);
-  for (const uint32_t p : draco_faces) out.triangles.push_back(new_of_point[p]);
-  out.triangles.insert(out.triangles.end(), side.begin(), side.end());
+  // Draco's faces, then the side faces: the pool the face stream orders, or the result.
+  std::vector<uint32_t> pool;
+  pool.reserve(size_t{h.num_faces} * 3);
+  for (const uint32_t p : draco_faces) pool.push_back(vertex_of_point[p]);
+  pool.insert(pool.end(), side.begin(), side.end());
+  if (h.order == OrderMode::kAll && h.has_draco) {
+    DDC_RETURN_IF_ERROR(DecodeFaceOrder(h, pool, &out.triangles));
+  } else {
+    out.triangles = std::move(pool);
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "connectivity/connectivity_shared.h"
 #include "ddcodec/status.h"
 
 namespace ddc::connectivity {
@@ -21,20 +22,20 @@ struct ConnectivityLimits {
 struct DecodedConnectivity {
   uint32_t num_vertices = 0;
   std::vector<uint32_t> triangles;  // 3 indices per face, each < num_vertices
-  // true: vertex order, face order and corner order are the encoder's input. false: the
-  // relabelling described at ConnectivityOptions::keep_order (connectivity_encoder.h).
-  bool order_preserved = true;
+  // What of the encoder input's order the payload kept: kAll gives the input exactly, the
+  // others the relabelling described at ConnectivityOptions::keep_order
+  // (connectivity_encoder.h).
+  OrderMode order = OrderMode::kAll;
 };
 
 // Decodes exactly one payload occupying data[0, size): trailing bytes are an error.
 // Errors: kTruncated (the payload ends before the sizes in its header say), kCorruptData
-// (reserved flag bits, inconsistent counts, an embedded Draco buffer or a coded stream that
-// does not decode to what the header announces), kLimitExceeded (more vertices or faces than
-// `limits`), kResourceExhausted (allocation failed).
-// Safe on untrusted input: never reads outside the span and allocates only in proportion to
-// counts checked against `limits`; the embedded Draco buffer is handed to Draco's decoder only
-// after its header agrees with ours (see connectivity/README.md for what that guarantees).
-// Thread-safe; no shared state.
+// (reserved flag bits or an invalid combination of them, inconsistent counts, an embedded Draco
+// buffer or a coded stream that does not decode to what the header announces), kLimitExceeded (more
+// vertices or faces than `limits`), kResourceExhausted (allocation failed). Safe on untrusted
+// input: never reads outside the span and allocates only in proportion to counts checked against
+// `limits`; the embedded Draco buffer is handed to Draco's decoder only after its header agrees
+// with ours (see connectivity/README.md for what that guarantees). Thread-safe; no shared state.
 Result<DecodedConnectivity> DecodeConnectivity(const uint8_t* data, size_t size,
                                                const ConnectivityLimits& limits = {});
 

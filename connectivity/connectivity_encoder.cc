@@ -222,7 +222,8 @@ PointsOfVertex GroupPoints(const Plan& plan) {
   return g;
 }
 
-// Ordered mode: input vertex index -> Draco point(s), walking indices 0, 1, 2, ...
+// Vertex order kept (kAll, kVertices): input vertex index -> Draco point(s), walking indices 0, 1,
+// 2, ...
 std::vector<uint8_t> EncodeVertexWalk(const Plan& plan) {
   ByteWriter writer;
   RangeEncoder enc(&writer);
@@ -260,7 +261,7 @@ std::vector<uint8_t> EncodeVertexWalk(const Plan& plan) {
   return FinishStream(writer, enc);
 }
 
-// Unordered mode: which Draco points are further copies of an earlier point's vertex.
+// kNone: which Draco points are further copies of an earlier point's vertex.
 // new_of_point receives the decoder's vertex index of every point.
 std::vector<uint8_t> EncodeCopyMap(const Plan& plan, std::vector<uint32_t>* new_of_point) {
   ByteWriter writer;
@@ -297,7 +298,7 @@ std::vector<uint8_t> EncodeSideFaces(const std::vector<uint32_t>& side_corners,
   return FinishStream(writer, enc);
 }
 
-// Ordered mode: the input face order over the pool (Draco faces, then side faces) and the
+// kAll: the input face order over the pool (Draco faces, then side faces) and the
 // corner rotation of every Draco face.
 std::vector<uint8_t> EncodeFaceOrder(const Plan& plan, const std::vector<uint32_t>& triangles) {
   const uint32_t num_draco_faces = static_cast<uint32_t>(plan.draco_face_source.size());
@@ -337,13 +338,18 @@ struct Streams {
   std::vector<uint8_t> vertex, face, side;
 };
 
-std::vector<uint8_t> Assemble(const Plan& plan, bool keep_order, const Streams& streams,
+uint8_t PayloadFlags(const Plan& plan, OrderMode mode) {
+  uint8_t flags = 0;
+  if (mode != OrderMode::kNone) flags |= kFlagOrderPreserved;
+  if (mode == OrderMode::kVertices) flags |= kFlagDracoFaceOrder;
+  if (plan.has_draco) flags |= kFlagHasDraco;
+  return flags;
+}
+
+std::vector<uint8_t> Assemble(const Plan& plan, OrderMode mode, const Streams& streams,
                               ConnectivityByteCounts* bytes) {
   ByteWriter out;
-  uint8_t flags = 0;
-  if (keep_order) flags |= kFlagOrderPreserved;
-  if (plan.has_draco) flags |= kFlagHasDraco;
-  out.WriteU8(flags);
+  out.WriteU8(PayloadFlags(plan, mode));
   out.WriteVarint(plan.num_vertices);
   out.WriteVarint(plan.num_faces);
   if (plan.has_draco) {
@@ -360,11 +366,33 @@ std::vector<uint8_t> Assemble(const Plan& plan, bool keep_order, const Streams& 
   out.WriteBytes(streams.vertex.data(), streams.vertex.size());
   out.WriteBytes(streams.face.data(), streams.face.size());
   out.WriteBytes(streams.side.data(), streams.side.size());
+  const bool walk = mode != OrderMode::kNone;  // else the vertex stream is the copy map
   bytes->draco = plan.draco.bytes.size();
-  bytes->vertex_permutation = keep_order ? streams.vertex.size() : 0;
+  bytes->vertex_permutation = walk ? streams.vertex.size() : 0;
   bytes->face_permutation = streams.face.size();
-  bytes->side_info = header + streams.side.size() + (keep_order ? 0 : streams.vertex.size());
+  bytes->side_info = header + streams.side.size() + (walk ? 0 : streams.vertex.size());
   return out.Take();
+}
+
+// The corners of the side faces in input order, through new_of_vertex when given.
+std::vector<uint32_t> SideCorners(const Plan& plan, const std::vector<uint32_t>& triangles,
+                                  const std::vector<uint32_t>* new_of_vertex) {
+  std::vector<uint32_t> corners;
+  corners.reserve(3 * plan.side_faces.size());
+  for (const uint32_t f : plan.side_faces) {
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = triangles[3 * size_t{f} + k];
+      corners.push_back(new_of_vertex != nullptr ? (*new_of_vertex)[v] : v);
+    }
+  }
+  return corners;
+}
+
+// Draco's faces then the side faces: face j of the decoder's list is input face face_order[j].
+std::vector<uint32_t> CoderFaceOrder(const Plan& plan) {
+  std::vector<uint32_t> order = plan.draco_face_source;
+  order.insert(order.end(), plan.side_faces.begin(), plan.side_faces.end());
+  return order;
 }
 
 Result<ConnectivityEncoding> EncodeImpl(uint32_t num_vertices,
@@ -373,47 +401,48 @@ Result<ConnectivityEncoding> EncodeImpl(uint32_t num_vertices,
   DDC_ASSIGN_OR_RETURN(const Plan plan, MakePlan(num_vertices, triangles));
   ConnectivityEncoding result;
   Streams streams;
-  std::vector<uint32_t> expected;  // what the decoder must return
-  if (opts.keep_order) {
-    if (plan.draco.num_points > 0) streams.vertex = EncodeVertexWalk(plan);
-    if (plan.has_draco) streams.face = EncodeFaceOrder(plan, triangles);
-    std::vector<uint32_t> side_corners;
-    for (const uint32_t f : plan.side_faces) {
-      side_corners.insert(side_corners.end(), &triangles[3 * size_t{f}],
-                          &triangles[3 * size_t{f}] + 3);
-    }
-    if (!side_corners.empty()) streams.side = EncodeSideFaces(side_corners, num_vertices);
-  } else {
-    std::vector<uint32_t> new_of_point;
-    std::vector<uint8_t> copy_stream = EncodeCopyMap(plan, &new_of_point);
-    if (plan.num_copies > 0) streams.vertex = std::move(copy_stream);
-    std::vector<uint32_t> new_of_vertex(num_vertices, kNone);
-    result.vertex_order.reserve(num_vertices);
-    for (uint32_t p = 0; p < plan.draco.num_points; ++p) {
-      const uint32_t v = plan.draco.point_to_input[p];
-      if (new_of_vertex[v] == kNone) {
-        new_of_vertex[v] = new_of_point[p];
-        result.vertex_order.push_back(v);
+  std::vector<uint32_t> expected;  // what the decoder must return, unless kAll
+  std::vector<uint32_t> side_corners;
+  switch (opts.keep_order) {
+    case OrderMode::kAll:
+      if (plan.draco.num_points > 0) streams.vertex = EncodeVertexWalk(plan);
+      if (plan.has_draco) streams.face = EncodeFaceOrder(plan, triangles);
+      side_corners = SideCorners(plan, triangles, nullptr);
+      break;
+    case OrderMode::kVertices:
+      if (plan.draco.num_points > 0) streams.vertex = EncodeVertexWalk(plan);
+      result.face_order = CoderFaceOrder(plan);
+      for (const uint32_t p : plan.draco.faces) expected.push_back(plan.draco.point_to_input[p]);
+      side_corners = SideCorners(plan, triangles, nullptr);
+      expected.insert(expected.end(), side_corners.begin(), side_corners.end());
+      break;
+    case OrderMode::kNone: {
+      std::vector<uint32_t> new_of_point;
+      std::vector<uint8_t> copy_stream = EncodeCopyMap(plan, &new_of_point);
+      if (plan.num_copies > 0) streams.vertex = std::move(copy_stream);
+      std::vector<uint32_t> new_of_vertex(num_vertices, kNone);
+      result.vertex_order.reserve(num_vertices);
+      for (uint32_t p = 0; p < plan.draco.num_points; ++p) {
+        const uint32_t v = plan.draco.point_to_input[p];
+        if (new_of_vertex[v] == kNone) {
+          new_of_vertex[v] = new_of_point[p];
+          result.vertex_order.push_back(v);
+        }
       }
-    }
-    for (uint32_t v = 0; v < num_vertices; ++v) {
-      if (new_of_vertex[v] == kNone) {
-        new_of_vertex[v] = static_cast<uint32_t>(result.vertex_order.size());
-        result.vertex_order.push_back(v);
+      for (uint32_t v = 0; v < num_vertices; ++v) {
+        if (new_of_vertex[v] == kNone) {
+          new_of_vertex[v] = static_cast<uint32_t>(result.vertex_order.size());
+          result.vertex_order.push_back(v);
+        }
       }
+      result.face_order = CoderFaceOrder(plan);
+      for (const uint32_t p : plan.draco.faces) expected.push_back(new_of_point[p]);
+      side_corners = SideCorners(plan, triangles, &new_of_vertex);
+      expected.insert(expected.end(), side_corners.begin(), side_corners.end());
+      break;
     }
-    result.face_order = plan.draco_face_source;
-    result.face_order.insert(result.face_order.end(), plan.side_faces.begin(),
-                             plan.side_faces.end());
-    for (const uint32_t p : plan.draco.faces) expected.push_back(new_of_point[p]);
-    std::vector<uint32_t> side_corners;
-    for (const uint32_t f : plan.side_faces) {
-      for (int k = 0; k < 3; ++k)
-        side_corners.push_back(new_of_vertex[triangles[3 * size_t{f} + k]]);
-    }
-    expected.insert(expected.end(), side_corners.begin(), side_corners.end());
-    if (!side_corners.empty()) streams.side = EncodeSideFaces(side_corners, num_vertices);
   }
+  if (!side_corners.empty()) streams.side = EncodeSideFaces(side_corners, num_vertices);
   result.payload = Assemble(plan, opts.keep_order, streams, &result.bytes);
 
   // Self-check: the payload must decode to exactly what we promise.
@@ -426,9 +455,9 @@ Result<ConnectivityEncoding> EncodeImpl(uint32_t num_vertices,
     return Status(StatusCode::kInternal, "connectivity self-check: payload does not decode: " +
                                              decoded.status().ToString());
   }
-  const std::vector<uint32_t>& want = opts.keep_order ? triangles : expected;
+  const std::vector<uint32_t>& want = opts.keep_order == OrderMode::kAll ? triangles : expected;
   if (decoded.value().num_vertices != num_vertices || decoded.value().triangles != want ||
-      decoded.value().order_preserved != opts.keep_order) {
+      decoded.value().order != opts.keep_order) {
     return Status(StatusCode::kInternal, "connectivity self-check: decoded mesh differs");
   }
   return result;
@@ -442,6 +471,9 @@ Result<ConnectivityEncoding> EncodeConnectivity(uint32_t num_vertices,
   DDC_FAIL_IF(
       triangles.size() % 3 != 0, kInvalidArgument,
       "triangle index count " + std::to_string(triangles.size()) + " is not a multiple of 3");
+  DDC_FAIL_IF(opts.keep_order != OrderMode::kAll && opts.keep_order != OrderMode::kVertices &&
+                  opts.keep_order != OrderMode::kNone,
+              kInvalidArgument, "unknown order mode");
   DDC_FAIL_IF(num_vertices > kMaxFormatVertices, kInvalidArgument, "more than 2^30 vertices");
   DDC_FAIL_IF(triangles.size() / 3 > kMaxFormatFaces, kInvalidArgument, "more than 2^28 faces");
   for (size_t i = 0; i < triangles.size(); ++i) {

@@ -8,11 +8,21 @@
 
 namespace ddc::connectivity {
 
+// What of the input's order a payload keeps (ConnectivityOptions::keep_order).
+enum class OrderMode : uint8_t {
+  kAll,       // vertex order, face order and corner rotation: the input exactly
+  kVertices,  // the vertex order; faces in Draco's order and corner rotation
+  kNone,      // nothing: vertices and faces in Draco's order
+};
+
 // Payload flags (first byte). Other bits are reserved: writers set them to 0, readers reject
-// payloads that set them.
-inline constexpr uint8_t kFlagOrderPreserved = 1u << 0;  // vertex and face order streams present
+// payloads that set them, and kFlagDracoFaceOrder without kFlagOrderPreserved.
+inline constexpr uint8_t kFlagOrderPreserved = 1u << 0;  // the vertex walk is present (else the
+                                                         // copy map), and the face stream unless
+                                                         // kFlagDracoFaceOrder
 inline constexpr uint8_t kFlagHasDraco = 1u << 1;        // an embedded Draco buffer is present
-inline constexpr uint8_t kKnownFlags = kFlagOrderPreserved | kFlagHasDraco;
+inline constexpr uint8_t kFlagDracoFaceOrder = 1u << 2;  // no face stream: Draco's face order
+inline constexpr uint8_t kKnownFlags = kFlagOrderPreserved | kFlagHasDraco | kFlagDracoFaceOrder;
 
 // Hard bounds of the format, whatever the caller's limits: Draco indexes corners with int32.
 inline constexpr uint32_t kMaxFormatVertices = 1u << 30;

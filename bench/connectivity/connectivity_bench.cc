@@ -122,18 +122,26 @@ std::vector<Mesh> LoadMeshes(const std::string& data_dir) {
   return meshes;
 }
 
+// The payload with the given order mode.
+ddc::Result<ddc::connectivity::ConnectivityEncoding> Encode(const Mesh& m,
+                                                            ddc::connectivity::OrderMode mode) {
+  ddc::connectivity::ConnectivityOptions opts;
+  opts.keep_order = mode;
+  return ddc::connectivity::EncodeConnectivity(m.num_vertices, m.triangles, opts);
+}
+
 void PrintSizes(const std::vector<Mesh>& meshes) {
+  using ddc::connectivity::OrderMode;
   std::printf(
       "| sequence | V | F | total bpv | Draco bpv | vertex perm bpv | face perm bpv | side bpv | "
-      "unordered bpv | log2(V!)/V | log2(F!)/V | 3 log2(V) per tri, bpv | Draco + index attr bpv "
-      "|\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "vertex order only bpv | unordered bpv | log2(V!)/V | log2(F!)/V | 3 log2(V) per tri, bpv "
+      "| Draco + index attr bpv |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Mesh& m : meshes) {
-    auto ordered = ddc::connectivity::EncodeConnectivity(m.num_vertices, m.triangles, {});
-    ddc::connectivity::ConnectivityOptions opts;
-    opts.keep_order = false;
-    auto unordered = ddc::connectivity::EncodeConnectivity(m.num_vertices, m.triangles, opts);
-    if (!ordered.ok() || !unordered.ok()) {
+    auto ordered = Encode(m, OrderMode::kAll);
+    auto vertex_order = Encode(m, OrderMode::kVertices);
+    auto unordered = Encode(m, OrderMode::kNone);
+    if (!ordered.ok() || !vertex_order.ok() || !unordered.ok()) {
       std::fprintf(stderr, "%s: encoding failed\n", m.name.c_str());
       continue;
     }
@@ -144,12 +152,12 @@ void PrintSizes(const std::vector<Mesh>& meshes) {
     const double log2_v_fact = std::lgamma(v + 1) / std::log(2.0) / v;
     const double log2_f_fact = std::lgamma(f + 1) / std::log(2.0) / v;
     std::printf(
-        "| %s | %u | %.0f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | "
+        "| %s | %u | %.0f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | "
         "%.2f |\n",
         m.name.c_str(), m.num_vertices, f, bpv(ordered.value().payload.size()), bpv(b.draco),
         bpv(b.vertex_permutation), bpv(b.face_permutation), bpv(b.side_info),
-        bpv(unordered.value().payload.size()), log2_v_fact, log2_f_fact, 3.0 * std::log2(v) * f / v,
-        bpv(DracoWithIndexAttribute(m)));
+        bpv(vertex_order.value().payload.size()), bpv(unordered.value().payload.size()),
+        log2_v_fact, log2_f_fact, 3.0 * std::log2(v) * f / v, bpv(DracoWithIndexAttribute(m)));
   }
   std::fflush(stdout);
 }

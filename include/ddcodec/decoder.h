@@ -12,6 +12,7 @@
 #include "ddcodec/animation.h"
 #include "ddcodec/export.h"
 #include "ddcodec/laplacian_kind.h"
+#include "ddcodec/order_mode.h"
 #include "ddcodec/status.h"
 
 namespace ddc {
@@ -35,7 +36,8 @@ struct StreamInfo {
   uint32_t num_frames = 0;
   uint32_t basis_size = 0;
   LaplacianKind laplacian = LaplacianKind::kDd;
-  bool vertex_order_kept = true;
+  OrderMode order = OrderMode::kAll;  // what of the encoder input's order the stream keeps
+  bool vertex_order_kept = true;      // KeepsVertexOrder(order): decoded vertex i is input vertex i
 };
 
 // Reads only the stream header; does not validate the payload.

@@ -9,6 +9,7 @@
 
 #include "ddcodec/export.h"
 #include "ddcodec/laplacian_kind.h"
+#include "ddcodec/order_mode.h"
 #include "ddcodec/status.h"
 
 namespace ddc {
@@ -51,9 +52,12 @@ struct EncoderOptions {
   // Average-frame kinds only: bits per coordinate of the transmitted average frame.
   uint32_t average_frame_bits = 14;
 
-  // Keep the input's vertex and face order (costs the permutations' bits). When false the
-  // decoder returns the mesh in the connectivity coder's order.
-  bool keep_vertex_order = true;
+  // How much of the input's order the decoded mesh keeps (ddcodec/order_mode.h). kVertices
+  // keeps the vertex numbering (attributes, skinning and per-vertex comparisons need it) and
+  // lets the connectivity coder order and rotate the faces, which saves the face permutation
+  // (about 9-16 bits per vertex); kAll keeps the face order too; kNone neither, and the
+  // library then does not expose the correspondence with the input.
+  OrderMode keep_order = OrderMode::kVertices;
 
   // Worker threads for encoding; 0 = hardware concurrency. The output bytes do not depend
   // on it.

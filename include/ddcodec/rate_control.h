@@ -82,9 +82,9 @@ struct RateControlResult {
   EncoderOptions options;
   bool target_met = false;
   // KG, STED, RMSE, ... of `stream` against the input (CompareAnimations). Measured unless
-  // the base options drop the vertex order (keep_vertex_order = false: the decoded mesh is in
-  // another order than the input, and the library does not expose the correspondence); the
-  // KG is then still known from stream.stats.kg.
+  // the base options drop the vertex order (keep_order = OrderMode::kNone: the decoded mesh is
+  // in another order than the input, and the library does not expose the correspondence);
+  // the KG is then still known from stream.stats.kg.
   bool quality_measured = false;
   QualityReport quality;
   std::vector<RateControlTrial> trials;
@@ -92,8 +92,8 @@ struct RateControlResult {
 };
 
 // True when `rc` needs STED measured: a STED target, or a rate target that minimizes STED.
-// STED compares the decoded mesh with the input vertex by vertex, so it needs
-// EncoderOptions::keep_vertex_order.
+// STED compares the decoded mesh with the input vertex by vertex, so it needs the vertex order
+// (EncoderOptions::keep_order kAll or kVertices).
 DDC_EXPORT bool RateControlUsesSted(const RateControlOptions& rc);
 
 // Why RateControlOptions cannot run on given encoder options, so that a front end can name
@@ -107,7 +107,7 @@ enum class RateControlProblem : int {
   kBadEffort,               // effort > 2
   kBadTolerance,            // tolerance outside (0, 0.5]
   kTooFewTrials,            // max_trials < 4
-  kStedWithoutVertexOrder,  // RateControlUsesSted with base.keep_vertex_order = false
+  kStedWithoutVertexOrder,  // RateControlUsesSted with base.keep_order = OrderMode::kNone
 };
 
 // The first problem of `rc` with `base` (kNone when EncodeToTarget accepts them). Checks `rc`

@@ -27,7 +27,7 @@ Encoding (ddenc)
     encode(anim, basis_size=55, basis_bits=14, delta_step=0.002)
   Keywords: every ddc::EncoderOptions field (laplacian, basis_size, target_pca_kg,
   basis_bits, delta_step, delta_bits, anchor_count, weight_bits, dd_ridge,
-  average_frame_bits, keep_vertex_order, threads) and every ddc::RateControlOptions field
+  average_frame_bits, keep_order, threads) and every ddc::RateControlOptions field
   (target + value, or target_bpfv / target_kg / target_sted; tolerance, minimize, effort,
   search_basis_size, search_basis_bits, search_anchors, max_trials, metrics). A preset fills
   the fields not given; with a target, rate control searches the basis size, basis bits,

@@ -374,7 +374,7 @@ def compare(original, distorted, faces=None, **options):
 
 def peek(data):
     """The stream header (format_version, vertices, triangles, frames, basis_size, laplacian,
-    vertex_order_kept) without reading the payload."""
+    order: "all", "vertices" or "none", vertex_order_kept) without reading the payload."""
     return _ddcodec.peek(stream_bytes(data))
 
 

@@ -65,6 +65,7 @@ py::dict StreamInfoDict(const StreamInfo& info) {
   d["frames"] = info.num_frames;
   d["basis_size"] = info.basis_size;
   d["laplacian"] = LaplacianKindName(info.laplacian);
+  d["order"] = OrderModeName(info.order);
   d["vertex_order_kept"] = info.vertex_order_kept;
   return d;
 }

@@ -11,6 +11,7 @@
 #include "ddcodec/laplacian_kind.h"
 #include "ddcodec/metrics.h"
 #include "ddcodec/options.h"
+#include "ddcodec/order_mode.h"
 #include "ddcodec/presets.h"
 #include "ddcodec/rate_control.h"
 #include "status_error.h"
@@ -40,7 +41,14 @@ void BindEncoderOptions(py::module_& m) {
       .Field("dd_ridge", &EncoderOptions::dd_ridge, "DD: ridge of the weight fit")
       .Field("average_frame_bits", &EncoderOptions::average_frame_bits,
              "average-frame kinds: bits per coordinate")
-      .Field("keep_vertex_order", &EncoderOptions::keep_vertex_order, "keep the input's order")
+      .Property(
+          "keep_order",
+          [](const EncoderOptions& o) { return std::string(OrderModeName(o.keep_order)); },
+          [](EncoderOptions& o, const std::string& name) {
+            o.keep_order = ValueOrThrow(ParseOrderMode(name));
+          },
+          "the input order the decoder gives back: all, vertices (faces in the coder's order) "
+          "or none")
       .Field("threads", &EncoderOptions::threads, "worker threads; 0: all cores")
       .Finish();
   m.def(

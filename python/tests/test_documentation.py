@@ -40,7 +40,7 @@ def test_help_reads_like_the_cli_section():
 def test_keywords_are_the_cxx_field_names():
     assert ddcodec.EncoderOptions._fields == (
         "laplacian", "basis_size", "target_pca_kg", "basis_bits", "delta_step", "delta_bits",
-        "anchor_count", "weight_bits", "dd_ridge", "average_frame_bits", "keep_vertex_order",
+        "anchor_count", "weight_bits", "dd_ridge", "average_frame_bits", "keep_order",
         "threads")
     assert "max_trials" in ddcodec.RateControlOptions._fields
     assert [p["name"] for p in ddcodec.presets()] == ["small", "balanced", "high"]

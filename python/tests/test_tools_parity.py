@@ -29,12 +29,14 @@ def test_procedural_is_what_ddgen_writes(cloth_folder):
       "--laplacian", "dd-asym"],
      {"basis_size": 6, "basis_bits": 12, "delta_step": 0.004, "anchor_count": 5,
       "laplacian": "dd-asym"}),
-    (["--no-keep-order", "--laplacian", "tutte"], {"keep_vertex_order": False,
+    (["--no-keep-order", "--laplacian", "tutte"], {"keep_order": "none",
                                                    "laplacian": "tutte"}),
+    (["--keep-order", "all"], {"keep_order": "all"}),
     (["--target-bpfv", 3.0], {"target_bpfv": 3.0}),
     (["--target-kg", 1.0, "--basis-bits", 12, "--effort", 0], {"target_kg": 1.0,
                                                                "basis_bits": 12, "effort": 0}),
-], ids=["default", "preset", "explicit", "no-keep-order", "target-bpfv", "target-kg"])
+], ids=["default", "preset", "explicit", "no-keep-order", "keep-order-all", "target-bpfv",
+        "target-kg"])
 def test_encode_gives_the_bytes_of_ddenc(tools, cloth_folder, tmp_path, ddenc_args, keywords):
     stream = tmp_path / "tool.ddm"
     tools.run("ddenc", cloth_folder, "-o", stream, "--quiet", *ddenc_args)
@@ -78,7 +80,8 @@ def test_inspect_is_what_ddinfo_prints(tools, cloth_folder, tmp_path):
             assert report[key] == value, key
     verified = ddcodec.inspect(stream.read_bytes(), verify=True)
     assert verified["decoded"] is True and verified["decode_seconds"] >= 0
-    assert ddcodec.peek(stream.read_bytes())["frames"] == 24
+    peeked = ddcodec.peek(stream.read_bytes())
+    assert peeked["frames"] == 24 and peeked["order"] == "vertices"  # the default
 
 
 def test_compare_is_what_ddcmp_reports(tools, cloth_folder, tmp_path):

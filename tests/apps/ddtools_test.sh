@@ -38,11 +38,36 @@ kg_stream="$("$ddcmp" "$work/orig" "$work/a.ddm" --json | json_number kg)"
 "$dddec" "$work/a.ddm" -o "$work/range" --frames 5:8 -q
 [ "$(ls "$work/range" | wc -l)" = 3 ] || fail "--frames 5:8 did not write 3 frames"
 [ "$(ls "$work/range" | head -1)" = "$(ls "$work/orig" | sed -n 6p)" ] || fail "--frames names"
+# --- Order modes. The default keeps the vertex order only (faces in the coder's order).
+"$ddinfo" "$work/a.ddm" | grep -q "order kept: vertices" || fail "the default is not vertices"
+"$ddinfo" "$work/a.ddm" --json | grep -q '"order":"vertices"' || fail "ddinfo --json order"
+for mode in all vertices; do
+  out="$("$ddenc" "$work/orig" -o "$work/order-$mode.ddm" --keep-order "$mode" --measure)"
+  grep -q "KG .* STED" <<<"$out" || fail "--measure with --keep-order $mode"
+  "$ddinfo" "$work/order-$mode.ddm" | grep -q "order kept: $mode" || fail "ddinfo order $mode"
+  "$dddec" "$work/order-$mode.ddm" -o "$work/order-$mode" -q
+  kg="$("$ddcmp" "$work/orig" "$work/order-$mode" --json | json_number kg)"
+  [ -n "$kg" ] && below "$kg" 3.0 || fail "ddcmp after --keep-order $mode: KG $kg"
+  kg_stream="$("$ddcmp" "$work/orig" "$work/order-$mode.ddm" --json | json_number kg)"
+  [ "$kg" = "$kg_stream" ] || fail "--keep-order $mode: KG $kg (folder) vs $kg_stream (stream)"
+done
+# Faces in the coder's order: another list than the input's, the same triangles.
+[ "$(grep '^f ' "$work/order-all/$(ls "$work/order-all" | head -1)")" != \
+  "$(grep '^f ' "$work/order-vertices/$(ls "$work/order-vertices" | head -1)")" ] ||
+  fail "--keep-order vertices wrote the input's face list"
+cmp -s "$work/order-all.ddm" "$work/order-vertices.ddm" && fail "modes all and vertices agree"
 # Reordered vertices encode and decode (but cannot be compared with the input).
-"$ddenc" "$work/orig" -o "$work/reordered.ddm" --no-keep-order -q
+"$ddenc" "$work/orig" -o "$work/reordered.ddm" --keep-order none -q
+"$ddenc" "$work/orig" -o "$work/no-keep-order.ddm" --no-keep-order -q
+cmp -s "$work/reordered.ddm" "$work/no-keep-order.ddm" || fail "--no-keep-order is not none"
 "$dddec" "$work/reordered.ddm" -o "$work/reordered" -q
-"$ddinfo" "$work/reordered.ddm" | grep -q "vertex order not kept" || fail "ddinfo order flag"
-expect 2 "triangles differ" "$ddcmp" "$work/orig" "$work/reordered"
+"$ddinfo" "$work/reordered.ddm" | grep -q "order kept: none" || fail "ddinfo order flag"
+expect 2 "is not among the triangles of" "$ddcmp" "$work/orig" "$work/reordered"
+expect 1 "--measure needs the vertex order" "$ddenc" "$work/orig" -o "$work/x.ddm" \
+  --keep-order none --measure
+expect 1 "unknown order mode" "$ddenc" "$work/orig" -o "$work/x.ddm" --keep-order faces
+expect 1 "cannot be combined" "$ddenc" "$work/orig" -o "$work/x.ddm" --keep-order all \
+  --no-keep-order
 
 # --- Rate control lands within 3 % of a bpfv target and reports KG and STED.
 out="$("$ddenc" "$work/orig" -o "$work/rc.ddm" --target-bpfv 3.2 --json)"

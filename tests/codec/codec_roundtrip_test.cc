@@ -37,23 +37,44 @@ double KgOf(const AnimatedMesh& original, const AnimatedMesh& decoded) {
 
 class CodecRoundTripTest : public ::testing::TestWithParam<LaplacianKind> {};
 
+// In every order mode: kAll gives the input's triangle list back, kVertices the same oriented
+// triangles in the coder's order, and both the input's vertices (compared by index); kNone the
+// coder's numbering, whose error only the encoder can tell.
 TEST_P(CodecRoundTripTest, FullRankAndFineStepsReconstructAlmostExactly) {
   const AnimatedMesh animation = Procedural(ProceduralKind::kTwoComponent, 12);
-  EncoderOptions options;
-  options.laplacian = GetParam();
-  options.basis_size = 3 * animation.num_frames;  // full rank
-  options.basis_bits = 24;
-  options.delta_bits = 24;
-  options.weight_bits = 16;
-  options.average_frame_bits = 20;
-  const Result<EncodedStream> stream = Encode(animation, options);
-  ASSERT_TRUE(stream.ok()) << stream.status().ToString();
-  const Result<AnimatedMesh> decoded =
-      Decode(stream.value().bytes.data(), stream.value().bytes.size());
-  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
-  EXPECT_EQ(decoded.value().triangles, animation.triangles);
-  EXPECT_EQ(decoded.value().frame_names, animation.frame_names);
-  EXPECT_LT(KgOf(animation, decoded.value()), 0.01) << LaplacianKindName(GetParam());
+  for (const OrderMode mode : {OrderMode::kAll, OrderMode::kVertices, OrderMode::kNone}) {
+    SCOPED_TRACE(OrderModeName(mode));
+    EncoderOptions options;
+    options.laplacian = GetParam();
+    options.basis_size = 3 * animation.num_frames;  // full rank
+    options.basis_bits = 24;
+    options.delta_bits = 24;
+    options.weight_bits = 16;
+    options.average_frame_bits = 20;
+    options.keep_order = mode;
+    const Result<EncodedStream> stream = Encode(animation, options);
+    ASSERT_TRUE(stream.ok()) << stream.status().ToString();
+    const Result<AnimatedMesh> decoded =
+        Decode(stream.value().bytes.data(), stream.value().bytes.size());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+    const AnimatedMesh& out = decoded.value();
+    EXPECT_EQ(out.frame_names, animation.frame_names);
+    ASSERT_EQ(out.num_vertices, animation.num_vertices);
+    ASSERT_EQ(out.triangles.size(), animation.triangles.size());
+    EXPECT_LT(stream.value().stats.kg, 0.01);
+    if (mode == OrderMode::kNone) continue;
+    if (mode == OrderMode::kAll) EXPECT_EQ(out.triangles, animation.triangles);
+    if (mode == OrderMode::kVertices) EXPECT_NE(out.triangles, animation.triangles);
+    EXPECT_FALSE(FindUnmatchedTriangle(out.triangles.data(), out.num_triangles(),
+                                       animation.triangles.data(), animation.num_triangles())
+                     .found);
+    EXPECT_LT(KgOf(animation, out), 0.01) << LaplacianKindName(GetParam());
+    float max_error = 0;
+    for (size_t i = 0; i < animation.positions.size(); ++i) {
+      max_error = std::max(max_error, std::abs(out.positions[i] - animation.positions[i]));
+    }
+    EXPECT_LT(max_error, 1e-3f) << "vertex positions compared by index";
+  }
 }
 
 TEST_P(CodecRoundTripTest, DefaultOptionsGiveSmallErrorAndCompactStream) {
@@ -148,7 +169,18 @@ TEST(CodecTest, PeekStreamInfoReportsHeader) {
   EXPECT_EQ(info.value().num_frames, 10u);
   EXPECT_EQ(info.value().basis_size, 5u);
   EXPECT_EQ(info.value().laplacian, LaplacianKind::kMeanValueAverage);
+  EXPECT_EQ(info.value().order, OrderMode::kVertices);  // the default
   EXPECT_TRUE(info.value().vertex_order_kept);
+  for (const OrderMode mode : {OrderMode::kAll, OrderMode::kNone}) {
+    options.keep_order = mode;
+    const Result<EncodedStream> other = Encode(animation, options);
+    ASSERT_TRUE(other.ok());
+    const Result<StreamInfo> other_info =
+        PeekStreamInfo(other.value().bytes.data(), other.value().bytes.size());
+    ASSERT_TRUE(other_info.ok());
+    EXPECT_EQ(other_info.value().order, mode);
+    EXPECT_EQ(other_info.value().vertex_order_kept, mode == OrderMode::kAll);
+  }
 }
 
 TEST(CodecTest, RejectsInvalidAnimationAndOptions) {

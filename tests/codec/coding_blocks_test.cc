@@ -118,8 +118,17 @@ TEST(StreamParametersTest, RoundTripsAndRejectsBadFields) {
                 .status()
                 .code(),
             StatusCode::kCorruptData);
-  EXPECT_EQ(LaplacianKindFromHeaderFlags(HeaderFlags(LaplacianKind::kCotanAverage, true)).value(),
+  EXPECT_EQ(LaplacianKindFromHeaderFlags(HeaderFlags(LaplacianKind::kCotanAverage, OrderMode::kAll))
+                .value(),
             LaplacianKind::kCotanAverage);
+  for (const OrderMode mode : {OrderMode::kAll, OrderMode::kVertices, OrderMode::kNone}) {
+    const uint32_t flags = HeaderFlags(LaplacianKind::kDd, mode);
+    EXPECT_EQ(OrderModeFromHeaderFlags(flags).value(), mode);
+    EXPECT_TRUE(LaplacianKindFromHeaderFlags(flags).ok());
+  }
+  // Faces in the coder's order without the vertex order: no encoder writes it.
+  EXPECT_EQ(OrderModeFromHeaderFlags(kHeaderFlagCoderFaceOrder).status().code(),
+            StatusCode::kCorruptData);
   EXPECT_FALSE(LaplacianKindFromHeaderFlags(1u << 20).ok());
   EXPECT_FALSE(LaplacianKindFromHeaderFlags(200u << kHeaderLaplacianShift).ok());
   // The first value after the stream kinds belongs to a processing operator, not to a stream.

@@ -37,14 +37,14 @@ std::vector<uint8_t> BytesOrDie(Result<EncodedStream> stream) {
 TEST(EncodeViewTest, SameBytesAsTheMesh) {
   const AnimatedMesh tube = Procedural(ProceduralKind::kTube, 20, 10, /*seed=*/5);
   for (const LaplacianKind kind : {LaplacianKind::kDd, LaplacianKind::kMeanValueAverage}) {
-    for (const bool keep_order : {true, false}) {
+    for (const OrderMode keep_order : {OrderMode::kAll, OrderMode::kVertices, OrderMode::kNone}) {
       EncoderOptions options;
       options.laplacian = kind;
-      options.keep_vertex_order = keep_order;
+      options.keep_order = keep_order;
       const std::vector<uint8_t> from_view = BytesOrDie(Encode(ViewOf(tube), options));
       ASSERT_FALSE(from_view.empty());
       EXPECT_EQ(from_view, BytesOrDie(Encode(tube, options)))
-          << LaplacianKindName(kind) << " keep order " << keep_order;
+          << LaplacianKindName(kind) << " keep order " << OrderModeName(keep_order);
       EXPECT_EQ(from_view, BytesOrDie(Encode(AnimatedMesh(tube), options)));
     }
   }

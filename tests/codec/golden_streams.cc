@@ -19,7 +19,7 @@ AnimatedMesh SmallTwoComponent() { return Make(ProceduralKind::kTwoComponent, 6,
 
 // Every option a golden stream depends on is spelled out, with the value it was generated
 // with: a later change of a library default must not change what these streams are.
-EncoderOptions With(LaplacianKind kind, bool keep_order) {
+EncoderOptions With(LaplacianKind kind, OrderMode keep_order) {
   EncoderOptions o;
   o.laplacian = kind;
   o.basis_size = 6;
@@ -29,13 +29,13 @@ EncoderOptions With(LaplacianKind kind, bool keep_order) {
   o.weight_bits = 10;
   o.dd_ridge = 1e-4;
   o.average_frame_bits = 14;
-  o.keep_vertex_order = keep_order;
+  o.keep_order = keep_order;
   o.threads = 1;
   return o;
 }
 
 EncoderOptions WithRidge(LaplacianKind kind, double ridge) {
-  EncoderOptions o = With(kind, true);
+  EncoderOptions o = With(kind, OrderMode::kAll);
   o.dd_ridge = ridge;
   return o;
 }
@@ -44,11 +44,12 @@ EncoderOptions WithRidge(LaplacianKind kind, double ridge) {
 
 std::vector<GoldenStream> CodecGoldenStreams() {
   return {
-      {"tube_dd", &SmallTube, With(LaplacianKind::kDd, true)},
+      {"tube_dd", &SmallTube, With(LaplacianKind::kDd, OrderMode::kAll)},
       // The asymmetric fit needs a firmer ridge on a mesh this small (one anchor, r = 6).
       {"tube_dd_asym", &SmallTube, WithRidge(LaplacianKind::kDdAsymmetric, 1e-2)},
-      {"tube_mv_average", &SmallTube, With(LaplacianKind::kMeanValueAverage, true)},
-      {"two_component_tutte_reordered", &SmallTwoComponent, With(LaplacianKind::kTutte, false)},
+      {"tube_mv_average", &SmallTube, With(LaplacianKind::kMeanValueAverage, OrderMode::kAll)},
+      {"two_component_tutte_reordered", &SmallTwoComponent,
+       With(LaplacianKind::kTutte, OrderMode::kNone)},
   };
 }
 

@@ -139,7 +139,7 @@ struct Stream {
 
 // A real, small stream (a tube of 23 vertices, 4 frames, r = 2, Tutte Laplacian: no laplacian
 // chunk) taken apart into its header and chunks.
-Stream SmallStream(bool keep_order = true) {
+Stream SmallStream(OrderMode keep_order = OrderMode::kAll) {
   ProceduralOptions p;
   p.frames = 4;
   p.resolution = 3;
@@ -148,7 +148,7 @@ Stream SmallStream(bool keep_order = true) {
   EncoderOptions options;
   options.laplacian = LaplacianKind::kTutte;
   options.basis_size = 2;
-  options.keep_vertex_order = keep_order;
+  options.keep_order = keep_order;
   options.threads = 1;
   Result<EncodedStream> encoded = Encode(animation.value(), options);
   EXPECT_TRUE(encoded.ok()) << encoded.status().ToString();
@@ -304,7 +304,7 @@ TEST(HostileHeaderTest, HugeDeclaredSideFacesOverTinyPayloadAreTruncatedBeforeAl
   // A hand-made connectivity chunk (unordered, no Draco): 2^24 - 1 vertices and 2^25 side
   // faces, 8 bytes of side stream. Every corner costs at least 23 bits, so 2^25 faces need
   // 290 MB of stream; the corner array (400 MB) must not be allocated.
-  Stream s = SmallStream(/*keep_order=*/false);
+  Stream s = SmallStream(OrderMode::kNone);
   const uint32_t V = (1u << 24) - 1, T = 1u << 25;
   s.header.num_vertices = V;
   s.header.num_triangles = T;

@@ -13,7 +13,9 @@
 #include "codec/integer_columns_encoder.h"
 #include "codec/integer_columns_shared.h"
 #include "codec/pipeline_shared.h"
+#include "codec/stream_parameters_shared.h"
 #include "connectivity/connectivity_encoder.h"
+#include "connectivity/connectivity_shared.h"
 #include "ddcodec/encoder.h"
 #include "ddcodec/procedural.h"
 #include "pca/basis_encoder.h"
@@ -116,12 +118,13 @@ HostileStream BusyVertexStream() {
   EncoderOptions encoder;
   encoder.laplacian = LaplacianKind::kTutte;
   encoder.basis_size = 1;
+  encoder.keep_order = OrderMode::kAll;  // the connectivity chunk below is of that mode
   encoder.threads = 1;
   Result<EncodedStream> encoded = Encode(strip, encoder);
   Require(encoded.ok(), "encode strip: " + encoded.status().ToString());
   StreamParts s = PartsOf(encoded.value().bytes);
   connectivity::ConnectivityOptions options;
-  options.keep_order = true;
+  options.keep_order = connectivity::OrderMode::kAll;
   Result<connectivity::ConnectivityEncoding> connectivity =
       connectivity::EncodeConnectivity(V, fan, options);
   Require(connectivity.ok(), "fan connectivity: " + connectivity.status().ToString());
@@ -181,6 +184,33 @@ StreamParts SmallStreamParts(uint32_t frames) {
   return PartsOf(encoded.value().bytes);
 }
 
+namespace {
+
+// The order flags of the header and of the connectivity chunk (kVertices in SmallStreamParts)
+// disagreeing or in a combination no encoder writes.
+void AddOrderFlagStreams(std::vector<HostileStream>* out) {
+  {
+    StreamParts s = SmallStreamParts();
+    s.header.flags &= ~codec::kHeaderFlagCoderFaceOrder;  // the header now says kAll
+    out->push_back({"order-all-over-vertex-order", s.Bytes(), "header's order flags"});
+  }
+  {
+    StreamParts s = SmallStreamParts();
+    s.header.flags &= ~codec::kHeaderFlagVertexOrderKept;  // faces flag alone
+    out->push_back({"order-faces-flag-alone", s.Bytes(), "without the vertex order"});
+  }
+  {
+    StreamParts s = SmallStreamParts();
+    std::vector<uint8_t>& payload = s.Find(codec::ChunkId::kConnectivity)->payload;
+    Require(payload[0] & connectivity::kFlagDracoFaceOrder, "a vertex-order stream");
+    payload[0] &= static_cast<uint8_t>(~connectivity::kFlagOrderPreserved);
+    out->push_back({"connectivity-draco-order-flag-alone", s.Bytes(),
+                    "Draco face order flag without the vertex order"});
+  }
+}
+
+}  // namespace
+
 std::vector<HostileStream> CorruptHostileStreams() {
   std::vector<HostileStream> out;
   {
@@ -220,6 +250,7 @@ std::vector<HostileStream> CorruptHostileStreams() {
   out.push_back(WithFrameNames("name-escape", "\\x1b]0;", {"a", "b", "c", "d\x1b]0;owned\x07"}));
   out.push_back(WithFrameNames("name-order", "natural order", {"a", "c", "b", "d"}));
   out.push_back(BusyVertexStream());
+  AddOrderFlagStreams(&out);
   return out;
 }
 

@@ -82,7 +82,7 @@ TEST(RateControlProblemTest, NamesEachFieldOutOfRange) {
 
 TEST(RateControlProblemTest, StedNeedsTheVertexOrder) {
   EncoderOptions reorder;
-  reorder.keep_vertex_order = false;
+  reorder.keep_order = OrderMode::kNone;
   EXPECT_EQ(FindRateControlProblem(Options(RateMeasure::kSted), reorder),
             RateControlProblem::kStedWithoutVertexOrder);
   EXPECT_EQ(FindRateControlProblem(Options(RateMeasure::kBpfv, RateMeasure::kSted), reorder),
@@ -94,7 +94,7 @@ TEST(RateControlProblemTest, StedNeedsTheVertexOrder) {
 
 TEST(RateControlProblemTest, ReportsTheFirstProblemInTheDocumentedOrder) {
   EncoderOptions reorder;
-  reorder.keep_vertex_order = false;
+  reorder.keep_order = OrderMode::kNone;
   RateControlOptions rc = Options(RateMeasure::kSted, RateMeasure::kBpfv);
   rc.value = 0;
   rc.effort = 3;
@@ -121,7 +121,7 @@ TEST(RateControlProblemTest, ValidateDescribesTheProblemAsInvalidArgument) {
   EXPECT_EQ(status.message(), "rate control: effort must be 0, 1 or 2");
   rc = Options(RateMeasure::kSted);
   EncoderOptions reorder;
-  reorder.keep_vertex_order = false;
+  reorder.keep_order = OrderMode::kNone;
   EXPECT_NE(ValidateRateControlOptions(rc, reorder).message().find("vertex order"),
             std::string::npos);
 }

@@ -174,13 +174,13 @@ TEST(RateControlTest, TrialBudgetIsHonoured) {
 TEST(RateControlTest, ReorderedStreamsAreSearchedOnKgAlone) {
   const AnimatedMesh tube = Tube();
   EncoderOptions base;
-  base.keep_vertex_order = false;
+  base.keep_order = OrderMode::kNone;
   const Result<RateControlResult> r = EncodeToTarget(tube, base, RateTarget(3.0));
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   EXPECT_TRUE(r.value().target_met);
   EXPECT_FALSE(r.value().quality_measured);  // no correspondence with the input: no STED
   EXPECT_GT(r.value().stream.stats.kg, 0);
-  EXPECT_FALSE(r.value().options.keep_vertex_order);
+  EXPECT_EQ(r.value().options.keep_order, OrderMode::kNone);
   EXPECT_GT(r.value().trials.size(), 4u);  // the shape search ran (KG needs no decode)
   RateControlOptions kg;
   kg.target = RateMeasure::kKg;
@@ -214,7 +214,7 @@ TEST(RateControlTest, RefusesBadRequests) {
   rc.minimize = RateMeasure::kBpfv;
   EXPECT_EQ(code({}, rc), StatusCode::kInvalidArgument);
   EncoderOptions reorder;
-  reorder.keep_vertex_order = false;
+  reorder.keep_order = OrderMode::kNone;
   rc = RateTarget(1.0);
   rc.target = RateMeasure::kSted;
   EXPECT_EQ(code(reorder, rc), StatusCode::kInvalidArgument);

@@ -20,7 +20,7 @@ namespace {
 
 using testing::TestMesh;
 
-void ExpectExactRoundTrip(const TestMesh& m, bool keep_order) {
+void ExpectExactRoundTrip(const TestMesh& m, OrderMode keep_order) {
   ConnectivityOptions opts;
   opts.keep_order = keep_order;
   Result<ConnectivityEncoding> enc = EncodeConnectivity(m.num_vertices, m.triangles, opts);
@@ -30,17 +30,23 @@ void ExpectExactRoundTrip(const TestMesh& m, bool keep_order) {
   ASSERT_TRUE(dec.ok()) << dec.status().ToString();
   ASSERT_EQ(dec.value().num_vertices, m.num_vertices);
   ASSERT_EQ(dec.value().triangles.size(), m.triangles.size());
-  if (keep_order) {
+  ASSERT_EQ(dec.value().order, keep_order);
+  if (keep_order == OrderMode::kAll) {
     EXPECT_TRUE(dec.value().triangles == m.triangles);
     return;
   }
-  // Relabelled: decoded face j is input face face_order[j], corners rotated at most.
+  // Relabelled: decoded face j is input face face_order[j], corners rotated at most; the
+  // vertices too in kNone.
   const std::vector<uint32_t>& vo = enc.value().vertex_order;
   const std::vector<uint32_t>& fo = enc.value().face_order;
+  ASSERT_EQ(vo.empty(), keep_order == OrderMode::kVertices);
+  ASSERT_EQ(fo.size(), m.num_faces());
+  const auto input_vertex = [&](uint32_t v) { return vo.empty() ? v : vo[v]; };
   for (uint32_t j = 0; j < m.num_faces(); ++j) {
     const uint32_t* got = &dec.value().triangles[3 * size_t{j}];
     const uint32_t* want = &m.triangles[3 * size_t{fo[j]}];
-    const std::array<uint32_t, 3> mapped = {vo[got[0]], vo[got[1]], vo[got[2]]};
+    const std::array<uint32_t, 3> mapped = {input_vertex(got[0]), input_vertex(got[1]),
+                                            input_vertex(got[2])};
     bool same = false;
     for (int r = 0; r < 3; ++r) {
       same |=
@@ -66,16 +72,16 @@ TestMesh Fan(uint32_t corners) {
 }
 
 TEST(ConnectivityBusyVertexTest, RoundTripsAMillionCopiesOfOneTriangle) {
-  ExpectExactRoundTrip(Copies(1000000), /*keep_order=*/true);
+  ExpectExactRoundTrip(Copies(1000000), OrderMode::kAll);
 }
 
 TEST(ConnectivityBusyVertexTest, RoundTripsAPolygonOfAMillionCorners) {
-  ExpectExactRoundTrip(Fan(1000000), /*keep_order=*/true);
+  ExpectExactRoundTrip(Fan(1000000), OrderMode::kAll);
 }
 
-// Busy vertices among ordinary ones, both modes: a grid with a cone of 2000 triangles on one
+// Busy vertices among ordinary ones, every order mode: a grid with a cone of 2000 triangles on one
 // vertex, 3000 copies of one of its faces (some rotated or reversed), everything shuffled.
-TEST(ConnectivityBusyVertexTest, RoundTripsBusyVerticesInsideAMeshInBothModes) {
+TEST(ConnectivityBusyVertexTest, RoundTripsBusyVerticesInsideAMeshInEveryMode) {
   TestMesh m = testing::Grid(20, 20);
   const uint32_t apex = 210, rim = m.num_vertices;
   m.num_vertices += 2000;
@@ -90,8 +96,9 @@ TEST(ConnectivityBusyVertexTest, RoundTripsBusyVerticesInsideAMeshInBothModes) {
   }
   std::mt19937 rng(16);
   m = testing::RotateCorners(testing::ShuffleFaces(testing::ShuffleVertices(m, rng), rng), rng);
-  ExpectExactRoundTrip(m, /*keep_order=*/true);
-  ExpectExactRoundTrip(m, /*keep_order=*/false);
+  for (const OrderMode mode : {OrderMode::kAll, OrderMode::kVertices, OrderMode::kNone}) {
+    ExpectExactRoundTrip(m, mode);
+  }
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ uint64_t HashTriangles(const std::vector<uint32_t>& triangles) {
 struct GoldenCase {
   std::string file;
   TestMesh mesh;
-  bool keep_order;
+  OrderMode keep_order;
 };
 
 // The meshes behind the golden files (used only to create them, and as a second check).
@@ -48,8 +48,9 @@ std::vector<GoldenCase> GoldenCases() {
   std::vector<GoldenCase> cases;
   TestMesh grid = testing::ShuffleVertices(testing::Grid(4, 3), rng);
   grid = testing::RotateCorners(testing::ShuffleFaces(grid, rng), rng);
-  cases.push_back({"connectivity_grid_ordered.bin", grid, true});
-  cases.push_back({"connectivity_icosphere_unordered.bin", testing::Icosphere(1), false});
+  cases.push_back({"connectivity_grid_ordered.bin", grid, OrderMode::kAll});
+  cases.push_back(
+      {"connectivity_icosphere_unordered.bin", testing::Icosphere(1), OrderMode::kNone});
 
   TestMesh defects = testing::Concatenate(testing::Icosphere(0), testing::Grid(3, 2));
   defects.num_vertices += 2;  // unreferenced
@@ -60,16 +61,16 @@ std::vector<GoldenCase> GoldenCases() {
   defects.triangles.insert(defects.triangles.end(), {3, 3, 4, 6, 6, 6});        // degenerate
   defects.triangles.insert(defects.triangles.end(), {0, 12, 13});               // bowtie at 0
   defects = testing::ShuffleFaces(testing::ShuffleVertices(defects, rng), rng);
-  cases.push_back({"connectivity_defects_ordered.bin", defects, true});
-  cases.push_back({"connectivity_defects_unordered.bin", defects, false});
+  cases.push_back({"connectivity_defects_ordered.bin", defects, OrderMode::kAll});
+  cases.push_back({"connectivity_defects_unordered.bin", defects, OrderMode::kNone});
 
   TestMesh degenerate;
   degenerate.num_vertices = 4;
   degenerate.triangles = {0, 0, 1, 2, 3, 3, 1, 1, 1};
-  cases.push_back({"connectivity_degenerate_only.bin", degenerate, true});
+  cases.push_back({"connectivity_degenerate_only.bin", degenerate, OrderMode::kAll});
   TestMesh points;
   points.num_vertices = 5;
-  cases.push_back({"connectivity_no_faces.bin", points, true});
+  cases.push_back({"connectivity_no_faces.bin", points, OrderMode::kAll});
   return cases;
 }
 
@@ -77,9 +78,17 @@ struct Expected {
   std::string file;
   uint32_t num_vertices = 0;
   uint32_t num_faces = 0;
-  bool order_preserved = false;
+  OrderMode order = OrderMode::kAll;
   uint64_t hash = 0;
 };
+
+// The order column of connectivity_expected.txt: 1 all, 0 none (the v1 files), 2 vertices.
+OrderMode OrderOfColumn(int order) {
+  return order == 1 ? OrderMode::kAll : order == 2 ? OrderMode::kVertices : OrderMode::kNone;
+}
+int ColumnOfOrder(OrderMode order) {
+  return order == OrderMode::kAll ? 1 : order == OrderMode::kVertices ? 2 : 0;
+}
 
 std::vector<Expected> ReadExpected() {
   std::vector<Expected> out;
@@ -93,7 +102,7 @@ std::vector<Expected> ReadExpected() {
     std::string hash;
     fields >> e.file >> e.num_vertices >> e.num_faces >> order >> hash;
     if (!fields) continue;
-    e.order_preserved = order != 0;
+    e.order = OrderOfColumn(order);
     e.hash = std::stoull(hash, nullptr, 16);
     out.push_back(e);
   }
@@ -116,7 +125,7 @@ TEST(ConnectivityGoldenTest, EveryGoldenFileDecodesToItsRecordedMesh) {
     ASSERT_TRUE(dec.ok()) << dec.status().ToString();
     EXPECT_EQ(dec.value().num_vertices, e.num_vertices);
     EXPECT_EQ(dec.value().triangles.size(), 3 * size_t{e.num_faces});
-    EXPECT_EQ(dec.value().order_preserved, e.order_preserved);
+    EXPECT_EQ(dec.value().order, e.order);
     EXPECT_EQ(HashTriangles(dec.value().triangles), e.hash);
   }
 }
@@ -124,13 +133,27 @@ TEST(ConnectivityGoldenTest, EveryGoldenFileDecodesToItsRecordedMesh) {
 // The ordered golden files hold exactly their generating meshes.
 TEST(ConnectivityGoldenTest, OrderedGoldenFilesHoldTheirMeshes) {
   for (const GoldenCase& c : GoldenCases()) {
-    if (!c.keep_order) continue;
+    if (c.keep_order != OrderMode::kAll) continue;
     SCOPED_TRACE(c.file);
     const std::vector<uint8_t> payload = ReadFile(GoldenDir() + "/" + c.file);
     const Result<DecodedConnectivity> dec = DecodeConnectivity(payload.data(), payload.size());
     ASSERT_TRUE(dec.ok()) << dec.status().ToString();
     EXPECT_EQ(dec.value().num_vertices, c.mesh.num_vertices);
     EXPECT_EQ(dec.value().triangles, c.mesh.triangles);
+  }
+}
+
+// The encoder still writes the golden bytes: adding an order mode changed neither the ordered
+// nor the unordered payload.
+TEST(ConnectivityGoldenTest, EncoderReproducesTheGoldenBytes) {
+  for (const GoldenCase& c : GoldenCases()) {
+    SCOPED_TRACE(c.file);
+    ConnectivityOptions opts;
+    opts.keep_order = c.keep_order;
+    const Result<ConnectivityEncoding> enc =
+        EncodeConnectivity(c.mesh.num_vertices, c.mesh.triangles, opts);
+    ASSERT_TRUE(enc.ok()) << enc.status().ToString();
+    EXPECT_EQ(enc.value().payload, ReadFile(GoldenDir() + "/" + c.file));
   }
 }
 
@@ -141,7 +164,8 @@ TEST(ConnectivityGoldenTest, DISABLED_WriteGoldenFiles) {
   const std::string expected_path = GoldenDir() + "/connectivity_expected.txt";
   ASSERT_FALSE(std::filesystem::exists(expected_path)) << "golden files exist: never rewrite";
   std::ofstream expected(expected_path);
-  expected << "# file num_vertices num_faces order_preserved xxh64(decoded indices as LE u32)\n";
+  expected << "# file num_vertices num_faces order (1 all, 0 none, 2 vertices) xxh64(decoded "
+              "indices as LE u32)\n";
   for (const GoldenCase& c : GoldenCases()) {
     ConnectivityOptions opts;
     opts.keep_order = c.keep_order;
@@ -157,7 +181,7 @@ TEST(ConnectivityGoldenTest, DISABLED_WriteGoldenFiles) {
     char hash[17];
     std::snprintf(hash, sizeof hash, "%016" PRIx64, HashTriangles(dec.value().triangles));
     expected << c.file << ' ' << dec.value().num_vertices << ' ' << dec.value().triangles.size() / 3
-             << ' ' << (dec.value().order_preserved ? 1 : 0) << ' ' << hash << '\n';
+             << ' ' << ColumnOfOrder(dec.value().order) << ' ' << hash << '\n';
   }
 }
 

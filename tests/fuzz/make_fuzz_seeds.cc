@@ -59,7 +59,9 @@ void StreamSeeds(const fs::path& dir) {
     ddc::EncoderOptions options;
     options.laplacian = static_cast<ddc::LaplacianKind>(l);
     options.basis_size = 2 + l % 3;
-    options.keep_vertex_order = l % 2 == 0;
+    constexpr ddc::OrderMode kModes[] = {ddc::OrderMode::kAll, ddc::OrderMode::kVertices,
+                                         ddc::OrderMode::kNone};
+    options.keep_order = kModes[l % 3];
     options.threads = 1;
     ddc::Result<ddc::EncodedStream> s =
         ddc::Encode(Make(kind, 4 + l % 3, 3 + l % 2, 11 + l), options);

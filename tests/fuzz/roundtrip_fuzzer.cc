@@ -7,8 +7,9 @@
 //   [2]     basis size: 0 = automatic (target_pca_kg), 255 = full (3F), else 1 + byte % 3F
 //   [3..6]  basis_bits 8 + (% 17), delta_bits 1 + (% 30), weight_bits 4 + (% 17),
 //           average_frame_bits 4 + (% 21)
-//   [7]     bit 0: keep_vertex_order = false; bits 1..3: anchor_count (0 = automatic);
-//           bits 4..5: dd_ridge in {1e-4, 0, 1e-6, 1e-2}; bit 6: second encode with 2 threads
+//   [7]     bit 0: keep_order = none, else bit 7: all, else vertices; bits 1..3: anchor_count
+//           (0 = automatic); bits 4..5: dd_ridge in {1e-4, 0, 1e-6, 1e-2}; bit 6: second
+//           encode with 2 threads
 //   [8..9]  procedural seed
 //   [10..]  edits, 4 bytes each (at most 64): op % 4, vertex, frame (255 = every frame), arg:
 //           0 moves one coordinate by (int8)arg / 32, 1 scales the frame about the origin by
@@ -21,7 +22,8 @@
 //     encoding twice (the second time with other thread counts) gives the same status and
 //     identical bytes;
 //   - the stream decodes with default limits to the input's shape (V, F, triangle count; the
-//     same triangles and frame names when the vertex order is kept), with finite positions;
+//     same frame names and the same triangles, as a set when only the vertex order is kept,
+//     when the vertex order is kept), with finite positions;
 //   - with the vertex order kept, the decoded KG error equals the encoder's stats.kg (the
 //     encoder measures its own decode) to within 1e-3 relative + 1e-3 absolute (float32
 //     rounding of the output);
@@ -48,6 +50,7 @@
 #include "ddcodec/animation.h"
 #include "ddcodec/decoder.h"
 #include "ddcodec/encoder.h"
+#include "ddcodec/metrics.h"
 #include "ddcodec/options.h"
 #include "ddcodec/procedural.h"
 
@@ -135,7 +138,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.delta_bits = 1 + in[4] % 30;
   options.weight_bits = 4 + in[5] % 17;
   options.average_frame_bits = 4 + in[6] % 21;
-  options.keep_vertex_order = (in[7] & 1) == 0;
+  options.keep_order = (in[7] & 1) != 0     ? ddc::OrderMode::kNone
+                       : (in[7] & 128) != 0 ? ddc::OrderMode::kAll
+                                            : ddc::OrderMode::kVertices;
   options.anchor_count = (in[7] >> 1) & 7;
   constexpr double kRidges[4] = {1e-4, 0.0, 1e-6, 1e-2};
   options.dd_ridge = kRidges[(in[7] >> 4) & 3];
@@ -167,9 +172,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (float x : out.positions) {
     if (!std::isfinite(x)) std::abort();
   }
-  if (!options.keep_vertex_order) return 0;
-  if (out.triangles != animation.triangles || out.frame_names != animation.frame_names)
+  if (!ddc::KeepsVertexOrder(options.keep_order)) return 0;
+  if (out.frame_names != animation.frame_names) std::abort();
+  if (options.keep_order == ddc::OrderMode::kAll && out.triangles != animation.triangles) {
     std::abort();
+  }
+  if (ddc::FindUnmatchedTriangle(out.triangles.data(), out.num_triangles(),
+                                 animation.triangles.data(), animation.num_triangles())
+          .found) {
+    std::abort();
+  }
 
   const ddc::EncodeStats& stats = first.value().stats;
   const double kg = Kg(animation, out);
