@@ -25,7 +25,7 @@ std::vector<uint8_t> ReadBytes(const std::string& path) {
 }
 
 // The newest golden directory: what the encoder writes today.
-constexpr const char* kCurrentGoldenVersion = "v3";
+constexpr const char* kCurrentGoldenVersion = "v4";
 
 std::string GoldenDir(const std::string& version) {
   return ddc::testing::TestDataDir() + "/golden/" + version + "/";
@@ -49,7 +49,10 @@ class CodecGoldenTest : public ::testing::TestWithParam<const char*> {
 };
 
 TEST_P(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
-  ASSERT_EQ(expected_.size(), ddc::testing::CodecGoldenStreams().size());
+  // Older directories hold the streams of their day (version 4 added tube_dd_vertex_order).
+  if (std::string(GetParam()) == kCurrentGoldenVersion) {
+    ASSERT_EQ(expected_.size(), ddc::testing::CodecGoldenStreams().size());
+  }
   for (const auto& [name, e] : expected_.items()) {
     SCOPED_TRACE(name);
     const std::vector<uint8_t> bytes = ReadBytes(dir_ + name + ".ddm");
@@ -112,7 +115,7 @@ TEST(CodecGoldenEncoderTest, SymbolLayerIsReproducedByTheEncoder) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest, ::testing::Values("v2", "v3"),
+INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest, ::testing::Values("v2", "v3", "v4"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
                            return std::string(info.param);
                          });

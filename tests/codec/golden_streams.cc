@@ -45,6 +45,8 @@ EncoderOptions WithRidge(LaplacianKind kind, double ridge) {
 std::vector<GoldenStream> CodecGoldenStreams() {
   return {
       {"tube_dd", &SmallTube, With(LaplacianKind::kDd, OrderMode::kAll)},
+      // The default order mode (format version 4 on): faces in the connectivity coder's order.
+      {"tube_dd_vertex_order", &SmallTube, With(LaplacianKind::kDd, OrderMode::kVertices)},
       // The asymmetric fit needs a firmer ridge on a mesh this small (one anchor, r = 6).
       {"tube_dd_asym", &SmallTube, WithRidge(LaplacianKind::kDdAsymmetric, 1e-2)},
       {"tube_mv_average", &SmallTube, With(LaplacianKind::kMeanValueAverage, OrderMode::kAll)},
