@@ -88,6 +88,16 @@ def test_a_slice_of_frames_is_an_animation(tube):
     assert ddcodec.encode(part, tube.faces)[0] == ddcodec.encode(copy, tube.faces)[0]
 
 
+def oriented_face_set(faces):
+    """The faces each rotated to start at its smallest index, sorted: the same for two lists
+    of the same oriented triangles in any order and rotation."""
+    faces = np.asarray(faces)
+    first = np.argmin(faces, axis=1)
+    rows = np.arange(len(faces))
+    rotated = np.stack([faces[rows, (first + k) % 3] for k in range(3)], axis=1)
+    return rotated[np.lexsort(rotated.T[::-1])]
+
+
 def test_outputs_own_their_memory(tube):
     data, _ = ddcodec.encode(tube)
     decoded = ddcodec.decode(data)
@@ -99,7 +109,11 @@ def test_outputs_own_their_memory(tube):
     del decoder
     gc.collect()
     np.testing.assert_array_equal(frame, decoded.positions[3])
-    np.testing.assert_array_equal(decoded.faces, tube.faces)
+    # The default order mode keeps the vertices; the faces come in the coder's order.
+    assert ddcodec.peek(data)["order"] == "vertices"
+    np.testing.assert_array_equal(oriented_face_set(decoded.faces), oriented_face_set(tube.faces))
+    exact, _ = ddcodec.encode(tube, keep_order="all")
+    np.testing.assert_array_equal(ddcodec.decode(exact).faces, tube.faces)
 
 
 def test_frame_decoder_gives_frames_and_ranges(tube):

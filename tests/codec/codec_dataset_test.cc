@@ -44,7 +44,12 @@ TEST_P(CodecDatasetTest, EveryKindRoundTripsAndFullRankIsNearlyLossless) {
     ASSERT_TRUE(stream.ok()) << stream.status().ToString();
     const auto decoded = Decode(stream.value().bytes.data(), stream.value().bytes.size());
     ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
-    ASSERT_EQ(decoded.value().triangles, animation.triangles);
+    // The default order mode keeps the vertices; the faces come in the coder's order.
+    ASSERT_EQ(options.keep_order, OrderMode::kVertices);
+    ASSERT_FALSE(FindUnmatchedTriangle(decoded.value().triangles.data(),
+                                       decoded.value().num_triangles(), animation.triangles.data(),
+                                       animation.num_triangles())
+                     .found);
     EXPECT_EQ(decoded.value().frame_names, animation.frame_names);
     const auto quality = CompareAnimations(animation, decoded.value());
     ASSERT_TRUE(quality.ok()) << quality.status().ToString();
