@@ -52,11 +52,10 @@ struct EncoderOptions {
   // Average-frame kinds only: bits per coordinate of the transmitted average frame.
   uint32_t average_frame_bits = 14;
 
-  // How much of the input's order the decoded mesh keeps (ddcodec/order_mode.h). kVertices
-  // keeps the vertex numbering (attributes, skinning and per-vertex comparisons need it) and
-  // lets the connectivity coder order and rotate the faces, which saves the face permutation
-  // (about 9-16 bits per vertex); kAll keeps the face order too; kNone neither, and the
-  // library then does not expose the correspondence with the input.
+  // What of the input's order the decoded mesh keeps (ddcodec/order_mode.h): kVertices the
+  // vertex numbering, with the faces in the connectivity coder's order and rotation; kAll the
+  // face order too (the stream then carries the face permutation); kNone neither, and the
+  // library does not expose the correspondence with the input.
   OrderMode keep_order = OrderMode::kVertices;
 
   // Worker threads for encoding; 0 = hardware concurrency. The output bytes do not depend
