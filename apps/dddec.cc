@@ -196,7 +196,8 @@ int Main(int argc, char** argv) {
   app.add_option("--fps", fps, "glb only: frames per second of the animation")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--threads", threads, "writer threads; 0 = all cores")->capture_default_str();
+  app.add_option("--threads", threads, "threads of the solve and of the writers; 0 = all cores")
+      ->capture_default_str();
   ddc::cli::DecodeLimitOptions limit_options;
   ddc::cli::AddDecodeLimitOptions(&app, &limit_options);
   if (const int code = ddc::cli::ParseCommandLine(&app, kTool, argc, argv); code >= 0) return code;
@@ -255,7 +256,8 @@ int Main(int argc, char** argv) {
   std::optional<ddc::Result<ddc::FrameDecoder>> decoded;
   ddc::cli::RunWithProgress(&progress, "decoding", nullptr, [&] {
     decoded.emplace(ddc::FrameDecoder::Open(data.data(), data.size(),
-                                            ddc::cli::ToDecoderLimits(limit_options)));
+                                            ddc::cli::ToDecoderLimits(limit_options),
+                                            ddc::DecoderOptions{threads}));
   });
   if (!decoded->ok())
     return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded->status()), Phase::kReadStream);

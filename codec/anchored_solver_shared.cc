@@ -3,14 +3,14 @@
 
 #include <algorithm>
 
+#include "base/parallel.h"
 #include "base/status_macros.h"
 
 namespace ddc::codec {
 
-Result<AnchoredSolver> AnchoredSolver::Factor(Eigen::SparseMatrix<double> L,
-                                              const std::vector<uint32_t>& anchors,
-                                              double anchor_weight,
-                                              laplacian::SolverBackend backend) {
+Result<Eigen::SparseMatrix<double>> AnchoredNormalMatrix(const Eigen::SparseMatrix<double>& L,
+                                                         const std::vector<uint32_t>& anchors,
+                                                         double anchor_weight) {
   const Eigen::Index n = L.rows();
   // Only N's lower triangle is kept: the solver reads it in place, and the full product is
   // gone before the factorization allocates.
@@ -25,45 +25,75 @@ Result<AnchoredSolver> AnchoredSolver::Factor(Eigen::SparseMatrix<double> L,
     normal.coeffRef(a, a) += w2;
   }
   normal.makeCompressed();
+  return normal;
+}
+
+Result<AnchoredSolver> AnchoredSolver::Factor(Eigen::SparseMatrix<double> L,
+                                              const std::vector<uint32_t>& anchors,
+                                              double anchor_weight,
+                                              laplacian::SolverBackend backend) {
+  DDC_ASSIGN_OR_RETURN(const Eigen::SparseMatrix<double> normal,
+                       AnchoredNormalMatrix(L, anchors, anchor_weight));
   DDC_ASSIGN_OR_RETURN(laplacian::SparseSpdSolver solver,
                        laplacian::SparseSpdSolver::Factor(normal, backend));
   return AnchoredSolver(std::move(L), anchors, anchor_weight, std::move(solver));
 }
 
-Status AnchoredSolver::SolveBlocks(
-    const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values, double step,
-    const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const {
+Status AnchoredSolver::CheckShapes(const Eigen::MatrixXi& deltas,
+                                   const Eigen::MatrixXi& anchor_values) const {
   DDC_FAIL_IF(deltas.rows() != L_.rows() ||
                   anchor_values.rows() != static_cast<Eigen::Index>(anchors_.size()) ||
                   anchor_values.cols() != deltas.cols(),
               kInvalidArgument, "anchored solve: deltas or anchor values of the wrong shape");
+  return OkStatus();
+}
+
+Status AnchoredSolver::SolveBlock(const Eigen::MatrixXi& deltas,
+                                  const Eigen::MatrixXi& anchor_values, double step,
+                                  Eigen::Index c0, Eigen::MatrixXd* solution) const {
   const double w2 = anchor_weight_ * anchor_weight_;
+  const Eigen::Index n = std::min(kColumnsPerSolve, deltas.cols() - c0);
+  const Eigen::MatrixXd scaled = deltas.middleCols(c0, n).cast<double>() * step;
+  Eigen::MatrixXd rhs = L_.transpose() * scaled;
+  for (size_t a = 0; a < anchors_.size(); ++a) {
+    rhs.row(anchors_[a]) +=
+        w2 * (anchor_values.block(static_cast<Eigen::Index>(a), c0, 1, n).cast<double>() * step);
+  }
+  return solver_.Solve(rhs, solution);
+}
+
+Status AnchoredSolver::SolveBlocks(
+    const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values, double step,
+    const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const {
+  DDC_RETURN_IF_ERROR(CheckShapes(deltas, anchor_values));
   // A few columns at a time: the right-hand sides and CHOLMOD's solution and workspace then
   // cost O(V · kColumnsPerSolve) doubles instead of several more V x r matrices next to the
   // factor. Each column's solve is independent of the others.
-  Eigen::MatrixXd scaled, rhs, solution;
+  Eigen::MatrixXd solution;
   for (Eigen::Index c0 = 0; c0 < deltas.cols(); c0 += kColumnsPerSolve) {
-    const Eigen::Index n = std::min(kColumnsPerSolve, deltas.cols() - c0);
-    scaled = deltas.middleCols(c0, n).cast<double>() * step;
-    rhs.noalias() = L_.transpose() * scaled;
-    for (size_t a = 0; a < anchors_.size(); ++a) {
-      rhs.row(anchors_[a]) +=
-          w2 * (anchor_values.block(static_cast<Eigen::Index>(a), c0, 1, n).cast<double>() * step);
-    }
-    DDC_RETURN_IF_ERROR(solver_.Solve(rhs, &solution));
+    DDC_RETURN_IF_ERROR(SolveBlock(deltas, anchor_values, step, c0, &solution));
     visit(c0, solution);
   }
   return OkStatus();
 }
 
 Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXi& deltas,
-                                              const Eigen::MatrixXi& anchor_values,
-                                              double step) const {
+                                              const Eigen::MatrixXi& anchor_values, double step,
+                                              unsigned threads) const {
+  DDC_RETURN_IF_ERROR(CheckShapes(deltas, anchor_values));
   Eigen::MatrixXd coefficients(deltas.rows(), deltas.cols());
-  DDC_RETURN_IF_ERROR(
-      SolveBlocks(deltas, anchor_values, step, [&](Eigen::Index c0, const Eigen::MatrixXd& block) {
-        coefficients.middleCols(c0, block.cols()) = block;
-      }));
+  // The same blocks of kColumnsPerSolve columns whatever the thread count (each block's
+  // numbers do not depend on which thread solves it, nor when).
+  const size_t num_blocks =
+      static_cast<size_t>((deltas.cols() + kColumnsPerSolve - 1) / kColumnsPerSolve);
+  const Status solved = ParallelFor(num_blocks, threads, [&](size_t block, unsigned) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(block) * kColumnsPerSolve;
+    Eigen::MatrixXd solution;
+    DDC_RETURN_IF_ERROR(SolveBlock(deltas, anchor_values, step, c0, &solution));
+    coefficients.middleCols(c0, solution.cols()) = solution;
+    return OkStatus();
+  });
+  DDC_RETURN_IF_ERROR(solved);
   return coefficients;
 }
 

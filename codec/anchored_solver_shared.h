@@ -20,6 +20,12 @@
 
 namespace ddc::codec {
 
+// The lower triangle of N = LᵀL + ω²·PᵀP, compressed (what SparseSpdSolver reads in place).
+// kInvalidArgument for an anchor index >= V.
+Result<Eigen::SparseMatrix<double>> AnchoredNormalMatrix(const Eigen::SparseMatrix<double>& L,
+                                                         const std::vector<uint32_t>& anchors,
+                                                         double anchor_weight);
+
 class AnchoredSolver {
  public:
   // L: V x V (any sign convention; rows with zero sums); anchors: distinct, < V.
@@ -31,9 +37,10 @@ class AnchoredSolver {
 
   // deltas: V x r and anchor_values: A x r, quantized, in units of `step` (the decoder's
   // δ̃ = step · deltas). Returns C = N⁻¹ (Lᵀ δ̃ + ω² Pᵀ ã), V x r. kInvalidArgument for
-  // wrong shapes; whatever the factor's solve returns.
+  // wrong shapes; whatever the factor's solve returns. Blocks of kColumnsPerSolve columns
+  // are solved on `threads` workers (0 = all cores); C does not depend on the count.
   Result<Eigen::MatrixXd> Solve(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
-                                double step) const;
+                                double step, unsigned threads = 1) const;
 
   // The same columns of C, kColumnsPerSolve at a time: visit(first_column, block) with block
   // V x n, for callers that consume C block by block (the encoder's self-check). Errors as
@@ -44,6 +51,11 @@ class AnchoredSolver {
                      const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const;
 
  private:
+  Status CheckShapes(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values) const;
+  // Columns [c0, c0 + kColumnsPerSolve) of C, fewer in the last block.
+  Status SolveBlock(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
+                    double step, Eigen::Index c0, Eigen::MatrixXd* solution) const;
+
   AnchoredSolver(Eigen::SparseMatrix<double> L, std::vector<uint32_t> anchors, double anchor_weight,
                  laplacian::SparseSpdSolver solver)
       : L_(std::move(L)),

@@ -11,7 +11,9 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
+#include "base/parallel.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/container_reader.h"
@@ -216,37 +218,53 @@ Status CheckFrameRange(uint32_t first_frame, uint32_t frame_count, uint32_t num_
 // Frames [first_frame, first_frame + frame_count) of the model into `out` (frame-major
 // floats): the mean plus the row block of C·Bᵀ for each frame (trajectory layout of
 // pca/trajectory_layout.h: coordinate k of frame f is column k·F + f).
-void SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t first_frame,
-                      uint32_t frame_count, float* out) {
+// The work is cut into fixed tiles of frames x vertices, computed on `threads` workers: each
+// output float comes from exactly one tile, whose product does not depend on the thread that
+// computes it, so the frames are bit-identical for every thread count.
+Status SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t first_frame,
+                        uint32_t frame_count, unsigned threads, float* out) {
   const Eigen::Index V = model.coefficients.rows();
   const Eigen::Index r = model.coefficients.cols();
-  // A few frames at a time, all three coordinates in one product, so that C (V x r, the
-  // big operand) is read once per block, and the working block stays small next to the
-  // output. Row-major, so that a vertex's x, y, z of one frame are adjacent.
+  // A few frames at a time, all three coordinates in one product, so that C's rows of a tile
+  // (the big operand) are read once per frame block, and the working block stays small next
+  // to the output (and in cache). Row-major, so that a vertex's x, y, z of one frame are
+  // adjacent.
   constexpr uint32_t kFramesPerBlock = 16;
-  Eigen::MatrixXd rows_of_basis;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block;
-  for (uint32_t start = 0; start < frame_count; start += kFramesPerBlock) {
+  constexpr Eigen::Index kVerticesPerTile = 4096;
+  const size_t frame_blocks = (frame_count + kFramesPerBlock - 1) / kFramesPerBlock;
+  const size_t vertex_tiles = static_cast<size_t>((V + kVerticesPerTile - 1) / kVerticesPerTile);
+  std::vector<Eigen::MatrixXd> basis_rows(frame_blocks);
+  for (size_t b = 0; b < frame_blocks; ++b) {
+    const uint32_t start = static_cast<uint32_t>(b) * kFramesPerBlock;
     const uint32_t count = std::min(kFramesPerBlock, frame_count - start);
-    rows_of_basis.resize(r, 3 * Eigen::Index{count});
+    basis_rows[b].resize(r, 3 * Eigen::Index{count});
     for (uint32_t f = 0; f < count; ++f) {
       for (int k = 0; k < 3; ++k) {
         const Eigen::Index column = Eigen::Index{k} * num_frames + first_frame + start + f;
-        rows_of_basis.col(3 * Eigen::Index{f} + k) = model.basis.row(column).transpose();
+        basis_rows[b].col(3 * Eigen::Index{f} + k) = model.basis.row(column).transpose();
       }
     }
-    block.noalias() = model.coefficients * rows_of_basis;
+  }
+  return ParallelFor(frame_blocks * vertex_tiles, threads, [&](size_t item, unsigned) {
+    const size_t b = item / vertex_tiles;
+    const Eigen::Index v0 = static_cast<Eigen::Index>(item % vertex_tiles) * kVerticesPerTile;
+    const Eigen::Index n = std::min(kVerticesPerTile, V - v0);
+    const uint32_t start = static_cast<uint32_t>(b) * kFramesPerBlock;
+    const uint32_t count = std::min(kFramesPerBlock, frame_count - start);
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block =
+        model.coefficients.middleRows(v0, n) * basis_rows[b];
     for (uint32_t f = 0; f < count; ++f) {
       double mean[3];
       for (int k = 0; k < 3; ++k)
         mean[k] = model.mean[Eigen::Index{k} * num_frames + first_frame + start + f];
-      float* dst = out + (size_t{start} + f) * static_cast<size_t>(V) * 3;
-      for (Eigen::Index v = 0; v < V; ++v) {
+      float* dst = out + (size_t{start} + f) * static_cast<size_t>(V) * 3 + 3 * v0;
+      for (Eigen::Index v = 0; v < n; ++v) {
         const double* row = block.row(v).data() + 3 * Eigen::Index{f};
         for (int k = 0; k < 3; ++k) dst[3 * v + k] = static_cast<float>(mean[k] + row[k]);
       }
     }
-  }
+    return OkStatus();
+  });
 }
 
 // Synthesized frames are float32: a stream whose parameters are within their bounds can still
@@ -314,42 +332,37 @@ class ReconstructClock {
 
 }  // namespace
 
-Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols,
-                                             ReconstructTimings* timings) {
-  ReconstructClock clock(timings);
+Result<Eigen::SparseMatrix<double>> DecodedLaplacian(const DecodedSymbols& symbols) {
   const laplacian::MeshTopology& topology = *symbols.topology;
   const StreamParameters& parameters = symbols.parameters;
-  Eigen::SparseMatrix<double> L;
   switch (parameters.laplacian) {
-    case LaplacianKind::kDd: {
-      DDC_ASSIGN_OR_RETURN(
-          L, SymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits));
-      break;
-    }
-    case LaplacianKind::kDdAsymmetric: {
-      DDC_ASSIGN_OR_RETURN(
-          L, AsymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits));
-      break;
-    }
+    case LaplacianKind::kDd:
+      return SymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits);
+    case LaplacianKind::kDdAsymmetric:
+      return AsymmetricLaplacianFromWeights(topology, symbols.weights, parameters.weight_bits);
     case LaplacianKind::kMeanValueAverage:
     case LaplacianKind::kCotanAverage: {
       const Eigen::MatrixXd average =
           DequantizeAverageFrame(symbols.average_frame->spec, symbols.average_frame->coordinates);
-      DDC_ASSIGN_OR_RETURN(L, GeometricLaplacian(parameters.laplacian, topology, average));
-      break;
+      return GeometricLaplacian(parameters.laplacian, topology, average);
     }
     case LaplacianKind::kTutte:
-    case LaplacianKind::kKirchhoff: {
-      DDC_ASSIGN_OR_RETURN(L,
-                           GeometricLaplacian(parameters.laplacian, topology, Eigen::MatrixXd()));
-      break;
-    }
+    case LaplacianKind::kKirchhoff:
+      return GeometricLaplacian(parameters.laplacian, topology, Eigen::MatrixXd());
     case LaplacianKind::kCotan:
     case LaplacianKind::kCotanArea:
     case LaplacianKind::kSymCotan:
     case LaplacianKind::kMeanValue:
-      return Status(StatusCode::kInternal, "a stream parameter holds a kind no stream has");
+      break;
   }
+  return Status(StatusCode::kInternal, "a stream parameter holds a kind no stream has");
+}
+
+Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols,
+                                             ReconstructTimings* timings) {
+  ReconstructClock clock(timings);
+  const StreamParameters& parameters = symbols.parameters;
+  DDC_ASSIGN_OR_RETURN(Eigen::SparseMatrix<double> L, DecodedLaplacian(symbols));
   clock.Record(&ReconstructTimings::operator_s);
   DDC_ASSIGN_OR_RETURN(
       AnchoredSolver solver,
@@ -358,14 +371,16 @@ Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols,
   return solver;
 }
 
-Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings) {
+Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings,
+                                 unsigned threads) {
   DDC_ASSIGN_OR_RETURN(const AnchoredSolver solver, FactorNormalEquations(symbols, timings));
   ReconstructClock clock(timings);
   const StreamParameters& parameters = symbols.parameters;
   const double step = parameters.delta_step;
   DecodedModel model;
-  DDC_ASSIGN_OR_RETURN(model.coefficients,
-                       solver.Solve(symbols.deltas, symbols.anchors.quantized_coefficients, step));
+  DDC_ASSIGN_OR_RETURN(
+      model.coefficients,
+      solver.Solve(symbols.deltas, symbols.anchors.quantized_coefficients, step, threads));
   clock.Record(&ReconstructTimings::solve_s);
   model.mean = pca::DequantizeMean(symbols.basis);
   model.basis = pca::DequantizeBasis(symbols.basis);
@@ -404,19 +419,23 @@ Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
 
 struct FrameDecoder::Model {
   uint32_t num_frames = 0;
+  unsigned threads = 0;
   std::vector<uint32_t> triangles;
   std::vector<std::string> frame_names;
   codec::DecodedModel model;
 };
 
 Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size,
-                                        const DecoderLimits& limits) {
+                                        const DecoderLimits& limits,
+                                        const DecoderOptions& options) {
   try {
     auto model = std::make_shared<Model>();
+    model->threads = options.threads;
     {
       // The symbols (deltas, topology, weights) die here, before any frame is synthesized.
       DDC_ASSIGN_OR_RETURN(codec::DecodedSymbols symbols, codec::DecodeSymbols(data, size, limits));
-      Result<codec::DecodedModel> reconstructed = codec::Reconstruct(symbols);
+      Result<codec::DecodedModel> reconstructed =
+          codec::Reconstruct(symbols, nullptr, options.threads);
       // Every value Reconstruct sees came from the stream, already range-checked: an argument
       // the solver still refuses (a non-finite matrix entry) is the stream's fault.
       if (reconstructed.status().code() == StatusCode::kInvalidArgument) {
@@ -447,7 +466,8 @@ Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count,
   DDC_RETURN_IF_ERROR(codec::CheckFrameRange(first_frame, frame_count, F));
   DDC_FAIL_IF(positions == nullptr, kInvalidArgument, "null output positions");
   try {
-    codec::SynthesizeFrames(model_->model, F, first_frame, frame_count, positions);
+    DDC_RETURN_IF_ERROR(codec::SynthesizeFrames(model_->model, F, first_frame, frame_count,
+                                                model_->threads, positions));
     DDC_RETURN_IF_ERROR(
         codec::CheckFramesFinite(positions, first_frame, frame_count, num_vertices()));
   } catch (const std::bad_alloc&) {
@@ -476,12 +496,14 @@ Result<AnimatedMesh> FrameDecoder::Frames(uint32_t first_frame, uint32_t frame_c
   }
 }
 
-Result<AnimatedMesh> Decode(const uint8_t* data, size_t size, const DecoderLimits& limits) {
-  return DecodeFrames(data, size, 0, ~0u, limits);
+Result<AnimatedMesh> Decode(const uint8_t* data, size_t size, const DecoderLimits& limits,
+                            const DecoderOptions& options) {
+  return DecodeFrames(data, size, 0, ~0u, limits, options);
 }
 
 Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, uint32_t first_frame,
-                                  uint32_t frame_count, const DecoderLimits& limits) {
+                                  uint32_t frame_count, const DecoderLimits& limits,
+                                  const DecoderOptions& options) {
   // A bad range fails before the solve.
   DDC_ASSIGN_OR_RETURN(const StreamInfo info, PeekStreamInfo(data, size));
   const uint32_t F = info.num_frames;
@@ -492,7 +514,7 @@ Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, uint32_t fir
     frame_count = F - first_frame;
   }
   DDC_RETURN_IF_ERROR(codec::CheckFrameRange(first_frame, frame_count, F));
-  DDC_ASSIGN_OR_RETURN(const FrameDecoder decoder, FrameDecoder::Open(data, size, limits));
+  DDC_ASSIGN_OR_RETURN(const FrameDecoder decoder, FrameDecoder::Open(data, size, limits, options));
   return decoder.Frames(first_frame, frame_count);
 }
 

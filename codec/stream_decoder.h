@@ -8,6 +8,7 @@
 #define DDC_CODEC_STREAM_DECODER_H_
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -49,7 +50,6 @@ struct DecodedModel {
   Eigen::MatrixXd coefficients;  // V x r
 };
 
-// Errors: kNumericalFailure when the normal equations cannot be factored.
 // Where Reconstruct's time goes (seconds; for benchmarks).
 struct ReconstructTimings {
   double operator_s = 0.0;  // the Laplacian from the weights or the average frame
@@ -57,8 +57,13 @@ struct ReconstructTimings {
   double solve_s = 0.0;     // the r right-hand sides
   double basis_s = 0.0;     // dequantizing the mean and the basis
 };
+// Errors: kNumericalFailure when the normal equations cannot be factored.
+// threads: workers of the solve (0 = all cores); the model does not depend on the count.
 Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols,
-                                 ReconstructTimings* timings = nullptr);
+                                 ReconstructTimings* timings = nullptr, unsigned threads = 1);
+// The stream's Laplacian L (V x V) from its weights, average frame or kind. Errors as
+// Reconstruct's.
+Result<Eigen::SparseMatrix<double>> DecodedLaplacian(const DecodedSymbols& symbols);
 // Reconstruct's first half: the Laplacian from the symbols and the factored normal equations
 // (timings: operator_s, factor_s). Errors as Reconstruct's.
 Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols,

@@ -4,7 +4,6 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <new>
 #include <string>
 #include <utility>
@@ -65,10 +64,10 @@ struct SparseSpdSolver::Impl {
   double rcond = 0.0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
 #ifdef DDC_WITH_CHOLMOD
-  // One cholmod_common per solver: no state shared between instances. cholmod_solve
-  // writes into the common's workspace, hence the mutex.
-  mutable std::mutex mutex;
-  mutable cholmod_common common;
+  // One cholmod_common per solver for the analysis and factorization: no state shared
+  // between instances. Solves only read the factor and bring their own common (workspace),
+  // so that concurrent solves on one factor run in parallel.
+  cholmod_common common;
   bool common_started = false;
   cholmod_factor* factor = nullptr;
 
@@ -230,7 +229,17 @@ Status SparseSpdSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) co
       return OkStatus();
     }
 #ifdef DDC_WITH_CHOLMOD
-    std::lock_guard<std::mutex> lock(impl_->mutex);
+    // A fresh common per call: cholmod_start allocates nothing, and the numbers a solve
+    // computes do not depend on the common it ran in.
+    struct SolveCommon {
+      cholmod_common c;
+      SolveCommon() {
+        cholmod_start(&c);
+        c.print = 0;
+        c.error_handler = nullptr;
+      }
+      ~SolveCommon() { cholmod_finish(&c); }
+    } common;
     cholmod_dense b{};
     b.nrow = static_cast<size_t>(rhs.rows());
     b.ncol = static_cast<size_t>(rhs.cols());
@@ -240,9 +249,9 @@ Status SparseSpdSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) co
     b.z = nullptr;
     b.xtype = CHOLMOD_REAL;
     b.dtype = CHOLMOD_DOUBLE;
-    cholmod_dense* sol = cholmod_solve(CHOLMOD_A, impl_->factor, &b, &impl_->common);
+    cholmod_dense* sol = cholmod_solve(CHOLMOD_A, impl_->factor, &b, &common.c);
     if (sol == nullptr) {
-      if (impl_->common.status == CHOLMOD_OUT_OF_MEMORY) {
+      if (common.c.status == CHOLMOD_OUT_OF_MEMORY) {
         return Status(StatusCode::kResourceExhausted, "CHOLMOD solve ran out of memory");
       }
       return Status(StatusCode::kNumericalFailure, "CHOLMOD solve failed");
@@ -250,7 +259,7 @@ Status SparseSpdSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) co
     *x = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
         static_cast<const double*>(sol->x), rhs.rows(), rhs.cols(),
         Eigen::OuterStride<>(static_cast<Eigen::Index>(sol->d)));
-    cholmod_free_dense(&sol, &impl_->common);
+    cholmod_free_dense(&sol, &common.c);
     return OkStatus();
 #else
     return Status(StatusCode::kInternal, "unreachable: CHOLMOD backend without CHOLMOD");

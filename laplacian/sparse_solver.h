@@ -31,8 +31,8 @@ const char* SolverBackendName(SolverBackend backend);
 // A factorization A = P^T L L^T P (CHOLMOD) or P^T L D L^T P (Eigen) of a sparse SPD
 // matrix A (n x n). Move-only.
 //
-// Thread safety: Solve() may be called concurrently on one instance (CHOLMOD's workspace
-// is guarded by a mutex inside; each instance has its own cholmod_common, no global state).
+// Thread safety: Solve() may be called concurrently on one instance, and such calls run in
+// parallel (each brings its own workspace; the factor is only read; no global state).
 class SparseSpdSolver {
  public:
   // spd: square, n >= 1, symmetric; only its lower triangle (including the diagonal) is

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Where a decode's time goes: the decoder's stages timed separately on one .ddm stream,
 // median of --repeat runs (the stream is read once; no file writing).
-//   decode_stages anim.ddm [--repeat 7]
+//   decode_stages anim.ddm [--repeat 7] [--threads 0]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
   CLI::App app{"time the decoder's stages on one .ddm stream"};
   std::string path;
   unsigned repeat = 7;
+  unsigned threads = 0;
   app.add_option("stream", path, ".ddm file")->required();
   app.add_option("--repeat", repeat, "runs; the median is printed")->capture_default_str();
+  app.add_option("--threads", threads, "decoder threads; 0 = all cores")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   std::ifstream in(path, std::ios::binary);
   const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
@@ -52,7 +54,7 @@ int main(int argc, char** argv) {
     }
     symbols_s.push_back(Seconds(start));
     ddc::codec::ReconstructTimings t;
-    const auto model = ddc::codec::Reconstruct(symbols.value(), &t);
+    const auto model = ddc::codec::Reconstruct(symbols.value(), &t, threads);
     if (!model.ok()) {
       std::fprintf(stderr, "%s\n", model.status().ToString().c_str());
       return 3;
@@ -63,7 +65,8 @@ int main(int argc, char** argv) {
     basis_s.push_back(t.basis_s);
     // The public path end to end, and its frame synthesis alone.
     start = std::chrono::steady_clock::now();
-    const auto decoder = ddc::FrameDecoder::Open(bytes.data(), bytes.size());
+    const auto decoder = ddc::FrameDecoder::Open(bytes.data(), bytes.size(), ddc::DecoderLimits(),
+                                                 ddc::DecoderOptions{threads});
     const double open_s = Seconds(start);
     if (!decoder.ok()) return 3;
     start = std::chrono::steady_clock::now();

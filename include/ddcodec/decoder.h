@@ -28,6 +28,13 @@ struct DecoderLimits {
   uint64_t max_output_bytes = uint64_t{4} << 30;
 };
 
+// How to decode (not what may be decoded: that is DecoderLimits).
+struct DecoderOptions {
+  // Worker threads for the sparse solve and the synthesis of frames; 0 =
+  // std::thread::hardware_concurrency(). The decoded frames are bit-identical for every count.
+  unsigned threads = 0;
+};
+
 // What the header of a stream says, without decoding the payload.
 struct StreamInfo {
   uint32_t format_version = 0;
@@ -69,10 +76,11 @@ DDC_EXPORT Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMe
 // Safe on untrusted input: malformed data yields an error, never a crash, abort or exception.
 // Thread-safe: calls share no state.
 DDC_EXPORT Result<AnimatedMesh> Decode(const uint8_t* data, size_t size,
-                                       const DecoderLimits& limits = {});
+                                       const DecoderLimits& limits = {},
+                                       const DecoderOptions& options = {});
 DDC_EXPORT Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, uint32_t first_frame,
-                                             uint32_t frame_count,
-                                             const DecoderLimits& limits = {});
+                                             uint32_t frame_count, const DecoderLimits& limits = {},
+                                             const DecoderOptions& options = {});
 
 // A stream decoded up to its model (triangles, mean, basis and the solved coefficients):
 // the expensive part, the sparse solve, is done once by Open; frames are then synthesized on
@@ -83,8 +91,10 @@ DDC_EXPORT Result<AnimatedMesh> DecodeFrames(const uint8_t* data, size_t size, u
 class DDC_EXPORT FrameDecoder {
  public:
   // Parses, validates and solves one complete stream. Errors and guarantees as Decode.
+  // options.threads is kept for DecodeFrames and Frames too.
   static Result<FrameDecoder> Open(const uint8_t* data, size_t size,
-                                   const DecoderLimits& limits = {});
+                                   const DecoderLimits& limits = {},
+                                   const DecoderOptions& options = {});
 
   uint32_t num_vertices() const;
   uint32_t num_frames() const;
