@@ -3,7 +3,7 @@
 // cost: for each configuration (ordering, simplicial / supernodal, postorder) the analysis,
 // factorization and r-column solve times, nnz(L), the flop count and what CHOLMOD selected.
 // Calls CHOLMOD directly (the library hides it), on the matrix the decoder factors.
-//   cholmod_orderings anim.ddm [--repeat 3] [--threads 2]
+//   cholmod_orderings anim.ddm [--repeat 3] [--threads 2] [--only metis --only main ...]
 #include <suitesparse/cholmod.h>
 
 #include <CLI/CLI.hpp>
@@ -104,10 +104,12 @@ int main(int argc, char** argv) {
   unsigned repeat = 3;
   unsigned threads = 2;
   bool big_only = false;
+  std::vector<std::string> only;
   app.add_option("stream", path, ".ddm file")->required();
   app.add_option("--repeat", repeat, "runs; the minimum is printed")->capture_default_str();
   app.add_option("--threads", threads, "threads of the last solve column")->capture_default_str();
   app.add_flag("--skip-simplicial-metis", big_only, "skip the slow simplicial nested dissection");
+  app.add_option("--only", only, "run only the configurations whose name contains one of these");
   CLI11_PARSE(app, argc, argv);
   std::ifstream in(path, std::ios::binary);
   const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
@@ -145,6 +147,11 @@ int main(int argc, char** argv) {
   cholmod_sparse a = LowerView(N);
   for (const Config& config : configs) {
     if (big_only && config.supernodal == CHOLMOD_SIMPLICIAL && config.ordering != CHOLMOD_AMD) {
+      continue;
+    }
+    if (!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& word) {
+          return std::string(config.name).find(word) != std::string::npos;
+        })) {
       continue;
     }
     double best_analyze = 1e30, best_factor = 1e30, best_solve = 1e30, best_threaded = 1e30;

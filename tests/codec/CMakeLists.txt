@@ -19,7 +19,8 @@ target_link_libraries(codec_golden_tests PRIVATE codec_golden_streams)
 add_executable(make_codec_golden make_codec_golden.cc)
 target_link_libraries(make_codec_golden PRIVATE codec_golden_streams ddc_test_support)
 
-ddc_add_gtest(NAME codec_dataset_tests SOURCES codec_dataset_test.cc LABELS "unit;dataset" TIMEOUT 900)
+ddc_add_gtest(NAME codec_dataset_tests SOURCES codec_dataset_test.cc decoder_threads_test.cc
+  LABELS "unit;dataset" TIMEOUT 900)
 
 # Public API extensions for the tools (issue 8): InspectStream, EncodeToTarget, its option
 # checks, the presets.
