@@ -28,6 +28,11 @@ bool IsCompressedLowerTriangle(const Eigen::SparseMatrix<double>& m) {
   return true;
 }
 
+#ifdef DDC_WITH_CHOLMOD
+// Matrices at least this large are ordered by METIS alone (see Factor).
+constexpr Eigen::Index kMetisOnlyMinSize = 250000;
+#endif
+
 Status NotPositiveDefinite(const std::string& detail) {
   return Status(StatusCode::kNumericalFailure, "matrix is not positive definite: " + detail);
 }
@@ -160,6 +165,15 @@ Result<SparseSpdSolver> SparseSpdSolver::Factor(const Eigen::SparseMatrix<double
     c.supernodal = CHOLMOD_AUTO;
     c.supernodal_switch = 300.0;
     c.final_ll = 1;
+    // CHOLMOD's default ordering strategy runs AMD, and METIS too when AMD's factor has more
+    // than 500 flops per entry. Mesh normal equations cross that near 250k vertices, and from
+    // there METIS wins: on a 491k-vertex cloth CHOLMOD's default picks METIS after spending
+    // 4 s of its 9.7 s analysis on AMD. Above the size, METIS alone gives the same ordering
+    // (so the same factor) without the AMD pass (bench/RESULTS.md, "decoder speed").
+    if (lower.rows() >= kMetisOnlyMinSize) {
+      c.nmethods = 1;
+      c.method[0].ordering = CHOLMOD_METIS;
+    }
 
     cholmod_sparse a{};
     a.nrow = a.ncol = static_cast<size_t>(lower.rows());
