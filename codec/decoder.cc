@@ -215,6 +215,9 @@ Status CheckFrameRange(uint32_t first_frame, uint32_t frame_count, uint32_t num_
   return OkStatus();
 }
 
+// Work (multiply-adds) from which the synthesis and the solve use more than one thread.
+constexpr double kMinMultiplyAddsForThreads = 5e6;
+
 // Frames [first_frame, first_frame + frame_count) of the model into `out` (frame-major
 // floats): the mean plus the row block of C·Bᵀ for each frame (trajectory layout of
 // pca/trajectory_layout.h: coordinate k of frame f is column k·F + f).
@@ -245,7 +248,10 @@ Status SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t
       }
     }
   }
-  return ParallelFor(frame_blocks * vertex_tiles, threads, [&](size_t item, unsigned) {
+  // Below a few milliseconds of work a thread costs more than it saves (small meshes).
+  const double multiply_adds = 3.0 * frame_count * static_cast<double>(V) * static_cast<double>(r);
+  const unsigned workers = multiply_adds >= kMinMultiplyAddsForThreads ? threads : 1;
+  return ParallelFor(frame_blocks * vertex_tiles, workers, [&](size_t item, unsigned) {
     const size_t b = item / vertex_tiles;
     const Eigen::Index v0 = static_cast<Eigen::Index>(item % vertex_tiles) * kVerticesPerTile;
     const Eigen::Index n = std::min(kVerticesPerTile, V - v0);
@@ -374,13 +380,17 @@ Result<AnchoredSolver> FactorNormalEquations(const DecodedSymbols& symbols,
 Result<DecodedModel> Reconstruct(const DecodedSymbols& symbols, ReconstructTimings* timings,
                                  unsigned threads) {
   DDC_ASSIGN_OR_RETURN(const AnchoredSolver solver, FactorNormalEquations(symbols, timings));
+  // A column's solve reads the whole factor: about 50 entries of L per vertex on meshes.
+  const double solve_work = 50.0 * static_cast<double>(symbols.deltas.rows()) *
+                            static_cast<double>(symbols.deltas.cols());
+  const unsigned solve_threads = solve_work >= kMinMultiplyAddsForThreads ? threads : 1;
   ReconstructClock clock(timings);
   const StreamParameters& parameters = symbols.parameters;
   const double step = parameters.delta_step;
   DecodedModel model;
   DDC_ASSIGN_OR_RETURN(
       model.coefficients,
-      solver.Solve(symbols.deltas, symbols.anchors.quantized_coefficients, step, threads));
+      solver.Solve(symbols.deltas, symbols.anchors.quantized_coefficients, step, solve_threads));
   clock.Record(&ReconstructTimings::solve_s);
   model.mean = pca::DequantizeMean(symbols.basis);
   model.basis = pca::DequantizeBasis(symbols.basis);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // DecoderOptions::threads: the decoded frames are bit-identical for one and two threads, on
 // every procedural kind and on the shared sequences (skipped visibly when absent). The meshes
-// and bases are big enough to span several of the solve's column blocks and the synthesis's
-// vertex tiles.
+// and bases are big enough for the decoder to use its threads, and span several of the
+// solve's column blocks and of the synthesis's vertex tiles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,10 +48,11 @@ TEST(DecoderThreadsTest, ProceduralKindsDecodeBitIdenticallyWithOneAndTwoThreads
                               ProceduralKind::kTwoComponent, ProceduralKind::kSphere}) {
     SCOPED_TRACE(static_cast<int>(kind));
     ProceduralOptions procedural;
-    procedural.frames = 20;
-    procedural.resolution = kind == ProceduralKind::kSphere ? 24 : 72;  // > 5000 vertices
+    procedural.frames = 24;
+    procedural.resolution = kind == ProceduralKind::kSphere ? 26 : 80;
     const AnimatedMesh animation = MakeProceduralAnimation(kind, procedural).value();
-    ASSERT_GT(animation.num_vertices, 5000u);
+    // Enough work for the decoder to use its threads (codec/decoder.cc), and several tiles.
+    ASSERT_GT(animation.num_vertices, 6000u);
     ExpectSameFramesForOneAndTwoThreads(EncodeWithBasis(animation, 19));  // 3 column blocks
   }
 }
