@@ -22,6 +22,7 @@ ddc_add_layer(NAME codec_enc
   DEPENDS codec_dec bitstream_enc pca_enc laplacian_fit connectivity_enc metrics SOURCES
   options.cc
   anchor_selection_encoder.cc
+  point_grid_encoder.cc
   anchors_encoder.cc
   average_frame_encoder.cc
   dd_weight_encoder.cc

@@ -2,19 +2,37 @@
 #include "codec/anchor_selection_encoder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include "codec/point_grid_encoder.h"
+
 namespace ddc::codec {
+namespace {
 
-std::vector<uint32_t> SelectAnchors(const Eigen::MatrixXd& positions,
-                                    const std::vector<uint32_t>& component_of_vertex,
-                                    uint32_t num_components, uint32_t requested) {
+// The one expression every distance of the selection is computed with: the farthest point
+// depends on exact comparisons of these doubles, so they must not vary with the code path.
+double SquaredDistance(const Eigen::MatrixXd& positions, uint32_t v, uint32_t w) {
+  return (positions.row(v) - positions.row(w)).squaredNorm();
+}
+
+// A vertex and its distance to the anchors when it was pushed; stale once the distance fell.
+struct Candidate {
+  double distance;
+  uint32_t vertex;
+};
+
+// Heap order: the farthest on top, the lowest index first among equal distances (the tie rule
+// of a first-index argmax).
+bool Nearer(const Candidate& a, const Candidate& b) {
+  return a.distance < b.distance || (a.distance == b.distance && a.vertex > b.vertex);
+}
+
+// One anchor per component: the vertex nearest the component's centroid.
+std::vector<uint32_t> ComponentAnchors(const Eigen::MatrixXd& positions,
+                                       const std::vector<uint32_t>& component_of_vertex,
+                                       uint32_t num_components) {
   const auto num_vertices = static_cast<uint32_t>(positions.rows());
-  std::vector<uint32_t> anchors;
-  if (num_vertices == 0) return anchors;
-  const uint32_t target = std::min(num_vertices, std::max(requested, num_components));
-
-  // One anchor per component: the vertex nearest the component's centroid.
   Eigen::MatrixXd centroid = Eigen::MatrixXd::Zero(num_components, 3);
   std::vector<uint32_t> count(num_components, 0);
   for (uint32_t v = 0; v < num_vertices; ++v) {
@@ -31,35 +49,107 @@ std::vector<uint32_t> SelectAnchors(const Eigen::MatrixXd& positions,
       nearest[c] = v;
     }
   }
+  std::vector<uint32_t> anchors;
   for (uint32_t c = 0; c < num_components; ++c) {
     if (nearest[c] < num_vertices) anchors.push_back(nearest[c]);
   }
+  return anchors;
+}
 
-  // Farthest-point sampling from the component anchors.
-  std::vector<double> distance(num_vertices, std::numeric_limits<double>::infinity());
-  auto relax = [&](uint32_t anchor) {
-    for (uint32_t v = 0; v < num_vertices; ++v) {
-      distance[v] = std::min(distance[v], (positions.row(v) - positions.row(anchor)).squaredNorm());
-    }
-  };
-  for (uint32_t a : anchors) relax(a);
-  while (anchors.size() < target) {
-    uint32_t farthest = 0;
-    for (uint32_t v = 1; v < num_vertices; ++v) {
-      if (distance[v] > distance[farthest]) farthest = v;
-    }
-    if (distance[farthest] <= 0.0) {
-      // Every remaining vertex coincides with an anchor: take the lowest unused index.
-      for (uint32_t v = 0; v < num_vertices; ++v) {
-        if (distance[v] == 0.0 && std::find(anchors.begin(), anchors.end(), v) == anchors.end()) {
-          farthest = v;
-          break;
-        }
+// Farthest-point sampling state: each vertex's squared distance to the nearest anchor (-1 once
+// it is an anchor chosen by the sampling) and a max-heap of candidates with lazy deletion.
+class FarthestPointSampler {
+ public:
+  FarthestPointSampler(const Eigen::MatrixXd& positions, const std::vector<uint32_t>& anchors)
+      : positions_(positions),
+        grid_(positions),
+        distance_(static_cast<size_t>(positions.rows()), std::numeric_limits<double>::infinity()),
+        is_anchor_(distance_.size(), 0) {
+    // Every vertex against every component anchor: these come first and have no radius yet.
+    for (const uint32_t a : anchors) {
+      is_anchor_[a] = 1;
+      for (uint32_t v = 0; v < distance_.size(); ++v) {
+        distance_[v] = std::min(distance_[v], SquaredDistance(positions_, v, a));
       }
     }
-    anchors.push_back(farthest);
-    relax(farthest);
-    distance[farthest] = -1.0;  // never chosen twice
+    heap_.reserve(2 * distance_.size());
+    for (uint32_t v = 0; v < distance_.size(); ++v) heap_.push_back({distance_[v], v});
+    std::make_heap(heap_.begin(), heap_.end(), Nearer);
+  }
+
+  // The next anchor: the vertex farthest from all anchors (lowest index on ties); once every
+  // vertex left coincides with an anchor, the lowest index not yet taken.
+  uint32_t Next() {
+    while (heap_.front().distance != distance_[heap_.front().vertex]) PopTop();
+    if (heap_.front().distance <= 0.0) return NextCoincident();
+    const Candidate farthest = heap_.front();
+    PopTop();
+    is_anchor_[farthest.vertex] = 1;
+    Relax(farthest.vertex, std::sqrt(farthest.distance));
+    distance_[farthest.vertex] = -1.0;
+    return farthest.vertex;
+  }
+
+ private:
+  // Lowers the distances `anchor` brings closer. Every other vertex is at most `radius` (the
+  // anchor's own distance, it being the farthest) from the anchors so far, so only vertices
+  // within `radius` of it can get closer.
+  void Relax(uint32_t anchor, double radius) {
+    grid_.ForEachPointNear(positions_.row(anchor).transpose(), radius, [&](uint32_t v) {
+      const double d = SquaredDistance(positions_, v, anchor);
+      if (d < distance_[v]) {
+        distance_[v] = d;
+        heap_.push_back({d, v});
+        std::push_heap(heap_.begin(), heap_.end(), Nearer);
+      }
+    });
+    if (heap_.size() > 2 * distance_.size() + 1024) DropStaleCandidates();
+  }
+
+  uint32_t NextCoincident() {
+    while (distance_[next_coincident_] != 0.0 || is_anchor_[next_coincident_] != 0) {
+      ++next_coincident_;
+    }
+    const uint32_t vertex = next_coincident_;
+    is_anchor_[vertex] = 1;
+    distance_[vertex] = -1.0;
+    return vertex;
+  }
+
+  void PopTop() {
+    std::pop_heap(heap_.begin(), heap_.end(), Nearer);
+    heap_.pop_back();
+  }
+
+  // Keeps the heap within a few times V entries (every relaxation pushes one).
+  void DropStaleCandidates() {
+    heap_.erase(
+        std::remove_if(heap_.begin(), heap_.end(),
+                       [&](const Candidate& c) { return c.distance != distance_[c.vertex]; }),
+        heap_.end());
+    std::make_heap(heap_.begin(), heap_.end(), Nearer);
+  }
+
+  const Eigen::MatrixXd& positions_;
+  const PointGrid grid_;
+  std::vector<double> distance_;
+  std::vector<uint8_t> is_anchor_;
+  std::vector<Candidate> heap_;
+  uint32_t next_coincident_ = 0;  // every lower vertex is an anchor or apart from all anchors
+};
+
+}  // namespace
+
+std::vector<uint32_t> SelectAnchors(const Eigen::MatrixXd& positions,
+                                    const std::vector<uint32_t>& component_of_vertex,
+                                    uint32_t num_components, uint32_t requested) {
+  const auto num_vertices = static_cast<uint32_t>(positions.rows());
+  if (num_vertices == 0) return {};
+  const uint32_t target = std::min(num_vertices, std::max(requested, num_components));
+  std::vector<uint32_t> anchors = ComponentAnchors(positions, component_of_vertex, num_components);
+  if (anchors.size() < target) {
+    FarthestPointSampler sampler(positions, anchors);
+    while (anchors.size() < target) anchors.push_back(sampler.Next());
   }
   std::sort(anchors.begin(), anchors.end());
   return anchors;
