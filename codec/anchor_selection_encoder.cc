@@ -16,17 +16,20 @@ double SquaredDistance(const Eigen::MatrixXd& positions, uint32_t v, uint32_t w)
   return (positions.row(v) - positions.row(w)).squaredNorm();
 }
 
-// A vertex and its distance to the anchors when it was pushed; stale once the distance fell.
+// A vertex and its distance to the anchors when it was pushed: an upper bound of the current
+// one, since distances only fall.
 struct Candidate {
   double distance;
   uint32_t vertex;
 };
 
 // Heap order: the farthest on top, the lowest index first among equal distances (the tie rule
-// of a first-index argmax).
-bool Nearer(const Candidate& a, const Candidate& b) {
-  return a.distance < b.distance || (a.distance == b.distance && a.vertex > b.vertex);
-}
+// of a first-index argmax). A function object, so that the heap operations inline it.
+struct Nearer {
+  bool operator()(const Candidate& a, const Candidate& b) const {
+    return a.distance < b.distance || (a.distance == b.distance && a.vertex > b.vertex);
+  }
+};
 
 // One anchor per component: the vertex nearest the component's centroid.
 std::vector<uint32_t> ComponentAnchors(const Eigen::MatrixXd& positions,
@@ -57,7 +60,10 @@ std::vector<uint32_t> ComponentAnchors(const Eigen::MatrixXd& positions,
 }
 
 // Farthest-point sampling state: each vertex's squared distance to the nearest anchor (-1 once
-// it is an anchor chosen by the sampling) and a max-heap of candidates with lazy deletion.
+// it is an anchor chosen by the sampling) and a max-heap of one candidate per vertex whose
+// distance bounds the vertex's from above. A relaxation leaves the heap alone; a top whose
+// distance fell since is re-inserted at its current one. Once the top is current no vertex
+// can be farther (every entry bounds its vertex), and equal distances order by index.
 class FarthestPointSampler {
  public:
   FarthestPointSampler(const Eigen::MatrixXd& positions, const std::vector<uint32_t>& anchors)
@@ -72,15 +78,15 @@ class FarthestPointSampler {
         distance_[v] = std::min(distance_[v], SquaredDistance(positions_, v, a));
       }
     }
-    heap_.reserve(2 * distance_.size());
+    heap_.reserve(distance_.size());
     for (uint32_t v = 0; v < distance_.size(); ++v) heap_.push_back({distance_[v], v});
-    std::make_heap(heap_.begin(), heap_.end(), Nearer);
+    std::make_heap(heap_.begin(), heap_.end(), Nearer());
   }
 
   // The next anchor: the vertex farthest from all anchors (lowest index on ties); once every
   // vertex left coincides with an anchor, the lowest index not yet taken.
   uint32_t Next() {
-    while (heap_.front().distance != distance_[heap_.front().vertex]) PopTop();
+    while (heap_.front().distance != distance_[heap_.front().vertex]) RefreshTop();
     if (heap_.front().distance <= 0.0) return NextCoincident();
     const Candidate farthest = heap_.front();
     PopTop();
@@ -96,14 +102,18 @@ class FarthestPointSampler {
   // within `radius` of it can get closer.
   void Relax(uint32_t anchor, double radius) {
     grid_.ForEachPointNear(positions_.row(anchor).transpose(), radius, [&](uint32_t v) {
-      const double d = SquaredDistance(positions_, v, anchor);
-      if (d < distance_[v]) {
-        distance_[v] = d;
-        heap_.push_back({d, v});
-        std::push_heap(heap_.begin(), heap_.end(), Nearer);
-      }
+      distance_[v] = std::min(distance_[v], SquaredDistance(positions_, v, anchor));
     });
-    if (heap_.size() > 2 * distance_.size() + 1024) DropStaleCandidates();
+  }
+
+  // The top's distance fell since it was pushed: back in at the current one, or out for good
+  // once it is an anchor.
+  void RefreshTop() {
+    const uint32_t vertex = heap_.front().vertex;
+    PopTop();
+    if (distance_[vertex] < 0.0) return;
+    heap_.push_back({distance_[vertex], vertex});
+    std::push_heap(heap_.begin(), heap_.end(), Nearer());
   }
 
   uint32_t NextCoincident() {
@@ -117,17 +127,8 @@ class FarthestPointSampler {
   }
 
   void PopTop() {
-    std::pop_heap(heap_.begin(), heap_.end(), Nearer);
+    std::pop_heap(heap_.begin(), heap_.end(), Nearer());
     heap_.pop_back();
-  }
-
-  // Keeps the heap within a few times V entries (every relaxation pushes one).
-  void DropStaleCandidates() {
-    heap_.erase(
-        std::remove_if(heap_.begin(), heap_.end(),
-                       [&](const Candidate& c) { return c.distance != distance_[c.vertex]; }),
-        heap_.end());
-    std::make_heap(heap_.begin(), heap_.end(), Nearer);
   }
 
   const Eigen::MatrixXd& positions_;
