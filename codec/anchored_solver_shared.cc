@@ -21,7 +21,7 @@ Result<Eigen::SparseMatrix<double>> AnchoredNormalMatrix(const Eigen::SparseMatr
   }
   const double w2 = anchor_weight * anchor_weight;
   for (uint32_t a : anchors) {
-    DDC_FAIL_IF(a >= n, kInvalidArgument, "anchor index out of range");
+    DDC_FAIL_IF(static_cast<Eigen::Index>(a) >= n, kInvalidArgument, "anchor index out of range");
     normal.coeffRef(a, a) += w2;
   }
   normal.makeCompressed();

@@ -240,11 +240,13 @@ Status SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t
   for (size_t b = 0; b < frame_blocks; ++b) {
     const uint32_t start = static_cast<uint32_t>(b) * kFramesPerBlock;
     const uint32_t count = std::min(kFramesPerBlock, frame_count - start);
-    basis_rows[b].resize(r, 3 * Eigen::Index{count});
+    basis_rows[b].resize(r, 3 * static_cast<Eigen::Index>(count));
     for (uint32_t f = 0; f < count; ++f) {
       for (int k = 0; k < 3; ++k) {
-        const Eigen::Index column = Eigen::Index{k} * num_frames + first_frame + start + f;
-        basis_rows[b].col(3 * Eigen::Index{f} + k) = model.basis.row(column).transpose();
+        const Eigen::Index column =
+            static_cast<Eigen::Index>(k) * num_frames + first_frame + start + f;
+        basis_rows[b].col(3 * static_cast<Eigen::Index>(f) + k) =
+            model.basis.row(column).transpose();
       }
     }
   }
@@ -262,10 +264,10 @@ Status SynthesizeFrames(const DecodedModel& model, uint32_t num_frames, uint32_t
     for (uint32_t f = 0; f < count; ++f) {
       double mean[3];
       for (int k = 0; k < 3; ++k)
-        mean[k] = model.mean[Eigen::Index{k} * num_frames + first_frame + start + f];
+        mean[k] = model.mean[static_cast<Eigen::Index>(k) * num_frames + first_frame + start + f];
       float* dst = out + (size_t{start} + f) * static_cast<size_t>(V) * 3 + 3 * v0;
       for (Eigen::Index v = 0; v < n; ++v) {
-        const double* row = block.row(v).data() + 3 * Eigen::Index{f};
+        const double* row = block.row(v).data() + 3 * static_cast<Eigen::Index>(f);
         for (int k = 0; k < 3; ++k) dst[3 * v + k] = static_cast<float>(mean[k] + row[k]);
       }
     }

@@ -71,7 +71,9 @@ Eigen::MatrixXd AverageFrame(const pca::TrajectoryRows& trajectories) {
       trajectories, 0, trajectories.rows(), [&](Eigen::Index first, const Eigen::MatrixXd& block) {
         for (int k = 0; k < 3; ++k) {
           average.block(first, k, block.rows(), 1) =
-              block.middleCols(Eigen::Index{k} * num_frames, num_frames).rowwise().mean();
+              block.middleCols(static_cast<Eigen::Index>(k) * num_frames, num_frames)
+                  .rowwise()
+                  .mean();
         }
       });
   return average;

@@ -48,7 +48,8 @@ Corner CornerAt(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen:
 }
 
 Status CheckPositions(const MeshTopology& topology, const Eigen::MatrixXd& positions) {
-  if (positions.rows() != topology.num_vertices() || positions.cols() != 3) {
+  if (positions.rows() != static_cast<Eigen::Index>(topology.num_vertices()) ||
+      positions.cols() != 3) {
     return InvalidArgument("positions are " + std::to_string(positions.rows()) + "x" +
                            std::to_string(positions.cols()) + ", expected " +
                            std::to_string(topology.num_vertices()) + "x3");
@@ -306,7 +307,9 @@ Result<SpMat> AssembleAsymmetric(const MeshTopology& topology,
 
 Result<std::vector<double>> SlotWeights(const MeshTopology& topology, const SpMat& L) {
   const uint32_t V = topology.num_vertices();
-  if (L.rows() != V || L.cols() != V) return InvalidArgument("operator is not V x V");
+  if (L.rows() != static_cast<Eigen::Index>(V) || L.cols() != static_cast<Eigen::Index>(V)) {
+    return InvalidArgument("operator is not V x V");
+  }
   std::vector<double> w(topology.ring_neighbors().size(), 0.0);
   const auto& off = topology.ring_offsets();
   const auto& nbr = topology.ring_neighbors();
@@ -328,7 +331,9 @@ Result<SpMat> NormalMatrix(const SpMat& L, const std::vector<uint32_t>& anchors,
   std::vector<Triplet> triplets;
   triplets.reserve(anchors.size());
   for (uint32_t a : anchors) {
-    if (a >= V) return InvalidArgument("anchor " + std::to_string(a) + " out of range");
+    if (static_cast<Eigen::Index>(a) >= V) {
+      return InvalidArgument("anchor " + std::to_string(a) + " out of range");
+    }
     triplets.emplace_back(a, a, anchor_weight * anchor_weight);
   }
   anchor_part.setFromTriplets(triplets.begin(), triplets.end());

@@ -153,7 +153,7 @@ double MeanStepForMotion(const Eigen::VectorXd& mean, double step) {
 
 double DefaultMeanStep(const Eigen::MatrixXd& trajectories, uint32_t num_frames) {
   if (num_frames == 0 || trajectories.rows() == 0 ||
-      trajectories.cols() != 3 * Eigen::Index{num_frames}) {
+      trajectories.cols() != 3 * static_cast<Eigen::Index>(num_frames)) {
     return kRelativeMeanStep;
   }
   return DefaultMeanStep(TrajectoryRows::OfMatrix(trajectories));

@@ -95,7 +95,7 @@ Eigen::VectorXd DequantizeMean(const QuantizedBasis& quantized) {
 }
 
 Eigen::MatrixXd DequantizeBasis(const QuantizedBasis& quantized) {
-  const Eigen::Index width = 3 * Eigen::Index{quantized.layout.num_frames};
+  const Eigen::Index width = 3 * static_cast<Eigen::Index>(quantized.layout.num_frames);
   const Eigen::Index rank = quantized.layout.rank;
   const double scale = BasisScale(quantized.layout.basis_bits);
   Eigen::MatrixXd basis(width, rank);

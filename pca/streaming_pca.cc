@@ -69,11 +69,11 @@ class BlockPass {
         num_frames_(source.num_frames()),
         frames_per_block_(frames_per_block),
         frame_(size_t{num_vertices_} * 3),
-        block_(num_vertices_, 3 * Eigen::Index{frames_per_block}) {}
+        block_(num_vertices_, 3 * static_cast<Eigen::Index>(frames_per_block)) {}
 
   // Pass 1 computes the mean (per-frame centroids) and the total energy; later passes use it.
   Status Run(bool first_pass, Eigen::VectorXd* mean, double* total_energy, const Visitor& visit) {
-    const Eigen::Index width = 3 * Eigen::Index{num_frames_};
+    const Eigen::Index width = 3 * static_cast<Eigen::Index>(num_frames_);
     if (first_pass) {
       mean->setZero(width);
       *total_energy = 0.0;
@@ -84,7 +84,7 @@ class BlockPass {
         const uint32_t f = first + j;
         DDC_RETURN_IF_ERROR(source_.ReadFrame(f, frame_.data()));
         for (int k = 0; k < 3; ++k) {
-          double* column = block_.col(Eigen::Index{k} * n + j).data();
+          double* column = block_.col(static_cast<Eigen::Index>(k) * n + j).data();
           double sum = 0.0;
           for (uint32_t v = 0; v < num_vertices_; ++v) {
             const float value = frame_[size_t{v} * 3 + k];
@@ -109,7 +109,7 @@ class BlockPass {
       if (n == frames_per_block_) {
         visit(first, n, block_);
       } else {
-        const Eigen::MatrixXd tail = block_.leftCols(3 * Eigen::Index{n});
+        const Eigen::MatrixXd tail = block_.leftCols(3 * static_cast<Eigen::Index>(n));
         visit(first, n, tail);
       }
     }
@@ -118,9 +118,9 @@ class BlockPass {
 
   // Rows of a 3F × c matrix for a block (k-major, matching the block's columns).
   Eigen::MatrixXd GatherRows(const Eigen::MatrixXd& m, uint32_t first, uint32_t n) const {
-    Eigen::MatrixXd rows(3 * Eigen::Index{n}, m.cols());
+    Eigen::MatrixXd rows(3 * static_cast<Eigen::Index>(n), m.cols());
     for (int k = 0; k < 3; ++k) {
-      rows.middleRows(Eigen::Index{k} * n, n) =
+      rows.middleRows(static_cast<Eigen::Index>(k) * n, n) =
           m.middleRows(TrajectoryColumn(num_frames_, k, first), n);
     }
     return rows;
@@ -129,7 +129,7 @@ class BlockPass {
                    Eigen::MatrixXd* m) const {
     for (int k = 0; k < 3; ++k) {
       m->middleRows(TrajectoryColumn(num_frames_, k, first), n) =
-          rows.middleRows(Eigen::Index{k} * n, n);
+          rows.middleRows(static_cast<Eigen::Index>(k) * n, n);
     }
   }
 
@@ -181,7 +181,7 @@ Result<PcaResult> StreamingPcaImpl(FrameSource& source, const StreamingPcaOption
   const uint32_t num_frames = source.num_frames();
   if (num_vertices == 0 || num_frames == 0)
     return InvalidArgument("frame source has no vertices or frames");
-  const Eigen::Index width = 3 * Eigen::Index{num_frames};
+  const Eigen::Index width = 3 * static_cast<Eigen::Index>(num_frames);
   const Eigen::Index max_rank = std::min<Eigen::Index>(num_vertices, width);
   if (options.oversampling < 0 || options.power_iterations < 0) {
     return InvalidArgument("oversampling and power iterations must be >= 0");
@@ -212,8 +212,8 @@ Result<PcaResult> StreamingPcaImpl(FrameSource& source, const StreamingPcaOption
     return InvalidArgument("rank " + std::to_string(sketch_rank) + " outside [0, " +
                            std::to_string(max_rank) + "]");
   }
-  const Eigen::Index sketch =
-      std::min<Eigen::Index>(Eigen::Index{sketch_rank} + options.oversampling, max_rank);
+  const Eigen::Index sketch = std::min<Eigen::Index>(
+      static_cast<Eigen::Index>(sketch_rank) + options.oversampling, max_rank);
   uint32_t frames_per_block =
       options.frames_per_block > 0
           ? static_cast<uint32_t>(options.frames_per_block)
@@ -290,7 +290,7 @@ Result<Eigen::MatrixXd> ProjectOnBasis(FrameSource& source, const Eigen::VectorX
                                        const Eigen::MatrixXd& basis) {
   const uint32_t num_vertices = source.num_vertices();
   const uint32_t num_frames = source.num_frames();
-  const Eigen::Index width = 3 * Eigen::Index{num_frames};
+  const Eigen::Index width = 3 * static_cast<Eigen::Index>(num_frames);
   if (num_vertices == 0 || num_frames == 0 || mean.size() != width || basis.rows() != width) {
     return InvalidArgument("ProjectOnBasis: source of " + std::to_string(num_frames) +
                            " frames, mean of " + std::to_string(mean.size()) +

@@ -21,7 +21,7 @@ Result<Eigen::MatrixXd> BuildTrajectoryMatrix(const AnimatedMesh& animation) {
 
 Result<std::vector<float>> TrajectoriesToPositions(const Eigen::MatrixXd& trajectories,
                                                    uint32_t num_frames) {
-  if (num_frames == 0 || trajectories.cols() != 3 * Eigen::Index{num_frames}) {
+  if (num_frames == 0 || trajectories.cols() != 3 * static_cast<Eigen::Index>(num_frames)) {
     return Status(StatusCode::kInvalidArgument,
                   "trajectory matrix has " + std::to_string(trajectories.cols()) +
                       " columns, expected 3 x " + std::to_string(num_frames));

@@ -61,7 +61,7 @@ Result<TrajectoryRows> TrajectoryRows::OfAnimation(const AnimationView& animatio
   rows.positions_ = animation.positions;
   rows.order_ = std::move(order);
   rows.rows_ = num_vertices;
-  rows.cols_ = 3 * Eigen::Index{num_frames};
+  rows.cols_ = 3 * static_cast<Eigen::Index>(num_frames);
   return rows;
 }
 
