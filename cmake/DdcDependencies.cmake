@@ -1,17 +1,30 @@
 # Every dependency comes from Debian's packages (scripts/install-deps.sh); nothing is downloaded.
 include(GNUInstallDirs)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(draco REQUIRED CONFIG)
-find_package(zstd REQUIRED CONFIG)
-find_package(XXHASH REQUIRED)
+# A project that embeds ddcodec may define these targets itself (web/CMakeLists.txt builds
+# Draco's decoder and zstd from Debian's sources with Emscripten); they are looked for only
+# when absent.
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+if(NOT TARGET draco::draco AND NOT TARGET draco::draco_static)
+  find_package(draco REQUIRED CONFIG)
+endif()
+if(NOT TARGET zstd::libzstd_shared AND NOT TARGET zstd::libzstd_static)
+  find_package(zstd REQUIRED CONFIG)
+endif()
+if(NOT TARGET XXHASH::XXHASH)
+  find_package(XXHASH REQUIRED)
+endif()
 find_package(Threads REQUIRED)
-# glTF parsing for mesh/ (ReadGltfAnimation): tinygltf's implementation is compiled into
-# mesh/gltf_tinygltf.cc with hidden symbols rather than linked from Debian's libtinygltf.so,
-# because libdraco.so exports its own, older tinygltf under the same symbol names (the two
-# clash at run time). Only its header (and nlohmann/json.hpp, which it includes) is needed.
-find_package(TinyGLTF REQUIRED CONFIG)
-find_package(nlohmann_json 3 REQUIRED CONFIG)
+if(NOT DDC_DECODER_ONLY)
+  # glTF parsing for mesh/ (ReadGltfAnimation): tinygltf's implementation is compiled into
+  # mesh/gltf_tinygltf.cc with hidden symbols rather than linked from Debian's libtinygltf.so,
+  # because libdraco.so exports its own, older tinygltf under the same symbol names (the two
+  # clash at run time). Only its header (and nlohmann/json.hpp, which it includes) is needed.
+  find_package(TinyGLTF REQUIRED CONFIG)
+  find_package(nlohmann_json 3 REQUIRED CONFIG)
+endif()
 if(DDC_WITH_CHOLMOD)
   find_package(CHOLMOD REQUIRED)
 endif()

@@ -39,6 +39,9 @@ function(ddc_add_layer)
   set(target ddcodec_${ARG_NAME})
   add_library(${target} OBJECT ${ARG_SOURCES})
   target_link_libraries(${target} PUBLIC ddcodec_layer_interface)
+  if(DDC_DECODER_ONLY)  # built only when ddcodec_decoder takes its objects
+    set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
   if(BUILD_SHARED_LIBS OR DDC_PYTHON_ENABLED)  # the Python module is a shared object
     set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   endif()
