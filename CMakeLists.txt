@@ -10,18 +10,24 @@ else()
   set(DDC_TOP_LEVEL OFF)
 endif()
 
-option(DDC_BUILD_TESTS "Build the test suite" ${DDC_TOP_LEVEL})
-option(DDC_BUILD_APPS "Build the command-line tools" ${DDC_TOP_LEVEL})
-option(DDC_BUILD_BENCH "Build the benchmarks" ${DDC_TOP_LEVEL})
-option(DDC_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
-option(DDC_WITH_CHOLMOD "Use SuiteSparse CHOLMOD (GPL-2.0+ Supernodal module) for sparse Cholesky" ON)
-option(DDC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(DDC_INSTALL "Generate install and export rules" ${DDC_TOP_LEVEL})
-option(DDC_CHECK_LAYERS "Link one executable per layer to prove it uses only the layers below it" ${DDC_TOP_LEVEL})
 # Only the decoder-only library, ddcodec_decoder: no encoder, no mesh files, no processing, and
 # only the dependencies decoding needs (Eigen, Draco's decoder, zstd, xxHash). For players
 # and the WebAssembly build (web/CMakeLists.txt), which supply Draco and zstd themselves.
 option(DDC_DECODER_ONLY "Build only the decoder-only library ddcodec_decoder" OFF)
+if(DDC_TOP_LEVEL AND NOT DDC_DECODER_ONLY)
+  set(DDC_WHOLE_LIBRARY_DEFAULT ON)
+else()
+  set(DDC_WHOLE_LIBRARY_DEFAULT OFF)
+endif()
+
+option(DDC_BUILD_TESTS "Build the test suite" ${DDC_WHOLE_LIBRARY_DEFAULT})
+option(DDC_BUILD_APPS "Build the command-line tools" ${DDC_WHOLE_LIBRARY_DEFAULT})
+option(DDC_BUILD_BENCH "Build the benchmarks" ${DDC_WHOLE_LIBRARY_DEFAULT})
+option(DDC_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
+option(DDC_WITH_CHOLMOD "Use SuiteSparse CHOLMOD (GPL-2.0+ Supernodal module) for sparse Cholesky" ON)
+option(DDC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DDC_INSTALL "Generate install and export rules" ${DDC_WHOLE_LIBRARY_DEFAULT})
+option(DDC_CHECK_LAYERS "Link one executable per layer to prove it uses only the layers below it" ${DDC_WHOLE_LIBRARY_DEFAULT})
 if(DDC_DECODER_ONLY)
   foreach(whole_library_option IN ITEMS DDC_BUILD_TESTS DDC_BUILD_APPS DDC_BUILD_BENCH
                                        DDC_BUILD_FUZZERS DDC_INSTALL DDC_CHECK_LAYERS)
