@@ -21,6 +21,7 @@ packages=(
   python3-numpy python3-matplotlib  # bench scripts (run with /usr/bin/python3)
   python3-dev pybind11-dev           # the Python module (python/, DDC_BUILD_PYTHON)
   python3-pytest python3-venv python3-setuptools python3-wheel  # its tests and `pip install .`
+  chromium               # headless browser for the viewer tests (tests/web; emscripten: build-web.sh)
 )
 
 missing=()
