@@ -2,6 +2,11 @@
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+# cmd | output_has [GREP_OPTIONS] PATTERN: reads all of the output, then greps it. Not
+# `cmd | grep -q`, which under pipefail fails when grep exits before cmd has written all
+# (cmd gets SIGPIPE).
+output_has() { local output; output="$(cat)"; grep -q "$@" <<<"$output"; }
+
 # Numbers from --json output and their comparisons (awk: floating point).
 json_number() { grep -o "\"$1\":[-0-9.eE+]*" | head -1 | cut -d: -f2; }  # first "KEY":NUMBER
 within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a / b - 1; exit !(d <= t && d >= -t) }'; }

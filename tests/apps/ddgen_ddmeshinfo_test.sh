@@ -4,6 +4,8 @@
 # leaves existing folders alone.  Usage: ddgen_ddmeshinfo_test.sh DDGEN DDMESHINFO WORK_DIR
 set -euo pipefail
 ddgen="$1"; info="$2"; work="$3"
+# shellcheck source=tests/apps/cli_test_lib.sh
+source "$(dirname "$0")/cli_test_lib.sh"
 rm -rf "$work"; mkdir -p "$work"
 hash_of() { sed -n 's/^ *positions hash *//p'; }
 
@@ -15,9 +17,9 @@ for kind in tube cloth two-component sphere; do
     [ -n "$a" ] && [ "$a" = "$b" ] || { echo "FAIL: $kind $format: hash $a vs $b"; exit 1; }
   done
 done
-"$info" "$work/two-component-obj" | grep -q "components *2" || { echo "FAIL: components"; exit 1; }
+"$info" "$work/two-component-obj" | output_has "components *2" || { echo "FAIL: components"; exit 1; }
 # A single file reads too.
-"$info" "$work/sphere-off/0000.off" | grep -q "frames *1 " || { echo "FAIL: single file"; exit 1; }
+"$info" "$work/sphere-off/0000.off" | output_has "frames *1 " || { echo "FAIL: single file"; exit 1; }
 
 expect_failure() {  # expect_failure PATTERN COMMAND...
   local pattern="$1"; shift

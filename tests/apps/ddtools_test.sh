@@ -19,9 +19,9 @@ orig_listing="$(ls -l --time-style=+%s.%N "$work/orig" | md5sum)"
 # --- Round trip with fixed parameters (preset), in two formats.
 "$ddenc" "$work/orig" -o "$work/a.ddm" -q
 [ -s "$work/a.ddm" ] || fail "ddenc wrote no stream"
-"$ddinfo" "$work/a.ddm" | grep -q "vertices 302, triangles 600, frames 40" || fail "ddinfo header"
-"$ddinfo" "$work/a.ddm" | grep -q "^  deltas " || fail "ddinfo lists no deltas chunk"
-"$ddinfo" "$work/a.ddm" --json --verify | grep -q '"decoded":true' || fail "ddinfo --verify"
+"$ddinfo" "$work/a.ddm" | output_has "vertices 302, triangles 600, frames 40" || fail "ddinfo header"
+"$ddinfo" "$work/a.ddm" | output_has "^  deltas " || fail "ddinfo lists no deltas chunk"
+"$ddinfo" "$work/a.ddm" --json --verify | output_has '"decoded":true' || fail "ddinfo --verify"
 for format in obj ply; do
   "$dddec" "$work/a.ddm" -o "$work/dec-$format" --format "$format" -q
   [ "$(ls "$work/dec-$format" | sed 's/\.[a-z]*$//')" = "$(ls "$work/orig" | sed 's/\.[a-z]*$//')" ] ||
@@ -33,18 +33,18 @@ done
 kg_stream="$("$ddcmp" "$work/orig" "$work/a.ddm" --json | json_number kg)"
 [ "$kg_stream" = "$("$ddcmp" "$work/orig" "$work/dec-obj" --json | json_number kg)" ] ||
   fail "KG via the stream ($kg_stream) differs from KG via the decoded folder"
-"$ddcmp" "$work/orig" "$work/dec-obj" | grep -q "STED" || fail "ddcmp prints no STED"
+"$ddcmp" "$work/orig" "$work/dec-obj" | output_has "STED" || fail "ddcmp prints no STED"
 # A frame range.
 "$dddec" "$work/a.ddm" -o "$work/range" --frames 5:8 -q
 [ "$(ls "$work/range" | wc -l)" = 3 ] || fail "--frames 5:8 did not write 3 frames"
 [ "$(ls "$work/range" | head -1)" = "$(ls "$work/orig" | sed -n 6p)" ] || fail "--frames names"
 # --- Order modes. The default keeps the vertex order only (faces in the coder's order).
-"$ddinfo" "$work/a.ddm" | grep -q "order kept: vertices" || fail "the default is not vertices"
-"$ddinfo" "$work/a.ddm" --json | grep -q '"order":"vertices"' || fail "ddinfo --json order"
+"$ddinfo" "$work/a.ddm" | output_has "order kept: vertices" || fail "the default is not vertices"
+"$ddinfo" "$work/a.ddm" --json | output_has '"order":"vertices"' || fail "ddinfo --json order"
 for mode in all vertices; do
   out="$("$ddenc" "$work/orig" -o "$work/order-$mode.ddm" --keep-order "$mode" --measure)"
   grep -q "KG .* STED" <<<"$out" || fail "--measure with --keep-order $mode"
-  "$ddinfo" "$work/order-$mode.ddm" | grep -q "order kept: $mode" || fail "ddinfo order $mode"
+  "$ddinfo" "$work/order-$mode.ddm" | output_has "order kept: $mode" || fail "ddinfo order $mode"
   "$dddec" "$work/order-$mode.ddm" -o "$work/order-$mode" -q
   kg="$("$ddcmp" "$work/orig" "$work/order-$mode" --json | json_number kg)"
   [ -n "$kg" ] && below "$kg" 3.0 || fail "ddcmp after --keep-order $mode: KG $kg"
@@ -61,7 +61,7 @@ cmp -s "$work/order-all.ddm" "$work/order-vertices.ddm" && fail "modes all and v
 "$ddenc" "$work/orig" -o "$work/no-keep-order.ddm" --no-keep-order -q
 cmp -s "$work/reordered.ddm" "$work/no-keep-order.ddm" || fail "--no-keep-order is not none"
 "$dddec" "$work/reordered.ddm" -o "$work/reordered" -q
-"$ddinfo" "$work/reordered.ddm" | grep -q "order kept: none" || fail "ddinfo order flag"
+"$ddinfo" "$work/reordered.ddm" | output_has "order kept: none" || fail "ddinfo order flag"
 expect 2 "is not among the triangles of" "$ddcmp" "$work/orig" "$work/reordered"
 expect 1 "--measure needs the vertex order" "$ddenc" "$work/orig" -o "$work/x.ddm" \
   --keep-order none --measure
@@ -77,7 +77,7 @@ grep -q '"met":true' <<<"$out" || fail "rate control did not report the target m
 grep -q '"sted":' <<<"$out" || fail "rate control reported no STED"
 real="$(awk -v n="$(stat -c %s "$work/rc.ddm")" 'BEGIN { print 8 * n / (40 * 302) }')"
 within "$real" 3.2 0.03 || fail "the file holds $real bpfv"
-"$ddenc" "$work/orig" -o "$work/rc.ddm" --target-bpfv 3.2 --force | grep -q "KG .* STED" ||
+"$ddenc" "$work/orig" -o "$work/rc.ddm" --target-bpfv 3.2 --force | output_has "KG .* STED" ||
   fail "the text summary lacks KG / STED"
 out="$("$ddenc" "$work/orig" -o "$work/kg.ddm" --target-kg 0.8 --json --effort 0)"
 below "$(json_number kg <<<"${out#*\"quality\"}")" 0.8 || fail "--target-kg 0.8 exceeded"
@@ -96,7 +96,7 @@ expect 1 "malformed --frames" "$dddec" "$work/a.ddm" -o "$work/x" --frames a:b
 grep -q "Exit status" <<<"$("$ddenc" --help)" || fail "--help lacks the exit codes"
 grep -q "Examples" <<<"$("$ddenc" --help)" || fail "--help lacks examples"
 for tool in "$ddenc" "$dddec" "$ddinfo" "$ddcmp"; do
-  "$tool" --version | grep -q "ddcodec [0-9]" || fail "$tool --version"
+  "$tool" --version | output_has "ddcodec [0-9]" || fail "$tool --version"
 done
 
 # --- Exit 2: input.

@@ -32,7 +32,7 @@ JSON
 animation=',"animations":[{"name":"rise","samplers":[{"input":2,"output":3}],"channels":[{"sampler":0,"target":{"node":0,"path":"weights"}}]}]'
 gltf "$animation" > "$work/ok.gltf"
 "$ddenc" "$work/ok.gltf" -o "$work/ok.ddm" -q --fps 10
-"$ddinfo" "$work/ok.ddm" | grep -q "frames 11" || fail "ok.gltf at --fps 10: not 11 frames"
+"$ddinfo" "$work/ok.ddm" | output_has "frames 11" || fail "ok.gltf at --fps 10: not 11 frames"
 
 gltf "" > "$work/none.gltf"
 expect 2 "none.gltf.*no animation" "$ddenc" "$work/none.gltf" -o "$work/none.ddm"
@@ -52,7 +52,7 @@ fi
 "$dddec" "$work/flamingo.ddm" -o "$work/flamingo" -q
 [ "$(find "$work/flamingo" -name '*.obj' | wc -l)" -gt 1 ] || fail "Flamingo decoded to no frames"
 "$ddenc" "$shared/Fox.glb" -o "$work/fox.ddm" -q --fps 10
-"$ddinfo" "$work/fox.ddm" | grep -q "frames" || fail "ddinfo fox.ddm"
+"$ddinfo" "$work/fox.ddm" | output_has "frames" || fail "ddinfo fox.ddm"
 head -c 100000 "$shared/Fox.glb" > "$work/truncated.glb"
 expect 2 "truncated.glb.*truncated" "$ddenc" "$work/truncated.glb" -o "$work/truncated.ddm"
 [ ! -e "$work/truncated.ddm" ] || fail "a failed ddenc wrote truncated.ddm"

@@ -53,7 +53,7 @@ done
 [ "$enc_valid" = "$enc_accepts" ] || fail "ddenc refuses listing '$enc_valid', accepts '$enc_accepts'"
 [ "$msh_valid" = "$msh_accepts" ] || fail "ddmesh refuses listing '$msh_valid', accepts '$msh_accepts'"
 grep -qF -- "$enc_accepts" <<<"$("$ddenc" --help)" || fail "ddenc --help does not list $enc_accepts"
-"$ddmesh" curvature --help | grep -qF -- "$msh_accepts" ||
+"$ddmesh" curvature --help | output_has -F -- "$msh_accepts" ||
   fail "ddmesh --help does not list $msh_accepts"
 for tool in enc msh; do
   for name in dd dd-asym tutte kirchhoff $aliases; do

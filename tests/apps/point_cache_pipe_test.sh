@@ -26,7 +26,7 @@ for format in pc2 mdd; do
   [ "$kg" = "0" ] || fail "x.$format differs from the decoded folder (KG $kg)"
   # Encode the cache, decode to a cache again: within the codec's error of the original.
   "$ddenc" "$work/x-$format.$format" --mesh "$work/x-$format.obj" -o "$work/b-$format.ddm" -q
-  "$ddinfo" "$work/b-$format.ddm" | grep -q "frames 20" || fail "ddinfo: b-$format.ddm frames"
+  "$ddinfo" "$work/b-$format.ddm" | output_has "frames 20" || fail "ddinfo: b-$format.ddm frames"
   "$dddec" "$work/b-$format.ddm" -o "$work/y-$format.$format" -q
   [ -s "$work/y-$format.obj" ] || fail "dddec -o y.$format wrote no base mesh"
   kg="$("$ddcmp" "$work/orig" "$work/y-$format.$format" --mesh "$work/y-$format.obj" --json | json_number kg)"
@@ -73,7 +73,7 @@ cmp -s "$work/piped.ddm" "$work/a.ddm" || fail "ddenc -o - wrote other bytes tha
 grep -q "ddenc: .* -> -: 20 frames" "$work/enc.err" || fail "ddenc -o - printed no summary on stderr"
 "$ddenc" "$work/orig" -o - -q | "$dddec" - -o "$work/dec-pipe" -q
 diff -r "$work/dec-a" "$work/dec-pipe" > /dev/null || fail "the pipe decoded other frames"
-"$ddenc" "$work/orig" -o - -q | "$ddinfo" - | grep -q "frames 20" || fail "ddinfo - via a pipe"
+"$ddenc" "$work/orig" -o - -q | "$ddinfo" - | output_has "frames 20" || fail "ddinfo - via a pipe"
 "$ddenc" "$work/x-mdd.mdd" --mesh "$work/x-pc2.obj" -o - -q | "$dddec" - -o "$work/pipe.pc2" -q
 [ -s "$work/pipe.pc2" ] && [ -s "$work/pipe.obj" ] || fail "cache through a pipe"
 expect 1 "cannot be combined with -o -" "$ddenc" "$work/orig" -o - --json
