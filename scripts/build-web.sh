@@ -57,11 +57,24 @@ if [ -z "$draco_src" ] || [ -z "$zstd_src" ]; then
   echo "build-web: apt-get source left no draco-* or libzstd-* folder in $src" >&2; exit 1
 fi
 
-# Draco's library, built by its own CMake (no JS glue: our binding is web/src/ddcodec_wasm.cc).
+# Draco's decoder, built by its own CMake (no JS glue: our binding is web/src/ddcodec_wasm.cc):
+# only the object libraries decoding needs (61 of Draco's 101 files), archived as
+# libdraco_decoder.a. A missing one shows as an undefined symbol when ddcodec-wasm links.
+draco_decoder_parts=(draco_attributes draco_compression_attributes_dec draco_compression_bit_coders
+  draco_compression_decode draco_compression_entropy draco_compression_mesh_dec
+  draco_compression_options draco_compression_point_cloud_dec draco_core draco_mesh draco_metadata
+  draco_metadata_dec draco_point_cloud draco_points_dec)
 emcmake cmake -S "$draco_src" -B "$deps/draco-build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DDRACO_JS_GLUE=OFF -DCMAKE_CXX_FLAGS=-fwasm-exceptions > "$deps/draco-cmake.log" 2>&1 \
   || { cat "$deps/draco-cmake.log"; exit 1; }
-cmake --build "$deps/draco-build" -j "$jobs" --target draco_static
+cmake --build "$deps/draco-build" -j "$jobs" --target "${draco_decoder_parts[@]}"
+draco_objects=()
+for part in "${draco_decoder_parts[@]}"; do
+  while IFS= read -r object; do draco_objects+=("$object"); done \
+    < <(find "$deps/draco-build/CMakeFiles/$part.dir" -name '*.o' | sort)
+done
+rm -f "$deps/draco-build/libdraco_decoder.a"
+emar rcs "$deps/draco-build/libdraco_decoder.a" "${draco_objects[@]}"
 
 emcmake cmake -S "$root/web" -B "$deps/wasm-build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DDDC_DRACO_SOURCE_DIR="$draco_src" -DDDC_DRACO_BUILD_DIR="$deps/draco-build" \

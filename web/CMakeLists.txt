@@ -3,7 +3,7 @@
 # dependencies come from Debian's source packages, which scripts/build-web.sh fetches
 # (`apt-get source draco libzstd`) and, for Draco, builds with Draco's own CMake:
 #   DDC_DRACO_SOURCE_DIR  the unpacked draco source package
-#   DDC_DRACO_BUILD_DIR   its Emscripten build (libdraco.a and draco/draco_features.h)
+#   DDC_DRACO_BUILD_DIR   its Emscripten build (libdraco_decoder.a, draco/draco_features.h)
 #   DDC_ZSTD_SOURCE_DIR   the unpacked libzstd source package (its decompressor is compiled here)
 # Eigen is header-only: Debian's libeigen3-dev headers are used as they are. No CHOLMOD: the
 # decoder solves with Eigen's SimplicialLDLT (laplacian/sparse_solver.cc).
@@ -52,10 +52,10 @@ target_compile_definitions(ddc_web_zstd PRIVATE ZSTD_DISABLE_ASM ZSTD_LEGACY_SUP
   XXH_NAMESPACE=ZSTD_)
 add_library(zstd::libzstd_static ALIAS ddc_web_zstd)
 
-# Draco: the static library Draco's own CMake built (the linker keeps only the decoder's part).
+# Draco: its decoder's objects, built by Draco's own CMake and archived by build-web.sh.
 add_library(draco::draco_static STATIC IMPORTED)
 set_target_properties(draco::draco_static PROPERTIES
-  IMPORTED_LOCATION "${DDC_DRACO_BUILD_DIR}/libdraco.a"
+  IMPORTED_LOCATION "${DDC_DRACO_BUILD_DIR}/libdraco_decoder.a"
   INTERFACE_INCLUDE_DIRECTORIES "${DDC_DRACO_SOURCE_DIR}/src;${DDC_DRACO_BUILD_DIR}")
 
 # ddcodec itself, decoder only.
