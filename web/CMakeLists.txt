@@ -26,6 +26,10 @@ endforeach()
 # kResourceExhausted instead of aborting (Chrome 95+, Firefox 100+, Safari 15.2+).
 add_compile_options(-fwasm-exceptions)
 add_link_options(-fwasm-exceptions)
+# 128-bit SIMD (Chrome 91+, Firefox 89+, Safari 16.4+): LLVM vectorizes Eigen's scalar kernels
+# and the synthesis loops, without reassociating floating point (the same frames); samba decodes
+# 26 % faster (bench/RESULTS.md, "web").
+add_compile_options(-msimd128)
 
 # Eigen: Debian's headers. Only that folder is put on the include path, never /usr/include,
 # whose glibc headers must not shadow Emscripten's libc.
