@@ -84,4 +84,7 @@ mkdir -p "$out/viewer"
 cp "$root"/web/viewer/* "$out/viewer/"
 # three.module.js imports three.core.js from the same folder (three r171 and later).
 cp "$deps"/npm/node_modules/three/build/three.{module,core}.js "$out/viewer/"
+# The one addon the page imports (as three/addons/..., its import map's prefix).
+mkdir -p "$out/viewer/addons/controls"
+cp "$deps"/npm/node_modules/three/examples/jsm/controls/OrbitControls.js "$out/viewer/addons/controls/"
 echo "build-web: built $out (serve it with scripts/serve-web.sh)"
