@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: Apache-2.0
+// The browser part of web_viewer_test.sh: serves SITE_DIR (the site, streams/ beside viewer/) on
+// 127.0.0.1, opens the viewer in headless Chromium and checks
+//   a. viewer/?src=../streams/tube.ddm: the title's F, V, S, Q are the native decoder's (from
+//      NATIVE_PC2), and the view's centre pixel is not the page's background;
+//   b. the same stream through the file picker: the same title (it replaces what was open);
+//   c. corrupt.ddm, d. truncated.ddm, e. a missing stream: an error on the page and in the
+//      title, and the tab still answers.
+// Prints a FAIL line per failed check (what was expected, what was seen) and exits 1 after them.
+// Usage: node viewer_test.mjs NPM_DIR CHROMIUM SITE_DIR NATIVE_PC2
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import {createRequire} from 'node:module';
+
+const [npmDir, chromiumPath, siteDir, nativePc2] = process.argv.slice(2);
+// playwright-core and pngjs live in the build tree (web_viewer_test.sh installs them there).
+const require = createRequire(path.join(path.resolve(npmDir), 'package.json'));
+const {chromium} = require('playwright-core');
+const {PNG} = require('pngjs');
+
+// How long the page may take to reach its final title, for any stream.
+const TITLE_TIMEOUT_MS = 60000;
+// The viewer's background (web/viewer/viewer.js BACKGROUND).
+const BACKGROUND = [0x1c, 0x22, 0x30];
+const RELATIVE_TOLERANCE = 1e-6;
+// What Chromium needs to run as root in a container, and to render WebGL without a GPU
+// (SwiftShader through ANGLE; WebGL is refused on it without --enable-unsafe-swiftshader).
+const CHROMIUM_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+];
+
+const failures = [];
+function check(condition, message) {
+  if (!condition) {
+    failures.push(message);
+    console.log('FAIL: ' + message);
+  }
+  return condition;
+}
+
+// The native decoder's frames from a PC2 point cache; S and Q summed in float64 in the order
+// the page sums them (frame by frame, vertex by vertex, x y z).
+function nativeSums(file) {
+  const data = fs.readFileSync(file);
+  const magic = data.toString('latin1', 0, 12);
+  if (magic !== 'POINTCACHE2\0') throw new Error(file + ' is not a PC2 file');
+  const numPoints = data.readInt32LE(16);
+  const numSamples = data.readInt32LE(28);
+  const count = numSamples * numPoints * 3;
+  if (data.length !== 32 + 4 * count) {
+    throw new Error(file + ': ' + data.length + ' bytes, expected ' + (32 + 4 * count));
+  }
+  let sum = 0;
+  let sumOfSquares = 0;
+  for (let i = 0; i < count; ++i) {
+    const x = data.readFloatLE(32 + 4 * i);
+    sum += x;
+    sumOfSquares += x * x;
+  }
+  return {frames: numSamples, vertices: numPoints, sum, sumOfSquares};
+}
+
+const MIME_TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8', '.wasm': 'application/wasm', '.md': 'text/plain',
+};
+
+// A static file server for the site, on a free port of 127.0.0.1.
+function serve(root) {
+  const server = http.createServer((request, response) => {
+    const urlPath = decodeURIComponent(new URL(request.url, 'http://localhost').pathname);
+    let file = path.join(root, path.normalize(urlPath));
+    if (!file.startsWith(root)) {
+      response.writeHead(403).end();
+      return;
+    }
+    if (urlPath.endsWith('/')) file = path.join(file, 'index.html');
+    fs.readFile(file, (error, body) => {
+      if (error) {
+        response.writeHead(404, {'Content-Type': 'text/plain'}).end('not found: ' + urlPath);
+        return;
+      }
+      const type = MIME_TYPES[path.extname(file)] || 'application/octet-stream';
+      response.writeHead(200, {'Content-Type': type, 'Cache-Control': 'no-store'}).end(body);
+    });
+  });
+  return new Promise((resolve) => {
+    server.listen(0, '127.0.0.1', () => resolve(server));
+  });
+}
+
+const FINAL_TITLE = /^ddcodec: (error: |\d+ frames x \d+ vertices, sum )/;
+
+// Waits (bounded) for the viewer's final title: all frames decoded, or an error.
+async function finalTitle(page) {
+  try {
+    await page.waitForFunction((pattern) => new RegExp(pattern).test(document.title),
+                               FINAL_TITLE.source, {timeout: TITLE_TIMEOUT_MS, polling: 100});
+  } catch (e) {
+    return {timedOut: true, title: await page.title().catch(() => '(the page does not answer)')};
+  }
+  return {timedOut: false, title: await page.title()};
+}
+
+function parseTitle(title) {
+  const match = /^ddcodec: (\d+) frames x (\d+) vertices, sum (\S+), sumsq (\S+)$/.exec(title);
+  if (match === null) return null;
+  return {frames: Number(match[1]), vertices: Number(match[2]), sum: Number(match[3]),
+          sumOfSquares: Number(match[4])};
+}
+
+function relativeDifference(a, b) {
+  return Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b), Number.MIN_VALUE);
+}
+
+// The decoded-animation title against the native sums.
+function checkSumsTitle(what, title, native) {
+  const seen = parseTitle(title);
+  if (!check(seen !== null, what + ': expected the title "ddcodec: ' + native.frames + ' frames x ' +
+                            native.vertices + ' vertices, sum S, sumsq Q", saw "' + title + '"')) {
+    return;
+  }
+  check(seen.frames === native.frames,
+        what + ': expected ' + native.frames + ' frames (dddec), the title says ' + seen.frames);
+  check(seen.vertices === native.vertices,
+        what + ': expected ' + native.vertices + ' vertices (dddec), the title says ' +
+        seen.vertices);
+  for (const [key, name] of [['sum', 'sum S'], ['sumOfSquares', 'sum of squares Q']]) {
+    const difference = relativeDifference(seen[key], native[key]);
+    check(difference <= RELATIVE_TOLERANCE,
+          what + ': expected the ' + name + ' of dddec\'s coordinates, ' +
+          native[key].toPrecision(10) + ', within relative ' + RELATIVE_TOLERANCE +
+          '; the title says ' + seen[key] + ' (relative difference ' +
+          difference.toExponential(2) + ')');
+  }
+}
+
+// The tab must still run script after an error (no hung main thread).
+async function checkAnswers(what, page) {
+  const answer = await Promise.race([
+    page.evaluate(() => 1 + 1).catch((e) => 'error ' + e.message),
+    new Promise((resolve) => setTimeout(() => resolve('no answer within 5 s'), 5000)),
+  ]);
+  check(answer === 2, what + ': expected the tab to answer page.evaluate(() => 1 + 1) with 2, ' +
+                      'saw ' + answer);
+}
+
+// An error stream: the error element shows a message matching `expected`, and the title too.
+async function checkError(what, page, url, expected) {
+  await page.goto(url);
+  const {timedOut, title} = await finalTitle(page);
+  check(!timedOut && title.startsWith('ddcodec: error:'),
+        what + ': expected a title "ddcodec: error: ..." within ' + TITLE_TIMEOUT_MS / 1000 +
+        ' s, saw "' + title + '"' + (timedOut ? ' (timed out)' : ''));
+  const shown = await page.locator('#error').isVisible() ?
+      await page.locator('#error').textContent() : '(no visible #error element)';
+  check(expected.test(shown),
+        what + ': expected an error message on the page matching ' + expected + ', saw "' +
+        shown + '"');
+  console.log(what + ': "' + title + '"');
+  await checkAnswers(what, page);
+}
+
+function pixel(png, x, y) {
+  const i = 4 * (y * png.width + x);
+  return [png.data[i], png.data[i + 1], png.data[i + 2]];
+}
+
+function isBackground(rgb) {
+  return rgb.every((value, i) => Math.abs(value - BACKGROUND[i]) <= 2);
+}
+
+// The view's centre shows the mesh (the camera looks at the first frame's bounding sphere),
+// its corner the background: WebGL really rendered, in the colour the test expects.
+async function checkScreenshot(what, page, screenshotFile) {
+  const png = PNG.sync.read(await page.locator('#view canvas').screenshot({path: screenshotFile}));
+  const centre = pixel(png, png.width >> 1, png.height >> 1);
+  const corner = pixel(png, 2, 2);
+  check(isBackground(corner),
+        what + ': expected the view\'s corner to be the background rgb(' + BACKGROUND +
+        '), saw rgb(' + corner + ') (' + screenshotFile + ')');
+  check(!isBackground(centre),
+        what + ': expected the mesh at the view\'s centre, not the background rgb(' + BACKGROUND +
+        '), saw rgb(' + centre + ') (' + screenshotFile + ')');
+}
+
+async function main() {
+  const native = nativeSums(nativePc2);
+  console.log('native (dddec): ' + native.frames + ' frames x ' + native.vertices +
+              ' vertices, sum ' + native.sum.toPrecision(10) + ', sumsq ' +
+              native.sumOfSquares.toPrecision(10));
+  const root = path.resolve(siteDir);
+  const server = await serve(root);
+  const base = 'http://127.0.0.1:' + server.address().port;
+  const browser = await chromium.launch({executablePath: chromiumPath, args: CHROMIUM_ARGS});
+  try {
+    const page = await browser.newPage({viewport: {width: 800, height: 600}});
+    page.on('pageerror', (e) => console.log('page error: ' + e.message));
+    page.on('console', (m) => {
+      // SwiftShader's performance notes (e.g. on the screenshot's ReadPixels) are no news.
+      if ((m.type() === 'error' || m.type() === 'warning') && !m.text().includes('GL Driver')) {
+        console.log('console: ' + m.text());
+      }
+    });
+
+    // a. ?src=, relative to the page.
+    const started = Date.now();
+    await page.goto(base + '/viewer/?src=../streams/tube.ddm');
+    const a = await finalTitle(page);
+    console.log('a. ?src=: "' + a.title + '" after ' + (Date.now() - started) + ' ms');
+    checkSumsTitle('a. ?src=../streams/tube.ddm', a.title, native);
+    const gl = await page.evaluate(() => {
+      const context = document.createElement('canvas').getContext('webgl2');
+      const info = context && context.getExtension('WEBGL_debug_renderer_info');
+      return info ? context.getParameter(info.UNMASKED_RENDERER_WEBGL) : String(context);
+    });
+    console.log('WebGL renderer: ' + gl);
+    await checkScreenshot('a. screenshot', page, path.join(root, '..', 'screenshot.png'));
+
+    // b. The file picker, on the same page: the second stream replaces the first.
+    await page.evaluate(() => { document.title = 'test: picking a file'; });
+    await page.locator('#file-input').setInputFiles(path.join(root, 'streams', 'tube.ddm'));
+    const b = await finalTitle(page);
+    check(b.title === a.title, 'b. file picker: expected the title of a., "' + a.title +
+                               '", saw "' + b.title + '"' + (b.timedOut ? ' (timed out)' : ''));
+
+    // c., d., e. Streams the page must refuse, each with the decoder's or the fetch's reason.
+    await checkError('c. corrupt stream', page, base + '/viewer/?src=../streams/corrupt.ddm',
+                     /checksum|corrupt/i);
+    await checkError('d. truncated stream', page, base + '/viewer/?src=../streams/truncated.ddm',
+                     /truncat|bytes left/i);
+    await checkError('e. missing stream', page, base + '/viewer/?src=../streams/missing.ddm',
+                     /404/);
+  } finally {
+    await browser.close();
+    server.close();
+  }
+  if (failures.length > 0) {
+    console.log(failures.length + ' check(s) failed');
+    process.exit(1);
+  }
+}
+
+main().catch((e) => {
+  console.log('FAIL: ' + (e && e.stack ? e.stack : e));
+  process.exit(1);
+});
