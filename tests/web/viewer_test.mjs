@@ -24,19 +24,26 @@ const TITLE_TIMEOUT_MS = 60000;
 // The viewer's background (web/viewer/viewer.js BACKGROUND).
 const BACKGROUND = [0x1c, 0x22, 0x30];
 const RELATIVE_TOLERANCE = 1e-6;
-// What Chromium needs to run as root in a container, and to render WebGL without a GPU
-// (SwiftShader through ANGLE; WebGL is refused on it without --enable-unsafe-swiftshader).
+// What Chromium needs to run as root in a container, quietly, and to render WebGL without a GPU
+// (ANGLE on SwiftShader). Debian's Chromium 156 rendered with or without the last two; they
+// are there for Chromiums that keep SwiftShader's WebGL behind them.
 const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
   '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
 ];
 
+// Lines start with the seconds since the start (where the time goes, should the test slow).
+const startMs = Date.now();
+function log(line) {
+  console.log('[' + ((Date.now() - startMs) / 1000).toFixed(1) + ' s] ' + line);
+}
+
 const failures = [];
 function check(condition, message) {
   if (!condition) {
     failures.push(message);
-    console.log('FAIL: ' + message);
+    log('FAIL: ' + message);
   }
   return condition;
 }
@@ -94,15 +101,24 @@ function serve(root) {
 
 const FINAL_TITLE = /^ddcodec: (error: |\d+ frames x \d+ vertices, sum )/;
 
+// A promise's value, or `fallback` after ms (a hung page never answers page.evaluate).
+function bounded(promise, ms, fallback) {
+  let timer;
+  const timeout = new Promise((resolve) => { timer = setTimeout(() => resolve(fallback), ms); });
+  return Promise.race([promise.catch((e) => 'error ' + e.message), timeout])
+      .finally(() => clearTimeout(timer));
+}
+
 // Waits (bounded) for the viewer's final title: all frames decoded, or an error.
 async function finalTitle(page) {
+  const noAnswer = '(no answer from the page)';
   try {
     await page.waitForFunction((pattern) => new RegExp(pattern).test(document.title),
                                FINAL_TITLE.source, {timeout: TITLE_TIMEOUT_MS, polling: 100});
   } catch (e) {
-    return {timedOut: true, title: await page.title().catch(() => '(the page does not answer)')};
+    return {timedOut: true, title: await bounded(page.title(), 5000, noAnswer)};
   }
-  return {timedOut: false, title: await page.title()};
+  return {timedOut: false, title: await bounded(page.title(), 5000, noAnswer)};
 }
 
 function parseTitle(title) {
@@ -119,8 +135,10 @@ function relativeDifference(a, b) {
 // The decoded-animation title against the native sums.
 function checkSumsTitle(what, title, native) {
   const seen = parseTitle(title);
-  if (!check(seen !== null, what + ': expected the title "ddcodec: ' + native.frames + ' frames x ' +
-                            native.vertices + ' vertices, sum S, sumsq Q", saw "' + title + '"')) {
+  const expected = 'ddcodec: ' + native.frames + ' frames x ' + native.vertices +
+      ' vertices, sum S, sumsq Q';
+  if (!check(seen !== null, what + ': expected the title "' + expected + '", saw "' + title +
+                            '"')) {
     return;
   }
   check(seen.frames === native.frames,
@@ -140,28 +158,47 @@ function checkSumsTitle(what, title, native) {
 
 // The tab must still run script after an error (no hung main thread).
 async function checkAnswers(what, page) {
-  const answer = await Promise.race([
-    page.evaluate(() => 1 + 1).catch((e) => 'error ' + e.message),
-    new Promise((resolve) => setTimeout(() => resolve('no answer within 5 s'), 5000)),
-  ]);
+  const answer = await bounded(page.evaluate(() => 1 + 1), 5000, 'no answer within 5 s');
   check(answer === 2, what + ': expected the tab to answer page.evaluate(() => 1 + 1) with 2, ' +
                       'saw ' + answer);
 }
 
-// An error stream: the error element shows a message matching `expected`, and the title too.
-async function checkError(what, page, url, expected) {
-  await page.goto(url);
-  const {timedOut, title} = await finalTitle(page);
-  check(!timedOut && title.startsWith('ddcodec: error:'),
-        what + ': expected a title "ddcodec: error: ..." within ' + TITLE_TIMEOUT_MS / 1000 +
-        ' s, saw "' + title + '"' + (timedOut ? ' (timed out)' : ''));
-  const shown = await page.locator('#error').isVisible() ?
-      await page.locator('#error').textContent() : '(no visible #error element)';
-  check(expected.test(shown),
-        what + ': expected an error message on the page matching ' + expected + ', saw "' +
-        shown + '"');
-  console.log(what + ': "' + title + '"');
-  await checkAnswers(what, page);
+// An error stream, in a tab of its own (a tab it hangs must not fail the next check): the error
+// element shows a message matching `expected`, the title too, and the tab still answers.
+async function checkError(what, browser, url, expected) {
+  const page = await newPage(browser);
+  try {
+    await page.goto(url);
+    const {timedOut, title} = await finalTitle(page);
+    check(!timedOut && title.startsWith('ddcodec: error:'),
+          what + ': expected a title "ddcodec: error: ..." within ' + TITLE_TIMEOUT_MS / 1000 +
+          ' s, saw "' + title + '"' + (timedOut ? ' (timed out)' : ''));
+    const shown = await bounded(page.evaluate(() => {
+      const element = document.getElementById('error');
+      return element !== null && element.checkVisibility() ? element.textContent :
+                                                             '(no visible #error element)';
+    }), 5000, '(no answer from the page)');
+    check(expected.test(shown),
+          what + ': expected an error message on the page matching ' + expected + ', saw "' +
+          shown + '"');
+    log(what + ': "' + title + '"');
+    await checkAnswers(what, page);
+  } finally {
+    await bounded(page.close(), 5000, null);
+  }
+}
+
+// A tab whose script errors and warnings are printed (what the page said, should a check fail).
+async function newPage(browser) {
+  const page = await browser.newPage({viewport: {width: 800, height: 600}});
+  page.on('pageerror', (e) => log('page error: ' + e.message));
+  page.on('console', (m) => {
+    // SwiftShader's performance notes (e.g. on the screenshot's ReadPixels) are no news.
+    if ((m.type() === 'error' || m.type() === 'warning') && !m.text().includes('GL Driver')) {
+      log('console: ' + m.text());
+    }
+  });
+  return page;
 }
 
 function pixel(png, x, y) {
@@ -189,62 +226,63 @@ async function checkScreenshot(what, page, screenshotFile) {
 
 async function main() {
   const native = nativeSums(nativePc2);
-  console.log('native (dddec): ' + native.frames + ' frames x ' + native.vertices +
+  log('native (dddec): ' + native.frames + ' frames x ' + native.vertices +
               ' vertices, sum ' + native.sum.toPrecision(10) + ', sumsq ' +
               native.sumOfSquares.toPrecision(10));
   const root = path.resolve(siteDir);
   const server = await serve(root);
   const base = 'http://127.0.0.1:' + server.address().port;
   const browser = await chromium.launch({executablePath: chromiumPath, args: CHROMIUM_ARGS});
+  log('Chromium ' + browser.version() + ' started');
   try {
-    const page = await browser.newPage({viewport: {width: 800, height: 600}});
-    page.on('pageerror', (e) => console.log('page error: ' + e.message));
-    page.on('console', (m) => {
-      // SwiftShader's performance notes (e.g. on the screenshot's ReadPixels) are no news.
-      if ((m.type() === 'error' || m.type() === 'warning') && !m.text().includes('GL Driver')) {
-        console.log('console: ' + m.text());
-      }
-    });
+    const page = await newPage(browser);
 
     // a. ?src=, relative to the page.
     const started = Date.now();
     await page.goto(base + '/viewer/?src=../streams/tube.ddm');
     const a = await finalTitle(page);
-    console.log('a. ?src=: "' + a.title + '" after ' + (Date.now() - started) + ' ms');
+    log('a. ?src=: "' + a.title + '" after ' + (Date.now() - started) + ' ms');
     checkSumsTitle('a. ?src=../streams/tube.ddm', a.title, native);
     const gl = await page.evaluate(() => {
       const context = document.createElement('canvas').getContext('webgl2');
       const info = context && context.getExtension('WEBGL_debug_renderer_info');
       return info ? context.getParameter(info.UNMASKED_RENDERER_WEBGL) : String(context);
     });
-    console.log('WebGL renderer: ' + gl);
+    log('WebGL renderer: ' + gl);
     await checkScreenshot('a. screenshot', page, path.join(root, '..', 'screenshot.png'));
 
     // b. The file picker, on the same page: the second stream replaces the first.
     await page.evaluate(() => { document.title = 'test: picking a file'; });
     await page.locator('#file-input').setInputFiles(path.join(root, 'streams', 'tube.ddm'));
     const b = await finalTitle(page);
+    log('b. file picker: "' + b.title + '"');
     check(b.title === a.title, 'b. file picker: expected the title of a., "' + a.title +
                                '", saw "' + b.title + '"' + (b.timedOut ? ' (timed out)' : ''));
 
     // c., d., e. Streams the page must refuse, each with the decoder's or the fetch's reason.
-    await checkError('c. corrupt stream', page, base + '/viewer/?src=../streams/corrupt.ddm',
-                     /checksum|corrupt/i);
-    await checkError('d. truncated stream', page, base + '/viewer/?src=../streams/truncated.ddm',
-                     /truncat|bytes left/i);
-    await checkError('e. missing stream', page, base + '/viewer/?src=../streams/missing.ddm',
-                     /404/);
+    const viewer = base + '/viewer/?src=../streams/';
+    await checkError('c. corrupt stream', browser, viewer + 'corrupt.ddm', /checksum|corrupt/i);
+    await checkError('d. truncated stream', browser, viewer + 'truncated.ddm', /truncat|left/i);
+    await checkError('e. missing stream', browser, viewer + 'missing.ddm', /404/);
   } finally {
-    await browser.close();
+    await bounded(browser.close(), 10000, null);
     server.close();
   }
   if (failures.length > 0) {
-    console.log(failures.length + ' check(s) failed');
+    log(failures.length + ' check(s) failed');
     process.exit(1);
   }
 }
 
+// Whatever hangs (a Playwright call on a hung tab, Chromium itself), the test ends: each wait
+// above is bounded, this bounds their sum.
+const WATCHDOG_MS = 300000;
+setTimeout(() => {
+  log('FAIL: expected the checks to end within ' + WATCHDOG_MS / 1000 + ' s; they had not');
+  process.exit(1);
+}, WATCHDOG_MS).unref();
+
 main().catch((e) => {
-  console.log('FAIL: ' + (e && e.stack ? e.stack : e));
+  log('FAIL: ' + (e && e.stack ? e.stack : e));
   process.exit(1);
 });

@@ -15,11 +15,17 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/../apps/cli_test_lib.sh"
 
 skip() { echo "SKIP: $*"; exit 77; }
-[ -f "$web/ddcodec-wasm.wasm" ] || skip "DDC_WEB_DIR has no WebAssembly build (run scripts/build-web.sh)"
+if [ ! -f "$web/ddcodec-wasm.wasm" ]; then
+  skip "DDC_WEB_DIR has no WebAssembly build (run scripts/build-web.sh)"
+fi
 [ -f "$web/viewer/index.html" ] || skip "DDC_WEB_DIR has no viewer/ (run scripts/build-web.sh)"
-command -v node > /dev/null && command -v npm > /dev/null || skip "node or npm not found"
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
+  skip "node or npm not found"
+fi
 chromium="${DDC_CHROMIUM:-$(command -v chromium || true)}"
-[ -n "$chromium" ] || skip "chromium not found (set DDC_CHROMIUM to a Chromium or Chrome binary)"
+if [ -z "$chromium" ] || [ ! -x "$chromium" ]; then
+  skip "chromium not found (set DDC_CHROMIUM to a Chromium or Chrome binary)"
+fi
 
 # npm packages: kept across runs in WORK_DIR/npm; everything else is made anew in WORK_DIR/run.
 npm_dir="$work/npm"; run="$work/run"
