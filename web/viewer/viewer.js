@@ -123,6 +123,8 @@ class Session {
     this.playStart = 0;       // performance.now() at which frame 0 would have been shown
   }
 
+  // xyz may be a view of a batch: a batch kept in part stays whole in memory, so the cache can
+  // go over its budget by up to one batch.
   keep(frame, xyz) {
     if (this.cacheBytes + xyz.byteLength > FRAME_CACHE_BYTES) return;
     this.cache[frame] = xyz;
