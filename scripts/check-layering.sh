@@ -2,7 +2,7 @@
 # Checks that dependencies between modules point one way, by reading #include lines:
 # each module may include only the modules listed for it, decoders never include encoder
 # headers, public headers include only public headers and the standard library, and apps
-# use only the public API. Exit status 1 lists every violation.
+# and the WebAssembly binding (web/) use only the public API. Exit status 1 lists every violation.
 set -uo pipefail
 root="${1:-$(cd "$(dirname "$0")/.." && pwd)}"
 cd "$root" || exit 2
@@ -19,6 +19,7 @@ declare -A allowed=(
   [processing]="base/ laplacian/ ddcodec/"
   [codec]="base/ bitstream/ pca/ laplacian/ connectivity/ mesh/ metrics/ ddcodec/"
   [apps]="ddcodec/"
+  [web]="ddcodec/"           # the WebAssembly binding: the public API only
 )
 project_prefixes="base/ bitstream/ mesh/ metrics/ laplacian/ pca/ connectivity/ processing/ codec/ ddcodec/ apps/ tests/"
 
