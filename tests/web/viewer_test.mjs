@@ -4,8 +4,9 @@
 //   a. viewer/?src=../streams/tube.ddm: the title's F, V, S, Q are the native decoder's (from
 //      NATIVE_PC2), and the view's centre pixel is not the page's background;
 //   b. the same stream through the file picker: the same title (it replaces what was open);
-//   c. corrupt.ddm, d. truncated.ddm, e. a missing stream: an error on the page and in the
-//      title, and the tab still answers.
+//   c. corrupt.ddm, d. truncated.ddm, e. a missing stream, f. the site in no-wasm/, which
+//      lacks ddcodec-wasm.wasm: an error on the page and in the title (naming the reason), and
+//      the tab still answers.
 // Prints a FAIL line per failed check (what was expected, what was seen) and exits 1 after them.
 // Usage: node viewer_test.mjs NPM_DIR CHROMIUM SITE_DIR NATIVE_PC2
 import fs from 'node:fs';
@@ -264,6 +265,9 @@ async function main() {
     await checkError('c. corrupt stream', browser, viewer + 'corrupt.ddm', /checksum|corrupt/i);
     await checkError('d. truncated stream', browser, viewer + 'truncated.ddm', /truncat|left/i);
     await checkError('e. missing stream', browser, viewer + 'missing.ddm', /404/);
+    await checkError('f. site without its .wasm', browser,
+                     base + '/no-wasm/viewer/?src=../../streams/tube.ddm',
+                     /cannot fetch \S*\/no-wasm\/ddcodec-wasm\.wasm: HTTP 404/);
   } finally {
     await bounded(browser.close(), 10000, null);
     server.close();

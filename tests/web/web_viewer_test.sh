@@ -2,10 +2,11 @@
 # The viewer page (web/viewer/) in headless Chromium: a ddgen animation, encoded by ddenc, opened
 # by ?src= and by the file picker must give the title's frame and vertex counts and the sums of
 # all coordinates that the native dddec gives (via .pc2); a corrupt, a truncated and a missing
-# stream must each show an error and leave the tab answering (viewer_test.mjs does the browser
-# part). Chromium is driven by npm's playwright-core, screenshots read by npm's pngjs: both are
-# installed into WORK_DIR/npm when missing (never into the sources). Exits 77 (skipped) when the
-# site has not been built, or without node, npm, chromium or those packages.
+# stream, and a site without its .wasm, must each show an error and leave the tab answering
+# (viewer_test.mjs does the browser part). Chromium is driven by npm's playwright-core,
+# screenshots read by npm's pngjs: both are installed into WORK_DIR/npm when missing (never into
+# the sources). Exits 77 (skipped) when the site has not been built, or without node, npm,
+# chromium or those packages.
 # Usage: web_viewer_test.sh BIN_DIR WEB_DIR WORK_DIR
 #   BIN_DIR: ddgen, ddenc, dddec; WEB_DIR: what scripts/build-web.sh built
 set -euo pipefail
@@ -60,6 +61,11 @@ expect 3 "TRUNCATED" "$bin/dddec" "$streams/truncated.ddm" -o "$run/truncated.pc
 # The site beside the streams, as links (the API at the top, the page in viewer/).
 for entry in ddcodec.js ddcodec-worker.js ddcodec-wasm.js ddcodec-wasm.wasm viewer; do
   ln -s "$(cd "$web" && pwd)/$entry" "$run/site/$entry"
+done
+# And a copy without the WebAssembly binary, whose page must say which file is missing.
+mkdir -p "$run/site/no-wasm"
+for entry in ddcodec.js ddcodec-worker.js ddcodec-wasm.js viewer; do
+  ln -s "$(cd "$web" && pwd)/$entry" "$run/site/no-wasm/$entry"
 done
 
 # The browser part in its own process group, so that the server (in it), Chromium and anything

@@ -10,8 +10,26 @@ importScripts('ddcodec-wasm.js');
 let modulePromise = null;
 let decoder = null;
 
+// The module, compiled once per worker. The binary is fetched here rather than by Emscripten's
+// loader so that a missing or unreadable file is reported as such (the loader would go on to
+// compile an HTTP error page and report a CompileError).
+async function loadWasm() {
+  const url = new URL('ddcodec-wasm.wasm', self.location.href).href;
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    throw new Error('cannot fetch ' + url + ': ' + (e instanceof Error ? e.message : e));
+  }
+  if (!response.ok) {
+    throw new Error('cannot fetch ' + url + ': HTTP ' + response.status + ' ' + response.statusText);
+  }
+  const wasmBinary = await response.arrayBuffer();
+  return createDDCodecWasm({wasmBinary});
+}
+
 function wasmModule() {
-  if (modulePromise === null) modulePromise = createDDCodecWasm();
+  if (modulePromise === null) modulePromise = loadWasm();
   return modulePromise;
 }
 

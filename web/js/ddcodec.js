@@ -69,7 +69,9 @@ function startWorker() {
   };
   worker.onerror = (event) => {
     event.preventDefault();
-    failAll('the decoder worker failed: ' + (event.message || 'unknown error'));
+    // A worker script that cannot be loaded fires an error without a message.
+    failAll('the decoder worker failed: ' +
+            (event.message || 'it could not be started from ' + workerUrl.href));
   };
   worker.onmessageerror = () => failAll('the decoder worker sent a message that cannot be read');
   return {
