@@ -26,9 +26,6 @@ namespace {
 constexpr const char* kTool = "ddinfo";
 using ddc::cli::Phase;
 
-// The metadata key holding the frame names joined by '\n' (docs/FORMAT.md, codec metadata).
-constexpr const char* kFrameNamesKey = "frame_names";
-
 // Decodes every frame, a block at a time, so that verifying needs the model but never the
 // whole animation; DecodeFrames also checks that every coordinate is finite.
 ddc::Status VerifyDecodes(const std::vector<uint8_t>& data,
@@ -50,18 +47,6 @@ ddc::Status VerifyDecodes(const std::vector<uint8_t>& data,
     if (ddc::Status s = d.DecodeFrames(first, count, block.data()); !s.ok()) return s;
   }
   return ddc::OkStatus();
-}
-
-std::vector<std::string> SplitLines(const std::string& s) {
-  std::vector<std::string> out;
-  size_t begin = 0;
-  while (true) {
-    const size_t end = s.find('\n', begin);
-    out.push_back(s.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
-    if (end == std::string::npos) break;
-    begin = end + 1;
-  }
-  return out;
 }
 
 int Main(int argc, char** argv) {
@@ -91,6 +76,8 @@ int Main(int argc, char** argv) {
   if (!layout.ok()) return ddc::cli::Fail(kTool, layout.status(), Phase::kReadStream);
   const auto metadata = ddc::ReadStreamMetadata(data.data(), data.size());
   if (!metadata.ok()) return ddc::cli::Fail(kTool, metadata.status(), Phase::kReadStream);
+  const auto names = ddc::ReadStreamFrameNames(data.data(), data.size());
+  if (!names.ok()) return ddc::cli::Fail(kTool, names.status(), Phase::kReadStream);
   double decode_seconds = 0;
   if (verify) {
     const auto start = std::chrono::steady_clock::now();
@@ -104,15 +91,8 @@ int Main(int argc, char** argv) {
   const ddc::StreamInfo& info = l.info;
   const double vertex_frames = double(info.num_vertices) * info.num_frames;
   auto bpfv = [&](uint64_t n) { return vertex_frames > 0 ? 8.0 * double(n) / vertex_frames : 0.0; };
-  std::vector<std::pair<std::string, std::string>> options;
-  std::vector<std::string> frame_names;
-  for (const auto& [key, value] : metadata.value()) {
-    if (key == kFrameNamesKey) {
-      frame_names = SplitLines(value);
-    } else {
-      options.emplace_back(key, value);
-    }
-  }
+  const std::vector<std::pair<std::string, std::string>>& options = metadata.value();
+  const std::vector<std::string>& frame_names = names.value();
 
   if (json) {
     ddc::cli::Json j;

@@ -418,15 +418,45 @@ Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size) {
   return info;
 }
 
-Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
-    const uint8_t* data, size_t size, const DecoderLimits& limits) {
+namespace {
+
+// The decoded metadata chunk (empty without one) and the header's frame count.
+struct StreamMetadataChunk {
+  bitstream::Metadata metadata;
+  uint32_t num_frames = 0;
+};
+
+Result<StreamMetadataChunk> ReadMetadataChunk(const uint8_t* data, size_t size,
+                                              const DecoderLimits& limits) {
   DDC_FAIL_IF(data == nullptr && size > 0, kInvalidArgument, "null data with nonzero size");
   DDC_ASSIGN_OR_RETURN(const bitstream::ContainerView view,
                        codec::ReadCodecContainer(data, size, limits));
+  StreamMetadataChunk result;
+  result.num_frames = view.header.num_frames;
   const bitstream::ChunkView* chunk = view.Find(static_cast<uint32_t>(codec::ChunkId::kMetadata));
-  if (chunk == nullptr) return std::vector<std::pair<std::string, std::string>>();
-  return codec::InChunk(codec::ChunkId::kMetadata,
-                        bitstream::DecodeMetadata(chunk->data, chunk->size));
+  if (chunk == nullptr) return result;
+  DDC_ASSIGN_OR_RETURN(result.metadata,
+                       codec::InChunk(codec::ChunkId::kMetadata,
+                                      bitstream::DecodeMetadata(chunk->data, chunk->size)));
+  return result;
+}
+
+}  // namespace
+
+Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
+    const uint8_t* data, size_t size, const DecoderLimits& limits) {
+  DDC_ASSIGN_OR_RETURN(StreamMetadataChunk chunk, ReadMetadataChunk(data, size, limits));
+  std::vector<std::pair<std::string, std::string>> entries;
+  for (auto& entry : chunk.metadata) {
+    if (entry.first != codec::kFrameNamesKey) entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
+Result<std::vector<std::string>> ReadStreamFrameNames(const uint8_t* data, size_t size,
+                                                      const DecoderLimits& limits) {
+  DDC_ASSIGN_OR_RETURN(const StreamMetadataChunk chunk, ReadMetadataChunk(data, size, limits));
+  return codec::FrameNamesFromMetadata(chunk.metadata, chunk.num_frames);
 }
 
 struct FrameDecoder::Model {

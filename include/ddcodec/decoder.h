@@ -53,14 +53,23 @@ struct StreamInfo {
 // Safe on untrusted input. Thread-safe.
 DDC_EXPORT Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size);
 
-// The encoder's options and other key/value metadata stored in the stream (frame names are
-// returned by Decode instead), in stream order; empty when the stream has no metadata chunk.
+// The encoder's options and other key/value metadata stored in the stream, in stream order,
+// without the frame names (ReadStreamFrameNames and Decode return those); empty when the
+// stream has no metadata chunk.
 // Errors: kInvalidArgument (data null with size > 0); the container's errors as InspectStream
 // (ddcodec/inspect.h) reports them; kCorruptData for a metadata chunk that does not decode;
 // kLimitExceeded when it declares more bytes than the metadata limit.
 // Safe on untrusted input. Thread-safe.
 DDC_EXPORT Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
     const uint8_t* data, size_t size, const DecoderLimits& limits = {});
+
+// The frame names stored in the stream (one per frame), or empty when it stores none: the
+// names Decode returns, without decoding the payload.
+// Errors: as ReadStreamMetadata, and kCorruptData for names Decode refuses (a count other than
+// the header's frames, a name the folder writer would refuse).
+// Safe on untrusted input. Thread-safe.
+DDC_EXPORT Result<std::vector<std::string>> ReadStreamFrameNames(const uint8_t* data, size_t size,
+                                                                 const DecoderLimits& limits = {});
 
 // Decodes exactly one complete stream; trailing bytes are kCorruptData.
 // Returns positions frame-major (F x V x 3 floats) in encoder input units, triangles with 3

@@ -19,10 +19,6 @@ namespace py = pybind11;
 namespace ddc::python {
 namespace {
 
-// The metadata key of the frame names, joined by '\n' (docs/FORMAT.md, codec metadata): ddinfo
-// lists them apart from the encoder options, and so does inspect.
-constexpr const char* kFrameNamesKey = "frame_names";
-
 py::tuple DecodeBytes(const py::bytes& data, uint32_t first_frame, uint32_t frame_count,
                       const DecoderLimits& limits) {
   const StreamBytes stream(data);
@@ -75,21 +71,12 @@ py::dict PeekBytes(const py::bytes& data) {
   return StreamInfoDict(ValueOrThrow(PeekStreamInfo(stream.data, stream.size)));
 }
 
-std::vector<std::string> SplitLines(const std::string& joined) {
-  std::vector<std::string> lines;
-  size_t begin = 0;
-  for (size_t end; (end = joined.find('\n', begin)) != std::string::npos; begin = end + 1) {
-    lines.push_back(joined.substr(begin, end - begin));
-  }
-  lines.push_back(joined.substr(begin));
-  return lines;
-}
-
 // The object `ddinfo --json` prints, less its "file" key and the --verify fields.
 py::dict InspectBytes(const py::bytes& data, const DecoderLimits& limits) {
   const StreamBytes stream(data);
   const StreamLayout layout = ValueOrThrow(InspectStream(stream.data, stream.size, limits));
   const auto metadata = ValueOrThrow(ReadStreamMetadata(stream.data, stream.size, limits));
+  const auto names = ValueOrThrow(ReadStreamFrameNames(stream.data, stream.size, limits));
   const StreamInfo& info = layout.info;
   const double vertex_frames = double(info.num_vertices) * info.num_frames;
   auto bpfv = [&](uint64_t n) { return vertex_frames > 0 ? 8.0 * double(n) / vertex_frames : 0.0; };
@@ -107,14 +94,9 @@ py::dict InspectBytes(const py::bytes& data, const DecoderLimits& limits) {
   d["bpfv"] = bpfv(layout.total_bytes);
   d.attr("update")(StreamInfoDict(info));
   py::dict options;
+  for (const auto& [key, value] : metadata) options[py::str(key)] = py::str(value);
   py::list frame_names;
-  for (const auto& [key, value] : metadata) {
-    if (key == kFrameNamesKey) {
-      for (const std::string& name : SplitLines(value)) frame_names.append(py::str(name));
-    } else {
-      options[py::str(key)] = py::str(value);
-    }
-  }
+  for (const std::string& name : names) frame_names.append(py::str(name));
   d["metadata"] = options;
   d["frame_names"] = frame_names;
   py::list chunks;

@@ -30,6 +30,8 @@ done
 for name in duplicate-basis deltas-not-required metadata-required; do
   expect 3 "CORRUPT_DATA" "$ddinfo" "$s/$name.ddm"
 done
+# Frame names the decoder refuses, ddinfo refuses as well, without --verify (it lists the names).
+expect 3 "CORRUPT_DATA: metadata: .*starts with '.'" "$ddinfo" "$s/name-dotdot.ddm"
 # A name with an escape sequence is shown escaped in the message, never raw.
 err="$("$dddec" "$s/name-escape.ddm" -o "$work/x" 2>&1)" || true
 ! grep -q $'\x1b' <<<"$err" || fail "dddec passed a raw ESC to the terminal: $err"

@@ -431,6 +431,27 @@ TEST(HostileStreamTest, EveryCorruptStreamIsCorruptDataFromEveryDecodingEntryPoi
   }
 }
 
+TEST(HostileStreamTest, ReadStreamFrameNamesRefusesTheNamesDecodeRefuses) {
+  size_t checked = 0;
+  for (const test::HostileStream& h : test::CorruptHostileStreams()) {
+    if (h.name.rfind("name-", 0) != 0) continue;
+    ++checked;
+    const Status names = ReadStreamFrameNames(h.bytes.data(), h.bytes.size()).status();
+    EXPECT_EQ(names.code(), StatusCode::kCorruptData) << h.name << ": " << names.ToString();
+    EXPECT_TRUE(Mentions(names, h.message)) << h.name << ": " << names.ToString();
+    // The rest of the metadata still reads.
+    EXPECT_TRUE(ReadStreamMetadata(h.bytes.data(), h.bytes.size()).ok()) << h.name;
+  }
+  EXPECT_GE(checked, 6u);
+
+  test::StreamParts parts = test::SmallStreamParts(4);
+  parts.SetFrameNames({"a", "b", "c"});
+  const std::vector<uint8_t> three_names = parts.Bytes();
+  const Status count = ReadStreamFrameNames(three_names.data(), three_names.size()).status();
+  EXPECT_EQ(count.code(), StatusCode::kCorruptData) << count.ToString();
+  EXPECT_TRUE(Mentions(count, "3 frame names for 4 frames")) << count.ToString();
+}
+
 TEST(HostileStreamTest, HostileStreamsAreSmallVariationsOfAValidOne) {
   // The crafted streams differ from a decodable one only in what they test.
   const std::vector<uint8_t> valid = test::SmallStreamParts().Bytes();

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // InspectStream: the chunk table agrees with the encoder's section sizes and the stream's
-// length; damaged or truncated streams fail as ReadStreamMetadata does.
+// length; damaged or truncated streams fail as ReadStreamMetadata does. ReadStreamMetadata and
+// ReadStreamFrameNames split the metadata chunk into the options and the frame names.
 #include <gtest/gtest.h>
 
 #include <map>
 #include <random>
 #include <string>
 
+#include "ddcodec/decoder.h"
 #include "ddcodec/encoder.h"
 #include "ddcodec/inspect.h"
 #include "ddcodec/procedural.h"
@@ -32,6 +34,42 @@ std::map<std::string, uint64_t> SectionBytes(const EncodeStats& stats) {
   std::map<std::string, uint64_t> out;
   for (const SectionSize& s : stats.sections) out[StreamSectionName(s.id)] = s.bytes;
   return out;
+}
+
+TEST(StreamInspectTest, MetadataHoldsTheOptionsAndTheFrameNamesComeApart) {
+  ProceduralOptions p;
+  p.frames = 5;
+  p.resolution = 4;
+  Result<AnimatedMesh> animation = MakeProceduralAnimation(ProceduralKind::kTube, p);
+  ASSERT_TRUE(animation.ok());
+  AnimatedMesh mesh = std::move(animation).value();
+  for (const bool named : {true, false}) {
+    mesh.frame_names.clear();
+    if (named) mesh.frame_names = {"walk_1", "walk_2", "walk_3", "walk_4", "walk_10"};
+    EncoderOptions options;
+    options.basis_size = 3;
+    Result<EncodedStream> stream = Encode(mesh, options);
+    ASSERT_TRUE(stream.ok()) << stream.status().ToString();
+    const std::vector<uint8_t>& bytes = stream.value().bytes;
+
+    const auto metadata = ReadStreamMetadata(bytes.data(), bytes.size());
+    ASSERT_TRUE(metadata.ok()) << metadata.status().ToString();
+    std::map<std::string, std::string> entries(metadata.value().begin(), metadata.value().end());
+    EXPECT_EQ(entries.count("frame_names"), 0u);
+    EXPECT_EQ(entries.count("option.laplacian"), 1u) << "the encoder's options are missing";
+    const auto names = ReadStreamFrameNames(bytes.data(), bytes.size());
+    ASSERT_TRUE(names.ok()) << names.status().ToString();
+    EXPECT_EQ(names.value(), mesh.frame_names);
+    const auto decoded = Decode(bytes.data(), bytes.size());
+    ASSERT_TRUE(decoded.ok());
+    EXPECT_EQ(decoded.value().frame_names, names.value());
+
+    // A truncated stream fails both as it fails InspectStream.
+    const size_t half = bytes.size() / 2;
+    const StatusCode truncated = InspectStream(bytes.data(), half).status().code();
+    EXPECT_EQ(ReadStreamMetadata(bytes.data(), half).status().code(), truncated);
+    EXPECT_EQ(ReadStreamFrameNames(bytes.data(), half).status().code(), truncated);
+  }
 }
 
 TEST(StreamInspectTest, ChunkSizesMatchTheEncoderSectionsAndAddUpToTheStream) {
