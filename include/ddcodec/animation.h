@@ -20,12 +20,16 @@ namespace ddc {
 //   positions: frame-major, num_frames x num_vertices x 3 floats (x, y, z), in the units of
 //              the input files: positions[(f * num_vertices + v) * 3 + k].
 //   frame_names: empty, or one name per frame (e.g. the input file name without folder).
+//   frame_times: empty (no timing known), or one time per frame in seconds, finite and
+//                strictly increasing: when frame f is shown (e.g. a glTF sample time, an MDD
+//                frame time, or f / fps).
 struct AnimatedMesh {
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
   std::vector<uint32_t> triangles;
   std::vector<float> positions;
   std::vector<std::string> frame_names;
+  std::vector<double> frame_times;
 
   size_t num_triangles() const { return triangles.size() / 3; }
   // Pointer to frame f's num_vertices x 3 positions. Precondition: f < num_frames.
@@ -45,6 +49,7 @@ struct AnimationView {
   size_t num_triangles = 0;
   const float* positions = nullptr;  // num_frames * num_vertices * 3 floats, frame-major
   const std::vector<std::string>* frame_names = nullptr;  // null: no names
+  const std::vector<double>* frame_times = nullptr;        // null: no times
 
   // Pointer to frame f's num_vertices x 3 positions. Precondition: f < num_frames.
   const float* frame(uint32_t f) const { return positions + size_t{f} * num_vertices * 3; }
@@ -61,17 +66,19 @@ inline AnimationView ViewOf(const AnimatedMesh& animation) {
   view.num_triangles = animation.num_triangles();
   view.positions = animation.positions.data();
   view.frame_names = &animation.frame_names;
+  view.frame_times = &animation.frame_times;
   return view;
 }
 
 // Checks the invariants above: array sizes agree with the counts, at least one vertex,
 // frame and triangle, every index in range, every coordinate finite, frame_names empty or
-// of size num_frames. Returns kInvalidArgument naming the first violation (e.g. "frame 3,
+// of size num_frames, frame_times empty or of size num_frames, finite and strictly increasing. Returns kInvalidArgument naming the first violation (e.g. "frame 3,
 // vertex 17: coordinate is NaN"). Thread-safe; reads only its argument.
 DDC_EXPORT Status ValidateAnimation(const AnimatedMesh& animation);
 // The same rules and messages for a view, whose array sizes are the counts themselves: a null
 // triangles or positions pointer (with the nonzero counts a valid animation has) is
-// kInvalidArgument naming the pointer; frame_names null or empty means no names.
+// kInvalidArgument naming the pointer; frame_names (frame_times) null or empty means no names
+// (no times).
 DDC_EXPORT Status ValidateAnimation(const AnimationView& animation);
 
 }  // namespace ddc

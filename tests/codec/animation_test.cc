@@ -79,6 +79,7 @@ TEST(AnimationViewTest, ViewOfPointsAtTheMeshArrays) {
   EXPECT_EQ(view.triangles, a.triangles.data());
   EXPECT_EQ(view.positions, a.positions.data());
   EXPECT_EQ(view.frame_names, &a.frame_names);
+  EXPECT_EQ(view.frame_times, &a.frame_times);
   EXPECT_EQ(view.frame(1), a.frame(1));
 }
 
@@ -97,6 +98,27 @@ TEST(AnimationViewTest, ValidatesLikeTheMesh) {
   AnimationView view = ViewOf(TwoFrameTriangle());
   view.num_vertices = 0;
   EXPECT_EQ(ValidateAnimation(view).message(), "animation has no vertices");
+}
+
+TEST(AnimationTest, FrameTimesAreOnePerFrameFiniteAndIncreasing) {
+  AnimatedMesh a = TwoFrameTriangle();
+  a.frame_times = {0.5, 0.75};
+  EXPECT_TRUE(ValidateAnimation(a).ok());
+  a.frame_times = {};
+  EXPECT_TRUE(ValidateAnimation(a).ok());
+  a.frame_times = {0.5};
+  EXPECT_EQ(ValidateAnimation(a).message(), "1 frame times for 2 frames");
+  a.frame_times = {0.5, 0.5};
+  EXPECT_EQ(ValidateAnimation(a).message(),
+            "frame 1: time 0.5 s is not after frame 0's 0.5 s (times must increase)");
+  a.frame_times = {0.0, std::numeric_limits<double>::infinity()};
+  EXPECT_EQ(ValidateAnimation(a).message(), "frame 1: time is not finite");
+  a.frame_times = {std::numeric_limits<double>::quiet_NaN(), 1.0};
+  EXPECT_EQ(ValidateAnimation(ViewOf(a)).message(), "frame 0: time is not finite");
+  const AnimatedMesh timeless = TwoFrameTriangle();
+  AnimationView view = ViewOf(timeless);
+  view.frame_times = nullptr;
+  EXPECT_TRUE(ValidateAnimation(view).ok());
 }
 
 TEST(AnimationViewTest, RejectsNullArraysAndNamesThem) {
