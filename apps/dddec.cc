@@ -142,9 +142,10 @@ bool ChooseDestination(const std::string& output, const std::string& format_name
 // decoded frame with the faces, as OBJ into temps[1].
 ddc::Status WriteCacheAndBaseMesh(const ddc::FrameDecoder& decoder, uint32_t first, uint32_t count,
                                   const ddc::FrameProducer& produce, const Destination& d,
+                                  const std::vector<double>& frame_times,
                                   const std::vector<std::string>& temps) {
-  if (ddc::Status s =
-          ddc::WritePointCache(decoder.num_vertices(), count, produce, temps[0], d.cache_format);
+  if (ddc::Status s = ddc::WritePointCache(decoder.num_vertices(), count, produce, temps[0],
+                                           d.cache_format, /*overwrite=*/false, frame_times);
       !s.ok()) {
     return s;
   }
@@ -166,7 +167,9 @@ int Main(int argc, char** argv) {
       "beside it the base mesh OUT.obj: the first decoded frame with the faces (the cache\n"
       "holds positions only). Both files are written atomically, frame by frame.\n"
       "With -o OUT.glb (or --format glb) it writes one binary glTF 2.0 file: frame 0 as the\n"
-      "mesh, the other frames as morph targets played by a weights animation at --fps."};
+      "mesh, the other frames as morph targets played by a weights animation at the frame\n"
+      "times stored in the stream (the input's: glTF sample times, MDD times), or at --fps\n"
+      "(default 30 when the stream stores none). An MDD cache stores those times too."};
   app.footer(
       "Examples:\n"
       "  dddec anim.ddm -o decoded/\n"
@@ -181,7 +184,7 @@ int Main(int argc, char** argv) {
   bool force = false;
   bool quiet = false;
   unsigned threads = 0;
-  double fps = 30.0;
+  double fps = 0.0;  // 0: the stream's frame times, else 30 fps
   app.add_option("IN", input, ".ddm stream, or - for stdin")->required();
   app.add_option(
          "-o,--output", output,
@@ -193,8 +196,9 @@ int Main(int argc, char** argv) {
   app.add_option("--frames", frames, "frame range A:B (0-based, B exclusive), A:, :B or A");
   app.add_flag("-f,--force", force, "replace an existing non-empty output folder");
   app.add_flag("-q,--quiet", quiet, "no progress line and no summary");
-  app.add_option("--fps", fps, "glb only: frames per second of the animation")
-      ->capture_default_str()
+  app.add_option("--fps", fps,
+                 "glb only: frames per second of the animation, instead of the frame times the "
+                 "stream stores (without them: 30)")
       ->check(CLI::PositiveNumber);
   app.add_option("--threads", threads, "threads of the solve and of the writers; 0 = all cores")
       ->capture_default_str();
@@ -265,6 +269,11 @@ int Main(int argc, char** argv) {
   const double decode_seconds = ddc::cli::SecondsSince(start);
   progress.Done("decoding", std::to_string(count) + " frames in " +
                                 std::to_string(decode_seconds).substr(0, 5) + " s");
+  std::vector<double> frame_times;  // of the range; empty when the stream stores none
+  if (!decoder.frame_times().empty()) {
+    frame_times.assign(decoder.frame_times().begin() + first,
+                       decoder.frame_times().begin() + first + count);
+  }
   std::vector<std::string> frame_names;
   if (decoder.frame_names().empty()) {
     // Number by the frame's index in the whole stream, so that ranges fit together.
@@ -296,6 +305,7 @@ int Main(int argc, char** argv) {
           {output}, force, [&](const std::vector<std::string>& temps) {
             ddc::GltfWriteOptions gltf_options;
             gltf_options.fps = fps;
+            if (fps == 0) gltf_options.frame_times = frame_times;
             return ddc::WriteGltfAnimation(decoder.num_vertices(), count, decoder.triangles(),
                                            produce, temps[0], gltf_options);
           });
@@ -304,7 +314,8 @@ int Main(int argc, char** argv) {
     if (destination.point_cache) {
       written = ddc::cli::WriteFilesAtomically(
           {output, destination.base_mesh}, force, [&](const std::vector<std::string>& temps) {
-            return WriteCacheAndBaseMesh(decoder, first, count, produce, destination, temps);
+            return WriteCacheAndBaseMesh(decoder, first, count, produce, destination, frame_times,
+                                         temps);
           });
       return;
     }
@@ -317,8 +328,11 @@ int Main(int argc, char** argv) {
   if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
   progress.Done("writing", output);
   if (!quiet) {
+    const std::string timing = fps > 0               ? "at " + std::to_string(fps) + " fps"
+                               : frame_times.empty() ? "at 30 fps"
+                                                     : "at the stream's frame times";
     const std::string what =
-        destination.gltf ? "glTF binary (morph targets at " + std::to_string(fps) + " fps)"
+        destination.gltf ? "glTF binary (morph targets " + timing + ")"
         : destination.point_cache
             ? std::string(ddc::PointCacheFormatName(destination.cache_format)) +
                   " point cache, base mesh " + destination.base_mesh

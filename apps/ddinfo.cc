@@ -78,6 +78,8 @@ int Main(int argc, char** argv) {
   if (!metadata.ok()) return ddc::cli::Fail(kTool, metadata.status(), Phase::kReadStream);
   const auto names = ddc::ReadStreamFrameNames(data.data(), data.size());
   if (!names.ok()) return ddc::cli::Fail(kTool, names.status(), Phase::kReadStream);
+  const auto times = ddc::ReadStreamFrameTimes(data.data(), data.size());
+  if (!times.ok()) return ddc::cli::Fail(kTool, times.status(), Phase::kReadStream);
   double decode_seconds = 0;
   if (verify) {
     const auto start = std::chrono::steady_clock::now();
@@ -93,6 +95,7 @@ int Main(int argc, char** argv) {
   auto bpfv = [&](uint64_t n) { return vertex_frames > 0 ? 8.0 * double(n) / vertex_frames : 0.0; };
   const std::vector<std::pair<std::string, std::string>>& options = metadata.value();
   const std::vector<std::string>& frame_names = names.value();
+  const std::vector<double>& frame_times = times.value();
 
   if (json) {
     ddc::cli::Json j;
@@ -109,6 +112,9 @@ int Main(int argc, char** argv) {
     j.EndObject();
     j.BeginArray("frame_names");
     for (const std::string& n : frame_names) j.String(n);
+    j.EndArray();
+    j.BeginArray("frame_times");
+    for (const double t : frame_times) j.Number(t);
     j.EndArray();
     j.BeginArray("chunks");
     j.BeginObject().String("name", "header").Integer("offset", 0).Integer("bytes", l.header_bytes);
@@ -149,6 +155,16 @@ int Main(int argc, char** argv) {
                 ddc::cli::DisplayText(frame_names.back()).c_str());
   } else {
     std::printf("  frame names: none stored\n");
+  }
+  if (frame_times.size() > 1) {
+    // The mean rate: exact for the uniform times most inputs have.
+    const double span = frame_times.back() - frame_times.front();
+    std::printf("  frame times: %.6g s ... %.6g s, %.6g fps on average\n", frame_times.front(),
+                frame_times.back(), double(frame_times.size() - 1) / span);
+  } else if (frame_times.size() == 1) {
+    std::printf("  frame times: %.6g s\n", frame_times.front());
+  } else {
+    std::printf("  frame times: none stored\n");
   }
   std::printf("  %-14s %10s %10s %10s %9s\n", "chunk", "offset", "payload", "bytes", "bpfv");
   std::printf("  %-14s %10d %10s %10" PRIu64 " %9.4f\n", "header", 0, "-", l.header_bytes,

@@ -2,11 +2,10 @@
 #include "ddcodec/animation.h"
 
 #include <cmath>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "base/animation_storage.h"
+#include "base/frame_times.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 
@@ -18,28 +17,6 @@ Status CheckCounts(uint32_t num_vertices, uint32_t num_frames, bool has_triangle
   if (num_vertices == 0) return InvalidArgument("animation has no vertices");
   if (num_frames == 0) return InvalidArgument("animation has no frames");
   if (!has_triangles) return InvalidArgument("animation has no triangles");
-  return OkStatus();
-}
-
-// Times are when frames are shown: one per frame, in order, so that players and writers
-// (glTF key times, MDD) can use them as they are.
-Status CheckFrameTimes(const std::vector<double>& times, uint32_t num_frames) {
-  if (times.size() != num_frames) {
-    return InvalidArgument(std::to_string(times.size()) + " frame times for " +
-                           std::to_string(num_frames) + " frames");
-  }
-  for (size_t f = 0; f < times.size(); ++f) {
-    if (!std::isfinite(times[f])) {
-      return InvalidArgument("frame " + std::to_string(f) + ": time is not finite");
-    }
-    if (f > 0 && !(times[f] > times[f - 1])) {
-      std::ostringstream message;
-      message.precision(17);
-      message << "frame " << f << ": time " << times[f] << " s is not after frame " << f - 1
-              << "'s " << times[f - 1] << " s (times must increase)";
-      return InvalidArgument(message.str());
-    }
-  }
   return OkStatus();
 }
 
@@ -87,7 +64,7 @@ Status ValidateAnimation(const AnimationView& animation) {
                            std::to_string(animation.num_frames) + " frames");
   }
   if (animation.frame_times != nullptr && !animation.frame_times->empty()) {
-    DDC_RETURN_IF_ERROR(CheckFrameTimes(*animation.frame_times, animation.num_frames));
+    DDC_RETURN_IF_ERROR(base::CheckFrameTimes(*animation.frame_times, animation.num_frames));
   }
   const size_t num_indices = animation.num_triangles * 3;
   for (size_t t = 0; t < num_indices; ++t) {

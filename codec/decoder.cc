@@ -200,6 +200,7 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size,
         InChunk(ChunkId::kMetadata,
                 bitstream::DecodeMetadata(metadata_chunk->data, metadata_chunk->size)));
     DDC_ASSIGN_OR_RETURN(model.frame_names, FrameNamesFromMetadata(metadata, F));
+    DDC_ASSIGN_OR_RETURN(model.frame_times, FrameTimesFromMetadata(metadata, F));
   }
   return model;
 }
@@ -448,7 +449,9 @@ Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMetadata(
   DDC_ASSIGN_OR_RETURN(StreamMetadataChunk chunk, ReadMetadataChunk(data, size, limits));
   std::vector<std::pair<std::string, std::string>> entries;
   for (auto& entry : chunk.metadata) {
-    if (entry.first != codec::kFrameNamesKey) entries.push_back(std::move(entry));
+    if (entry.first != codec::kFrameNamesKey && entry.first != codec::kFrameTimesKey) {
+      entries.push_back(std::move(entry));
+    }
   }
   return entries;
 }
@@ -459,11 +462,18 @@ Result<std::vector<std::string>> ReadStreamFrameNames(const uint8_t* data, size_
   return codec::FrameNamesFromMetadata(chunk.metadata, chunk.num_frames);
 }
 
+Result<std::vector<double>> ReadStreamFrameTimes(const uint8_t* data, size_t size,
+                                                 const DecoderLimits& limits) {
+  DDC_ASSIGN_OR_RETURN(const StreamMetadataChunk chunk, ReadMetadataChunk(data, size, limits));
+  return codec::FrameTimesFromMetadata(chunk.metadata, chunk.num_frames);
+}
+
 struct FrameDecoder::Model {
   uint32_t num_frames = 0;
   unsigned threads = 0;
   std::vector<uint32_t> triangles;
   std::vector<std::string> frame_names;
+  std::vector<double> frame_times;
   codec::DecodedModel model;
 };
 
@@ -488,6 +498,7 @@ Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size,
       model->num_frames = symbols.header.num_frames;
       model->triangles = std::move(symbols.triangles);
       model->frame_names = std::move(symbols.frame_names);
+      model->frame_times = std::move(symbols.frame_times);
     }
     return FrameDecoder(std::move(model));
   } catch (const std::bad_alloc&) {
@@ -501,6 +512,7 @@ uint32_t FrameDecoder::num_vertices() const {
 uint32_t FrameDecoder::num_frames() const { return model_->num_frames; }
 const std::vector<uint32_t>& FrameDecoder::triangles() const { return model_->triangles; }
 const std::vector<std::string>& FrameDecoder::frame_names() const { return model_->frame_names; }
+const std::vector<double>& FrameDecoder::frame_times() const { return model_->frame_times; }
 
 Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count,
                                   float* positions) const {
@@ -531,6 +543,10 @@ Result<AnimatedMesh> FrameDecoder::Frames(uint32_t first_frame, uint32_t frame_c
     if (!model_->frame_names.empty()) {
       out.frame_names.assign(model_->frame_names.begin() + first_frame,
                              model_->frame_names.begin() + first_frame + frame_count);
+    }
+    if (!model_->frame_times.empty()) {
+      out.frame_times.assign(model_->frame_times.begin() + first_frame,
+                             model_->frame_times.begin() + first_frame + frame_count);
     }
     return out;
   } catch (const std::bad_alloc&) {

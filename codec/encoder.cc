@@ -186,6 +186,7 @@ Status CheckVertexNeighbourhoods(uint32_t num_vertices, const std::vector<uint32
 struct Model {
   EncodeStats stats;  // sections and timings so far
   std::vector<std::string> frame_names;
+  std::vector<double> frame_times;
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
   std::vector<uint8_t> connectivity_payload;
@@ -205,6 +206,7 @@ Result<Model> BuildModel(const AnimationView& input, const EncoderOptions& optio
   DDC_RETURN_IF_ERROR(ValidateAnimation(input));
   Model model;
   if (input.frame_names != nullptr) model.frame_names = *input.frame_names;
+  if (input.frame_times != nullptr) model.frame_times = *input.frame_times;
   // Names the decoder would refuse (they become file names): refused here, not in the self-check.
   DDC_RETURN_IF_ERROR(base::CheckFrameNames(model.frame_names));
   DDC_RETURN_IF_ERROR(ValidateEncoderOptions(options));
@@ -397,8 +399,8 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
                   "cannot encode with these steps: " + bounds.message());
   }
   const std::vector<uint8_t> parameter_payload = SerializeStreamParameters(parameters);
-  const std::vector<uint8_t> metadata_payload =
-      bitstream::EncodeMetadata(StreamMetadata(model.frame_names, options, stats));
+  const std::vector<uint8_t> metadata_payload = bitstream::EncodeMetadata(
+      StreamMetadata(model.frame_names, model.frame_times, options, stats));
 
   bitstream::ContainerHeader header;
   header.flags = HeaderFlags(options.laplacian, options.keep_order);

@@ -36,6 +36,7 @@ struct DecodedSymbols {
   DecodedAnchors anchors;
   Eigen::MatrixXi deltas;  // V x r
   std::vector<std::string> frame_names;
+  std::vector<double> frame_times;  // seconds; empty when the stream stores none
 };
 
 // Errors: as Decode() in ddcodec/decoder.h, except kNumericalFailure. Safe on untrusted input.

@@ -2,7 +2,11 @@
 #include "codec/stream_metadata_encoder.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 
+#include "base/frame_times.h"
 #include "ddcodec/version.h"
 
 namespace ddc::codec {
@@ -14,9 +18,48 @@ std::string Number(double v) {
   return std::string(buffer, r.ptr);
 }
 
+void AppendFloat64(std::string* out, double value) {
+  uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  for (int i = 0; i < 8; ++i) out->push_back(static_cast<char>((bits >> (8 * i)) & 0xFF));
+}
+
+// start + f * step as every decoder computes it, when that reproduces every time to a
+// millionth of a step plus float32 rounding (times read from float32 files, such as MDD's,
+// are uniform only to that): 17 bytes instead of 8 per frame.
+bool UniformTimes(const std::vector<double>& times, double* start, double* step) {
+  const size_t F = times.size();
+  if (F < 2) return false;
+  *start = times.front();
+  *step = (times.back() - times.front()) / static_cast<double>(F - 1);
+  if (!std::isfinite(*step) || !(*step > 0)) return false;
+  std::vector<double> uniform(F);
+  for (size_t f = 0; f < F; ++f) {
+    uniform[f] = *start + static_cast<double>(f) * *step;
+    const double tolerance = 1e-6 * *step + 0x1p-24 * std::abs(times[f]);
+    if (!(std::abs(uniform[f] - times[f]) <= tolerance)) return false;
+  }
+  return base::CheckFrameTimes(uniform, static_cast<uint32_t>(F)).ok();
+}
+
 }  // namespace
 
+std::string FrameTimesValue(const std::vector<double>& times) {
+  std::string value;
+  double start = 0, step = 0;
+  if (UniformTimes(times, &start, &step)) {
+    value.push_back(static_cast<char>(kFrameTimesUniform));
+    AppendFloat64(&value, start);
+    AppendFloat64(&value, step);
+  } else {
+    value.push_back(static_cast<char>(kFrameTimesList));
+    for (const double t : times) AppendFloat64(&value, t);
+  }
+  return value;
+}
+
 bitstream::Metadata StreamMetadata(const std::vector<std::string>& frame_names,
+                                   const std::vector<double>& frame_times,
                                    const EncoderOptions& options, const EncodeStats& stats) {
   bitstream::Metadata m;
   m.emplace_back(kEncoderVersionKey, std::string("ddcodec ") + kVersionString);
@@ -38,6 +81,7 @@ bitstream::Metadata StreamMetadata(const std::vector<std::string>& frame_names,
     }
     m.emplace_back(kFrameNamesKey, std::move(joined));
   }
+  if (!frame_times.empty()) m.emplace_back(kFrameTimesKey, FrameTimesValue(frame_times));
   return m;
 }
 

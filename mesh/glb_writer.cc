@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "base/frame_times.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/copy_frames.h"
@@ -32,6 +33,8 @@ constexpr uint32_t kJsonChunk = 0x4E4F534A;
 constexpr uint32_t kBinChunk = 0x004E4942;
 constexpr int kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+// Frames without times (and without an fps) play at this rate (documented in animation_io.h).
+constexpr double kDefaultFramesPerSecond = 30.0;
 
 uint64_t PadTo4(uint64_t n) { return (n + 3) & ~uint64_t{3}; }
 
@@ -92,7 +95,7 @@ std::string Accessor(int view, int component, uint64_t count, const char* type) 
 
 // The JSON chunk. Accessors and buffer views: 0 indices, 1 frame 0's positions, 2..F the
 // morph targets, then the key times and the weights. bounds: 6 floats per POSITION accessor.
-std::string GltfJson(const GlbLayout& l, const Bounds& bounds, float last_time) {
+std::string GltfJson(const GlbLayout& l, const Bounds& bounds, float first_time, float last_time) {
   const uint32_t targets = l.num_frames - 1;
   std::string views, accessors;
   views += BufferView(0, l.index_bytes, kElementArrayBuffer);
@@ -124,8 +127,8 @@ std::string GltfJson(const GlbLayout& l, const Bounds& bounds, float last_time) 
     const int times_view = static_cast<int>(l.num_frames + 1);
     views += "," + BufferView(l.times_offset, uint64_t{l.num_frames} * 4, 0);
     views += "," + BufferView(l.weights_offset, uint64_t{l.num_frames} * targets * 4, 0);
-    accessors += "," + Accessor(times_view, kFloat, l.num_frames, "SCALAR") +
-                 ",\"min\":[0],\"max\":[" + FixedWidthNumber(last_time) + "]}";
+    accessors += "," + Accessor(times_view, kFloat, l.num_frames, "SCALAR") + ",\"min\":[" +
+                 FixedWidthNumber(first_time) + "],\"max\":[" + FixedWidthNumber(last_time) + "]}";
     accessors +=
         "," + Accessor(times_view + 1, kFloat, uint64_t{l.num_frames} * targets, "SCALAR") + "}";
     json +=
@@ -173,8 +176,33 @@ std::string StaticBinData(const GlbLayout& l, const std::vector<uint32_t>& trian
   return bin;
 }
 
+// The key times as glTF stores them: float32 seconds, the first >= 0, strictly increasing.
+Status KeyTimes(uint32_t num_frames, const GltfWriteOptions& options, std::vector<float>* times) {
+  const double fps = options.fps;
+  if (!std::isfinite(fps) || fps < 0) {
+    return InvalidArgument("fps " + std::to_string(fps) + " is not finite and >= 0");
+  }
+  const bool timed = fps == 0 && !options.frame_times.empty();
+  if (timed) {
+    if (Status s = base::CheckFrameTimes(options.frame_times, num_frames); !s.ok()) return s;
+  }
+  const double rate = fps > 0 ? fps : kDefaultFramesPerSecond;
+  const double shift = timed ? std::min(options.frame_times.front(), 0.0) : 0.0;
+  for (uint32_t f = 0; f < num_frames; ++f) {
+    times->push_back(static_cast<float>(timed ? options.frame_times[f] - shift : f / rate));
+    if (f > 0 && !((*times)[f] > (*times)[f - 1])) {
+      return InvalidArgument(
+          timed ? "frame times " + std::to_string(options.frame_times[f - 1]) + " and " +
+                      std::to_string(options.frame_times[f]) + " s are equal in float32"
+                : "fps " + std::to_string(fps) + " is too large: frame times repeat in float32");
+    }
+  }
+  return OkStatus();
+}
+
 Status CheckRequest(uint32_t num_vertices, uint32_t num_frames,
-                    const std::vector<uint32_t>& triangles, double fps, std::vector<float>* times) {
+                    const std::vector<uint32_t>& triangles, const GltfWriteOptions& options,
+                    std::vector<float>* times) {
   if (num_vertices == 0 || num_frames == 0 || triangles.empty() || triangles.size() % 3 != 0) {
     return InvalidArgument("a glTF animation needs at least one vertex, frame and triangle");
   }
@@ -191,16 +219,7 @@ Status CheckRequest(uint32_t num_vertices, uint32_t num_frames,
                              std::to_string(triangles[i]) + " >= " + std::to_string(num_vertices));
     }
   }
-  if (!std::isfinite(fps) || fps <= 0) {
-    return InvalidArgument("fps " + std::to_string(fps) + " is not finite and positive");
-  }
-  for (uint32_t f = 0; f < num_frames; ++f) {
-    times->push_back(static_cast<float>(f / fps));
-    if (f > 0 && !((*times)[f] > (*times)[f - 1])) {
-      return InvalidArgument("fps " + std::to_string(fps) +
-                             " is too large: frame times repeat in float32");
-    }
-  }
+  if (Status s = KeyTimes(num_frames, options, times); !s.ok()) return s;
   const GlbLayout l = LayOut(num_vertices, num_frames, triangles.size());
   // The JSON is at most ~300 bytes per frame; 1 MiB more keeps the sum safely below 2^32.
   if (l.bin_bytes + uint64_t{num_frames} * 400 + (1u << 20) >
@@ -219,7 +238,7 @@ Status WriteGlb(int fd, const GlbLayout& l, const std::vector<uint32_t>& triangl
     return IoError("cannot write " + path + ": " + ErrnoText(errno));
   };
   Bounds bounds(6 * size_t{l.num_frames}, 0.0f);
-  const std::string json = GltfJson(l, bounds, times.back());
+  const std::string json = GltfJson(l, bounds, times.front(), times.back());
   std::string head;
   AppendUint32(&head, kGlbMagic);
   AppendUint32(&head, 2);
@@ -262,7 +281,7 @@ Status WriteGlb(int fd, const GlbLayout& l, const std::vector<uint32_t>& triangl
     }
     if (!WriteAll(fd, bytes.data(), bytes.size())) return write_error();
   }
-  const std::string final_json = GltfJson(l, bounds, times.back());
+  const std::string final_json = GltfJson(l, bounds, times.front(), times.back());
   if (final_json.size() != json.size())
     return Status(StatusCode::kInternal, "glTF JSON changed length");
 
@@ -281,6 +300,12 @@ namespace ddc {
 Status WriteGltfAnimation(const AnimatedMesh& animation, const std::string& path,
                           const GltfWriteOptions& options) {
   if (Status valid = ValidateAnimation(animation); !valid.ok()) return valid;
+  if (options.frame_times.empty() && !animation.frame_times.empty()) {
+    GltfWriteOptions timed = options;
+    timed.frame_times = animation.frame_times;
+    return WriteGltfAnimation(animation.num_vertices, animation.num_frames, animation.triangles,
+                              mesh::CopyFramesOf(animation), path, timed);
+  }
   return WriteGltfAnimation(animation.num_vertices, animation.num_frames, animation.triangles,
                             mesh::CopyFramesOf(animation), path, options);
 }
@@ -290,7 +315,7 @@ Status WriteGltfAnimation(uint32_t num_vertices, uint32_t num_frames,
                           const std::string& path, const GltfWriteOptions& options) {
   try {
     std::vector<float> times;
-    if (Status s = mesh::CheckRequest(num_vertices, num_frames, triangles, options.fps, &times);
+    if (Status s = mesh::CheckRequest(num_vertices, num_frames, triangles, options, &times);
         !s.ok()) {
       return s;
     }

@@ -100,6 +100,7 @@ Result<AnimationReadResult> ReadGltfAnimation(const std::string& path,
 
     AnimatedMesh& animation = result.animation;
     animation.num_frames = num_frames;
+    animation.frame_times = std::move(times.value());
     result.welded_vertex_of_input =
         mesh::WeldByTrajectory(positions, static_cast<uint32_t>(num_input), num_frames,
                                &animation.num_vertices, &animation.positions);

@@ -12,7 +12,8 @@ namespace ddc::mesh {
 namespace {
 
 constexpr size_t kCountBytes = 8;
-// Frame f is written at f / kWrittenFramesPerSecond seconds (documented in animation_io.h).
+// Without frame times, frame f is written at f / kWrittenFramesPerSecond seconds (documented
+// in animation_io.h).
 constexpr float kWrittenFramesPerSecond = 30.0f;
 
 }  // namespace
@@ -25,22 +26,28 @@ Status ParseMddHeader(const unsigned char* data, size_t size, const std::string&
   layout->big_endian = true;
   Status status = CheckPointCacheSize(num_points, num_frames, kCountBytes, 4, size, path, layout);
   if (!status.ok()) return status;
+  layout->times.resize(layout->num_frames);
   for (uint32_t f = 0; f < layout->num_frames; ++f) {
-    if (!std::isfinite(LoadFloat(data + kCountBytes + size_t{f} * 4, true))) {
+    const float time = LoadFloat(data + kCountBytes + size_t{f} * 4, true);
+    if (!std::isfinite(time)) {
       return InvalidArgument(path + ": MDD time of frame " + std::to_string(f) +
                              " is NaN or infinite");
     }
+    layout->times[f] = time;
   }
   return OkStatus();
 }
 
-std::string MddHeader(uint32_t num_points, uint32_t num_frames) {
+std::string MddHeader(uint32_t num_points, uint32_t num_frames, const std::vector<double>& times) {
   std::string out;
   out.reserve(kCountBytes + size_t{num_frames} * 4);
   AppendUint32(&out, num_frames, true);
   AppendUint32(&out, num_points, true);
   for (uint32_t f = 0; f < num_frames; ++f) {
-    AppendFloat32(&out, static_cast<float>(f) / kWrittenFramesPerSecond, true);
+    AppendFloat32(&out,
+                  times.empty() ? static_cast<float>(f) / kWrittenFramesPerSecond
+                                : static_cast<float>(times[f]),
+                  true);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ddcodec/status.h"
 
@@ -19,6 +20,7 @@ struct PointCacheLayout {
   uint32_t num_frames = 0;
   size_t positions_offset = 0;
   bool big_endian = false;
+  std::vector<double> times;  // MDD: the stored times (seconds); PC2: empty
 };
 
 // Checks a PC2 / MDD header and that the file is exactly as long as it says; the messages
@@ -30,7 +32,8 @@ Status ParseMddHeader(const unsigned char* data, size_t size, const std::string&
 
 // Everything before the positions. Counts must fit an int32 (the caller checks).
 std::string Pc2Header(uint32_t num_points, uint32_t num_frames);
-std::string MddHeader(uint32_t num_points, uint32_t num_frames);
+// MDD: frame f's time is times[f] (rounded to float32) when times is not empty, else f / 30.
+std::string MddHeader(uint32_t num_points, uint32_t num_frames, const std::vector<double>& times);
 
 // kInvalidArgument "PATH: FORMAT file of N bytes is shorter than its H-byte header" when
 // size < header_bytes.

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "base/frame_times.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/copy_frames.h"
@@ -112,6 +113,12 @@ Result<AnimationReadResult> ReadCache(const std::string& cache_path, const std::
   const size_t floats_per_frame = size_t{layout.num_points} * 3;
   animation.num_frames = layout.num_frames;
   animation.frame_names.clear();
+  // MDD times become the frame times when a player could use them (some exporters write
+  // zeros); PC2 counts in frames at an unknown rate, so it gives none.
+  animation.frame_times.clear();
+  if (base::CheckFrameTimes(layout.times, layout.num_frames).ok()) {
+    animation.frame_times = std::move(layout.times);
+  }
   animation.positions.assign(floats_per_frame * layout.num_frames, 0.0f);
   const unsigned char* in = data + layout.positions_offset;
   float* out = animation.positions.data();
@@ -132,10 +139,12 @@ Result<AnimationReadResult> ReadCache(const std::string& cache_path, const std::
 
 // The frames into an open temporary file: the header, then each frame as produced.
 Status WriteFrames(int fd, uint32_t num_vertices, uint32_t num_frames, const FrameProducer& produce,
-                   const std::string& path, PointCacheFormat format) {
+                   const std::string& path, PointCacheFormat format,
+                   const std::vector<double>& frame_times) {
   const bool big_endian = format == PointCacheFormat::kMdd;
-  const std::string header = format == PointCacheFormat::kPc2 ? Pc2Header(num_vertices, num_frames)
-                                                              : MddHeader(num_vertices, num_frames);
+  const std::string header = format == PointCacheFormat::kPc2
+                                 ? Pc2Header(num_vertices, num_frames)
+                                 : MddHeader(num_vertices, num_frames, frame_times);
   if (!WriteAll(fd, header.data(), header.size()))
     return IoError("cannot write " + path + ": " + ErrnoText(errno));
   const size_t floats_per_frame = size_t{num_vertices} * 3;
@@ -159,7 +168,8 @@ Status WriteFrames(int fd, uint32_t num_vertices, uint32_t num_frames, const Fra
 }
 
 Status WriteCache(uint32_t num_vertices, uint32_t num_frames, const FrameProducer& produce,
-                  const std::string& path, PointCacheFormat format, bool overwrite) {
+                  const std::string& path, PointCacheFormat format, bool overwrite,
+                  const std::vector<double>& frame_times) {
   constexpr uint32_t kMaxCount = std::numeric_limits<int32_t>::max();
   if (num_vertices == 0 || num_frames == 0) {
     return InvalidArgument("a point cache needs at least one vertex and one frame");
@@ -169,8 +179,11 @@ Status WriteCache(uint32_t num_vertices, uint32_t num_frames, const FrameProduce
                            std::to_string(num_vertices) +
                            " vertices do not fit a point cache's int32 counts");
   }
+  if (!frame_times.empty()) {
+    if (Status s = base::CheckFrameTimes(frame_times, num_frames); !s.ok()) return s;
+  }
   return WriteFileViaTemporary(path, overwrite, [&](int fd) {
-    return WriteFrames(fd, num_vertices, num_frames, produce, path, format);
+    return WriteFrames(fd, num_vertices, num_frames, produce, path, format, frame_times);
   });
 }
 
@@ -214,13 +227,16 @@ Status WritePointCache(const AnimatedMesh& animation, const std::string& path,
   const Status valid = ValidateAnimation(animation);
   if (!valid.ok()) return valid;
   return WritePointCache(animation.num_vertices, animation.num_frames,
-                         mesh::CopyFramesOf(animation), path, format, overwrite);
+                         mesh::CopyFramesOf(animation), path, format, overwrite,
+                         animation.frame_times);
 }
 
 Status WritePointCache(uint32_t num_vertices, uint32_t num_frames, const FrameProducer& produce,
-                       const std::string& path, PointCacheFormat format, bool overwrite) {
+                       const std::string& path, PointCacheFormat format, bool overwrite,
+                       const std::vector<double>& frame_times) {
   try {
-    return mesh::WriteCache(num_vertices, num_frames, produce, path, format, overwrite);
+    return mesh::WriteCache(num_vertices, num_frames, produce, path, format, overwrite,
+                            frame_times);
   } catch (const std::bad_alloc&) {
     return OutOfMemory("out of memory writing " + path);
   }

@@ -49,7 +49,7 @@ struct AnimationView {
   size_t num_triangles = 0;
   const float* positions = nullptr;  // num_frames * num_vertices * 3 floats, frame-major
   const std::vector<std::string>* frame_names = nullptr;  // null: no names
-  const std::vector<double>* frame_times = nullptr;        // null: no times
+  const std::vector<double>* frame_times = nullptr;       // null: no times
 
   // Pointer to frame f's num_vertices x 3 positions. Precondition: f < num_frames.
   const float* frame(uint32_t f) const { return positions + size_t{f} * num_vertices * 3; }
@@ -72,8 +72,9 @@ inline AnimationView ViewOf(const AnimatedMesh& animation) {
 
 // Checks the invariants above: array sizes agree with the counts, at least one vertex,
 // frame and triangle, every index in range, every coordinate finite, frame_names empty or
-// of size num_frames, frame_times empty or of size num_frames, finite and strictly increasing. Returns kInvalidArgument naming the first violation (e.g. "frame 3,
-// vertex 17: coordinate is NaN"). Thread-safe; reads only its argument.
+// of size num_frames, frame_times empty or of size num_frames, finite and strictly increasing.
+// Returns kInvalidArgument naming the first violation (e.g. "frame 3, vertex 17: coordinate is
+// NaN"). Thread-safe; reads only its argument.
 DDC_EXPORT Status ValidateAnimation(const AnimatedMesh& animation);
 // The same rules and messages for a view, whose array sizes are the counts themselves: a null
 // triangles or positions pointer (with the nonzero counts a valid animation has) is

@@ -189,7 +189,9 @@ DDC_EXPORT Result<PointCacheFormat> PointCacheFormatForPath(const std::string& p
 // which gives the connectivity; its own positions are not used. frame_names is empty (caches
 // store none). PC2: signature "POINTCACHE2\0", version 1, then the point and sample counts;
 // MDD: frame and point counts, then one time per frame. The stored start frame, sample rate
-// and times are only checked to be finite. report is the base mesh's, with num_frames and
+// and times are only checked to be finite. frame_times: MDD's times when they increase (else
+// empty: some exporters write zeros); empty for PC2, whose start and rate count frames at a
+// rate it does not store. report is the base mesh's, with num_frames and
 // bytes_read (both files) of the whole animation. The cache is read whole into memory once
 // before its positions are copied out (peak about twice the positions' size).
 // Errors (each names the file concerned):
@@ -210,12 +212,12 @@ DDC_EXPORT Result<AnimationReadResult> ReadPointCache(const std::string& cache_p
 // Writes the animation's positions as a point cache at `path` (any extension; the content
 // follows `format`); the connectivity is not stored (write it with WriteMeshFile). Positions
 // are stored as float32 bit-exactly, so ReadPointCache returns them unchanged. PC2 stores
-// start frame 0 and sample rate 1 (one sample per frame); MDD stores frame f's time as f / 30
-// seconds. All or nothing: written into a hidden temporary sibling, flushed and renamed into
-// place, so `path` is either the complete new file or as it was; on error nothing is left
-// behind. Without overwrite an existing path is refused and never replaced (also one created
-// meanwhile).
-// Errors: kInvalidArgument: ValidateAnimation fails, or a count above 2^31 - 1 (the formats'
+// start frame 0 and sample rate 1 (one sample per frame); MDD stores frame f's time as the
+// animation's frame_times[f] rounded to float32, or f / 30 seconds without frame times. All or
+// nothing: written into a hidden temporary sibling, flushed and renamed into place, so `path` is
+// either the complete new file or as it was; on error nothing is left behind. Without overwrite an
+// existing path is refused and never replaced (also one created meanwhile). Errors:
+// kInvalidArgument: ValidateAnimation fails, or a count above 2^31 - 1 (the formats'
 //   int32). kIoError: path exists and !overwrite, is a folder, or cannot be written (names the
 //   path and the system error). Thread-safe for distinct paths.
 DDC_EXPORT Status WritePointCache(const AnimatedMesh& animation, const std::string& path,
@@ -225,16 +227,23 @@ DDC_EXPORT Status WritePointCache(const AnimatedMesh& animation, const std::stri
 // whole animation is never held: produce is called once per frame, in frame order, on the
 // calling thread. Every produced coordinate must be finite (kInvalidArgument naming the frame
 // otherwise); a non-OK status from produce aborts the write (nothing left behind) and is
-// returned. Counts must be nonzero. Same format, guarantees and errors as the overload above.
+// returned. Counts must be nonzero. frame_times: empty, or the frames' times (MDD stores them;
+// kInvalidArgument unless one per frame, finite and increasing). Same format, guarantees and
+// errors as the overload above.
 DDC_EXPORT Status WritePointCache(uint32_t num_vertices, uint32_t num_frames,
                                   const FrameProducer& produce, const std::string& path,
-                                  PointCacheFormat format, bool overwrite = false);
+                                  PointCacheFormat format, bool overwrite = false,
+                                  const std::vector<double>& frame_times = {});
 
 // Options of WriteGltfAnimation.
 struct GltfWriteOptions {
-  // Frames per second: frame f is shown at f / fps seconds. Finite and positive.
-  double fps = 30.0;
-  bool overwrite = false;  // replace an existing file at the path
+  // When frames are shown (the animation's key times). fps > 0: frame f at f / fps seconds.
+  // fps = 0: at frame_times (the AnimatedMesh overload: the animation's frame_times when this
+  // is empty), moved to start at 0 when the first is negative (glTF times are >= 0); at 30
+  // fps when there are no times either. Finite and >= 0.
+  double fps = 0.0;
+  std::vector<double> frame_times;  // empty, or one per frame, finite and increasing
+  bool overwrite = false;           // replace an existing file at the path
 };
 
 // The most frames WriteGltfAnimation writes: the weights animation holds F x (F - 1) floats
@@ -245,11 +254,11 @@ inline constexpr uint32_t kMaxGltfFrames = 2048;
 // standard viewers play: one node, one mesh, one TRIANGLES primitive (indices UNSIGNED_SHORT
 // when V < 65536, else UNSIGNED_INT) whose POSITION is frame 0, and, for F > 1, F - 1 morph
 // targets (target f - 1 = frame f - frame 0, as float32) driven by one animation: a LINEAR
-// "weights" sampler with key times f / fps and one-hot weights (at key f only target f - 1
-// is 1; at key 0 all are 0), so that playback interpolates consecutive frames linearly.
-// mesh.weights are zeros. No normals, materials or names (viewers compute normals).
-// Precision: a viewer's position at key f, frame 0 + 1 * target, is computed in float32 and
-// equals frame f bit for bit where a coordinate of frame f and of frame 0 are within a factor
+// "weights" sampler with the frame times as key times (see GltfWriteOptions) and one-hot weights
+// (at key f only target f - 1 is 1; at key 0 all are 0), so that playback interpolates consecutive
+// frames linearly. mesh.weights are zeros. No normals, materials or names (viewers compute
+// normals). Precision: a viewer's position at key f, frame 0 + 1 * target, is computed in float32
+// and equals frame f bit for bit where a coordinate of frame f and of frame 0 are within a factor
 // 2 of each other (same sign: Sterbenz), and is otherwise within one ulp of the larger of the
 // two magnitudes (the displacement is frame f - frame 0 rounded to float32).
 // A single frame gives a static mesh without animation.
@@ -259,7 +268,8 @@ inline constexpr uint32_t kMaxGltfFrames = 2048;
 // the indices and the weights are built in memory.
 // Errors:
 //   kInvalidArgument: ValidateAnimation fails; more than kMaxGltfFrames frames (the limit
-//     named); fps not finite and positive, or so large that key times repeat in float32; a
+//     named); fps negative or not finite, frame times not one per frame, finite and
+//     increasing, or key times that repeat in float32 (fps too large, times too close); a
 //     file above the format's 4 GiB; a non-finite produced coordinate, or a displacement from
 //     frame 0 that overflows float32 (frame and vertex named).
 //   kIoError: the path exists and !options.overwrite, is a folder, its folder is missing, or
@@ -303,7 +313,8 @@ struct GltfReadOptions {
 //   Welding: input vertices whose positions are bit-identical (float32) in every frame become
 //   one vertex, so triangle soups get connectivity; welded vertices are numbered in order of
 //   first appearance. face_group and welded_vertex_of_input are filled (see above).
-//   frame_names is empty; report is AnalyzeAnimation's of the welded mesh, with bytes_read.
+//   frame_names is empty; frame_times are the sample times (seconds, as in the file); report is
+//   AnalyzeAnimation's of the welded mesh, with bytes_read.
 // Errors (each message names the file, and the element: "animation 'walk'", "mesh 0
 // primitive 1", "accessor 3", ...):
 //   kIoError: the file or an external buffer is missing or unreadable.

@@ -54,7 +54,8 @@ struct StreamInfo {
 DDC_EXPORT Result<StreamInfo> PeekStreamInfo(const uint8_t* data, size_t size);
 
 // The encoder's options and other key/value metadata stored in the stream, in stream order,
-// without the frame names (ReadStreamFrameNames and Decode return those); empty when the
+// without the frame names and times (ReadStreamFrameNames, ReadStreamFrameTimes and Decode
+// return those); empty when the
 // stream has no metadata chunk.
 // Errors: kInvalidArgument (data null with size > 0); the container's errors as InspectStream
 // (ddcodec/inspect.h) reports them; kCorruptData for a metadata chunk that does not decode;
@@ -71,19 +72,28 @@ DDC_EXPORT Result<std::vector<std::pair<std::string, std::string>>> ReadStreamMe
 DDC_EXPORT Result<std::vector<std::string>> ReadStreamFrameNames(const uint8_t* data, size_t size,
                                                                  const DecoderLimits& limits = {});
 
+// The frame times stored in the stream (seconds, one per frame, finite and increasing), or
+// empty when it stores none: the AnimatedMesh::frame_times Decode returns, without decoding
+// the payload. They are the encoder input's times, exactly or (docs/FORMAT.md, "Frame
+// times") to a millionth of the mean frame interval plus float32 rounding.
+// Errors: as ReadStreamMetadata, and kCorruptData for times Decode refuses.
+// Safe on untrusted input. Thread-safe.
+DDC_EXPORT Result<std::vector<double>> ReadStreamFrameTimes(const uint8_t* data, size_t size,
+                                                            const DecoderLimits& limits = {});
+
 // Decodes exactly one complete stream; trailing bytes are kCorruptData.
 // Returns positions frame-major (F x V x 3 floats) in encoder input units, triangles with 3
-// vertex indices per face, and the frame names stored by the encoder.
+// vertex indices per face, and the frame names and times stored by the encoder.
 // Frames [first_frame, first_frame + frame_count) only are materialized when frame_count is
 // not ~0u (kInvalidArgument when the range exceeds the stream); the rest are never
 // computed.
 // Errors: kTruncated, kCorruptData (also for content that checksums cannot catch: a repeated
 // chunk, a known chunk with the wrong required flag, parameters outside docs/FORMAT.md's bounds,
 // a decoded coordinate that is not a finite float, zero frames, frame names the folder writer
-// would refuse), kUnsupportedVersion, kLimitExceeded (header exceeds `limits`),
-// kNumericalFailure (the normal equations could not be factored), kResourceExhausted.
-// Safe on untrusted input: malformed data yields an error, never a crash, abort or exception.
-// Thread-safe: calls share no state.
+// would refuse, frame times that are not finite and increasing), kUnsupportedVersion,
+// kLimitExceeded (header exceeds `limits`), kNumericalFailure (the normal equations could not be
+// factored), kResourceExhausted. Safe on untrusted input: malformed data yields an error, never a
+// crash, abort or exception. Thread-safe: calls share no state.
 DDC_EXPORT Result<AnimatedMesh> Decode(const uint8_t* data, size_t size,
                                        const DecoderLimits& limits = {},
                                        const DecoderOptions& options = {});
@@ -110,6 +120,8 @@ class DDC_EXPORT FrameDecoder {
   const std::vector<uint32_t>& triangles() const;
   // Names stored by the encoder (one per frame), or empty.
   const std::vector<std::string>& frame_names() const;
+  // Times stored by the encoder (seconds, one per frame), or empty.
+  const std::vector<double>& frame_times() const;
 
   // Writes frames [first_frame, first_frame + frame_count) to `positions`, frame-major,
   // frame_count x V x 3 floats (the AnimatedMesh::positions layout).
@@ -118,7 +130,7 @@ class DDC_EXPORT FrameDecoder {
   // `positions` then holds garbage).
   Status DecodeFrames(uint32_t first_frame, uint32_t frame_count, float* positions) const;
 
-  // The same frames as an AnimatedMesh, with the triangles and the frames' names.
+  // The same frames as an AnimatedMesh, with the triangles and the frames' names and times.
   // Errors: as above, and kResourceExhausted.
   Result<AnimatedMesh> Frames(uint32_t first_frame, uint32_t frame_count) const;
 

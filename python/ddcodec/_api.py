@@ -7,8 +7,9 @@ import time
 import numpy as np
 
 from . import _ddcodec
+from ._errors import InvalidInput
 from ._arguments import (assign_fields, faces_array, frame_index, frame_names_list,
-                         positions_array, split_keywords, stream_bytes)
+                         frame_times_list, positions_array, split_keywords, stream_bytes)
 
 _ALL_FRAMES = 2**32 - 1  # DecodeFrames' "every frame"
 _TARGET_KEYWORDS = {"target_bpfv": "bpfv", "target_kg": "kg", "target_sted": "sted"}
@@ -16,18 +17,21 @@ _TARGET_KEYWORDS = {"target_bpfv": "bpfv", "target_kg": "kg", "target_sted": "st
 
 class Animation:
     """An animated triangle mesh: ``positions`` float32 (F, V, 3), ``faces`` int32 (T, 3),
-    ``frame_names`` (one str per frame, or empty) and, when read from files, ``report`` (what
-    the reader found: counts, components, boundary and non-manifold edges).
+    ``frame_names`` (one str per frame, or empty), ``frame_times`` (float64 (F,): when each
+    frame is shown, in seconds, increasing; or empty (0,) when unknown) and, when read from
+    files, ``report`` (what the reader found: counts, components, boundary and non-manifold
+    edges).
 
     Unpacks as ``positions, faces = animation``.
     """
 
-    __slots__ = ("positions", "faces", "frame_names", "report")
+    __slots__ = ("positions", "faces", "frame_names", "frame_times", "report")
 
-    def __init__(self, positions, faces, frame_names=(), report=None):
+    def __init__(self, positions, faces, frame_names=(), report=None, frame_times=()):
         self.positions = positions
         self.faces = faces
         self.frame_names = list(frame_names)
+        self.frame_times = np.asarray(frame_times, dtype=np.float64).reshape(-1)
         self.report = report
 
     @property
@@ -61,6 +65,13 @@ def _animation_arguments(positions, faces, frame_names):
         frame_names = animation.frame_names if frame_names is None else frame_names
         positions = animation.positions
     return positions, faces, frame_names
+
+
+def _frame_times_argument(positions, frame_times):
+    """frame_times as given, else an Animation's own, else none."""
+    if frame_times is None and isinstance(positions, Animation):
+        return positions.frame_times
+    return frame_times
 
 
 def _decoder_limits(limits):
@@ -115,44 +126,55 @@ def read_animation(path, *, mesh=None, animation=None, fps=None, threads=0):
         if mesh is not None:
             raise ValueError(f"{path}: mesh= is for point caches; a glTF file has its own")
         chosen = "" if animation is None else str(animation)
-        positions, faces, names, report = _ddcodec.read_gltf(path, chosen, float(fps or 0))
-        return Animation(positions, faces, names, report)
+        positions, faces, names, report, times = _ddcodec.read_gltf(path, chosen,
+                                                                    float(fps or 0))
+        return Animation(positions, faces, names, report, times)
     if animation is not None or fps is not None:
         raise ValueError(f"{path}: animation= and fps= are for glTF files (.glb, .gltf)")
     if mesh is not None:
-        positions, faces, names, report = _ddcodec.read_point_cache(path, str(mesh), threads)
+        read = _ddcodec.read_point_cache(path, str(mesh), threads)
     elif path.lower().endswith(_POINT_CACHE_SUFFIXES):
         raise ValueError(f"{path}: a point cache holds no faces: give mesh= (the base mesh "
                          "file)")
     else:
-        positions, faces, names, report = _ddcodec.read_animation(path, threads)
-    return Animation(positions, faces, names, report)
+        read = _ddcodec.read_animation(path, threads)
+    positions, faces, names, report, times = read
+    return Animation(positions, faces, names, report, times)
 
 
-def write_point_cache(path, positions, *, format=None, overwrite=False):
+def write_point_cache(path, positions, *, format=None, frame_times=None, overwrite=False):
     """Writes the positions (an array or an Animation) as a point cache for Blender or 3ds
     Max: ``format`` 'pc2' or 'mdd', by default from the path's extension. Positions are stored
     as float32 exactly; the connectivity is not (write a base mesh with write_animation or
-    keep the original). All or nothing; an existing file is replaced only with
-    ``overwrite=True``."""
+    keep the original). MDD stores ``frame_times`` (default: an Animation's own; without
+    times frame f is at f / 30 s); PC2 counts frames. All or nothing; an existing file is
+    replaced only with ``overwrite=True``."""
+    frame_times = _frame_times_argument(positions, frame_times)
     if isinstance(positions, Animation):
         positions = positions.positions
     positions = positions_array(positions)
+    times = frame_times_list(frame_times, positions.shape[0])
     if format is not None and not isinstance(format, str):
         raise TypeError(f"format: expected str, got {type(format).__name__}")
-    _ddcodec.write_point_cache(str(path), positions, format or "", bool(overwrite))
+    _ddcodec.write_point_cache(str(path), positions, times, format or "", bool(overwrite))
 
 
-def write_gltf(path, positions, faces=None, *, fps=30, overwrite=False):
+def write_gltf(path, positions, faces=None, *, fps=None, frame_times=None, overwrite=False):
     """Writes the animation (an Animation, or positions and faces) as one binary glTF 2.0
     file (.glb) that three.js, Blender and the Khronos viewer play: frame 0 as the mesh, each
-    later frame as a morph target, one weights animation with frame f at f / ``fps`` s. At
-    most 2048 frames (InvalidInput beyond; use write_point_cache). All or nothing; an
-    existing file is replaced only with ``overwrite=True``."""
+    later frame as a morph target, one weights animation whose key times are ``frame_times``
+    (default: an Animation's own; moved to start at 0 when the first is negative), or frame f
+    at f / ``fps`` s when fps is given or there are no times (default 30). At most 2048 frames
+    (InvalidInput beyond; use write_point_cache). All or nothing; an existing file is replaced
+    only with ``overwrite=True``."""
+    frame_times = _frame_times_argument(positions, frame_times)
     positions, faces, _ = _animation_arguments(positions, faces, None)
     positions = positions_array(positions)
     faces = faces_array(faces)
-    _ddcodec.write_gltf(str(path), positions, faces, float(fps), bool(overwrite))
+    if fps is not None and not float(fps) > 0:  # 0 would mean "the frame times" in C++
+        raise InvalidInput(f"fps {fps} is not finite and positive")
+    times = [] if fps is not None else frame_times_list(frame_times, positions.shape[0])
+    _ddcodec.write_gltf(str(path), positions, faces, times, float(fps or 0), bool(overwrite))
 
 
 def write_animation(folder, positions, faces=None, *, frame_names=None, format="obj",
@@ -177,8 +199,8 @@ def write_animation(folder, positions, faces=None, *, frame_names=None, format="
 def procedural(kind, frames=60, resolution=0, seed=1):
     """A generated animation (what ``ddgen`` writes): kind 'tube', 'cloth', 'two-component' or
     'sphere'; ``resolution`` 0 is the kind's default. Deterministic for given arguments."""
-    positions, faces, names = _ddcodec.procedural(kind, frames, resolution, seed)
-    return Animation(positions, faces, names)
+    positions, faces, names, times = _ddcodec.procedural(kind, frames, resolution, seed)
+    return Animation(positions, faces, names, frame_times=times)
 
 
 def presets():
@@ -214,13 +236,14 @@ def _rate_control(targets, rc_fields, encoder_fields, options):
     return rc
 
 
-def encode(positions, faces=None, *, frame_names=None, preset=None, target_bpfv=None,
-           target_kg=None, target_sted=None, **options):
+def encode(positions, faces=None, *, frame_names=None, frame_times=None, preset=None,
+           target_bpfv=None, target_kg=None, target_sted=None, **options):
     """Encodes an animation into one .ddm stream, as ddenc does.
 
     ``positions``: float32/float64 (F, V, 3) or an Animation (then ``faces`` and
-    ``frame_names`` default to its own). ``faces``: integer (T, 3). ``frame_names``: stored
-    in the stream, returned by decode.
+    ``frame_names`` and ``frame_times`` default to its own). ``faces``: integer (T, 3).
+    ``frame_names``, ``frame_times`` (seconds, one per frame, increasing): stored in the
+    stream, returned by decode.
 
     Fixed parameters: ``preset`` ('small', 'balanced' (default) or 'high') fills every preset
     field not given. Rate control: one of ``target_bpfv``, ``target_kg``, ``target_sted`` (or
@@ -236,10 +259,12 @@ def encode(positions, faces=None, *, frame_names=None, preset=None, target_bpfv=
     reproduce the stream). Deterministic: the same arguments give the same bytes as ddenc
     with the same options, whatever ``threads``.
     """
+    frame_times = _frame_times_argument(positions, frame_times)
     positions, faces, frame_names = _animation_arguments(positions, faces, frame_names)
     positions = positions_array(positions)
     faces = faces_array(faces)
     names = frame_names_list(frame_names, positions.shape[0])
+    times = frame_times_list(frame_times, positions.shape[0])
     encoder_fields, rc_fields = split_keywords(options, "encode", _ddcodec.EncoderOptions,
                                                _ddcodec.RateControlOptions)
     given_targets = {k: v for k, v in (("target_bpfv", target_bpfv), ("target_kg", target_kg),
@@ -267,12 +292,12 @@ def encode(positions, faces=None, *, frame_names=None, preset=None, target_bpfv=
                                                 set(encoder_fields), positions.shape[1],
                                                 encoder_options)
         rate_control = None
-    return _ddcodec.encode(positions, faces, names, encoder_options, rate_control)
+    return _ddcodec.encode(positions, faces, names, times, encoder_options, rate_control)
 
 
 def decode(data, first_frame=0, frame_count=None, *, limits=None):
     """Decodes a .ddm stream (bytes-like) into an Animation (positions float32 (F, V, 3),
-    faces int32 (T, 3), frame_names); only frames [first_frame, first_frame + frame_count)
+    faces int32 (T, 3), frame_names, frame_times); only frames [first_frame, first_frame + frame_count)
     when frame_count is given. ``limits``: a DecoderLimits or a dict of its fields.
 
     Safe on any bytes: a malformed stream raises CorruptStream (TruncatedStream,
@@ -280,8 +305,9 @@ def decode(data, first_frame=0, frame_count=None, *, limits=None):
     """
     data = stream_bytes(data)
     count = _ALL_FRAMES if frame_count is None else frame_count
-    positions, faces, names = _ddcodec.decode(data, first_frame, count, _decoder_limits(limits))
-    return Animation(positions, faces, names)
+    positions, faces, names, times = _ddcodec.decode(data, first_frame, count,
+                                                     _decoder_limits(limits))
+    return Animation(positions, faces, names, frame_times=times)
 
 
 class FrameDecoder:
@@ -319,6 +345,11 @@ class FrameDecoder:
     def frame_names(self):
         """The names stored by the encoder (one per frame), or an empty list."""
         return self._decoder.frame_names
+
+    @property
+    def frame_times(self):
+        """The times stored by the encoder (float64 (F,), seconds), or an empty array."""
+        return np.asarray(self._decoder.frame_times, dtype=np.float64)
 
     def frame(self, index):
         """Frame ``index`` (negative counts from the end) as float32 (V, 3)."""
@@ -380,7 +411,8 @@ def peek(data):
 
 def inspect(data, *, verify=False, limits=None):
     """What ``ddinfo --json`` prints of a stream, as a dict (less its 'file' key): size and
-    bpfv, the header, the encoder options stored (metadata), frame_names and every chunk's
+    bpfv, the header, the encoder options stored (metadata), frame_names, frame_times and
+    every chunk's
     offset, bytes and bpfv. Verifies the container's checksums; with ``verify=True`` also
     decodes every frame (adds 'decoded' and 'decode_seconds')."""
     data = stream_bytes(data)

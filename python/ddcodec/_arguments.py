@@ -63,6 +63,18 @@ def frame_names_list(value, num_frames):
     return names
 
 
+def frame_times_list(value, num_frames):
+    """A list of num_frames finite, increasing float seconds, or [] for none (the C++ side
+    checks finiteness and order and names the frame)."""
+    if value is None:
+        return []
+    times = [float(t) for t in np.asarray(value, dtype=np.float64).reshape(-1)]
+    if times and len(times) != num_frames:
+        raise ValueError(f"frame_times: expected {num_frames} times (one per frame), got "
+                         f"{len(times)}")
+    return times
+
+
 def stream_bytes(data, name="data"):
     """The stream as an immutable bytes object (copied when given as another buffer)."""
     if isinstance(data, bytes):

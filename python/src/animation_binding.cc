@@ -28,11 +28,11 @@ py::tuple AnimationTuple(AnimatedMesh&& mesh) {
   const uint32_t frames = mesh.num_frames;
   const uint32_t vertices = mesh.num_vertices;
   return py::make_tuple(PositionsToArray(std::move(mesh.positions), frames, vertices), faces,
-                        mesh.frame_names);
+                        mesh.frame_names, mesh.frame_times);
 }
 
-// (positions, faces, frame_names, report) of a reader's result; the glTF reader's per-face
-// primitive index and welding map join the report as int arrays when present.
+// (positions, faces, frame_names, report, frame_times) of a reader's result; the glTF reader's
+// per-face primitive index and welding map join the report as int arrays when present.
 py::tuple ReadResultTuple(Result<AnimationReadResult>&& read) {
   AnimationReadResult result = ValueOrThrow(std::move(read));
   py::dict report = MeshReportDict(result.report);
@@ -45,7 +45,7 @@ py::tuple ReadResultTuple(Result<AnimationReadResult>&& read) {
     report["welded_vertex_of_input"] = OwningArray(std::move(result.welded_vertex_of_input), {n});
   }
   py::tuple animation = AnimationTuple(std::move(result.animation));
-  return py::make_tuple(animation[0], animation[1], animation[2], report);
+  return py::make_tuple(animation[0], animation[1], animation[2], report, animation[3]);
 }
 
 // A folder of frames, or one mesh file as a one-frame animation.
@@ -116,22 +116,26 @@ py::tuple ReadPointCacheFiles(const std::string& cache_path, const std::string& 
 // The cache from the caller's positions, one frame copied at a time; format "" = from the
 // path's extension.
 void WritePointCacheArray(const std::string& path, const PositionsArray& positions,
-                          const std::string& format_name, bool overwrite) {
+                          const std::vector<double>& frame_times, const std::string& format_name,
+                          bool overwrite) {
   const PointCacheFormat format = ValueOrThrow(
       format_name.empty() ? PointCacheFormatForPath(path) : ParsePointCacheFormat(format_name));
   const FacesArray no_faces(std::vector<py::ssize_t>{0, 3});
   const AnimationView view = ViewOfArrays(positions, no_faces, nullptr);
   const FrameProducer produce = CopyFramesOf(view);
   WriteWithoutGil([&] {
-    return WritePointCache(view.num_vertices, view.num_frames, produce, path, format, overwrite);
+    return WritePointCache(view.num_vertices, view.num_frames, produce, path, format, overwrite,
+                           frame_times);
   });
 }
 
 // The glTF binary from the caller's arrays, one frame copied at a time.
 void WriteGltfArrays(const std::string& path, const PositionsArray& positions,
-                     const FacesArray& faces, double fps, bool overwrite) {
+                     const FacesArray& faces, const std::vector<double>& frame_times, double fps,
+                     bool overwrite) {
   GltfWriteOptions options;
   options.fps = fps;
+  options.frame_times = frame_times;
   options.overwrite = overwrite;
   const AnimationView view = ViewOfArrays(positions, faces, nullptr);
   WriteWithoutGil([&] {
@@ -170,7 +174,7 @@ py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t
 void RegisterAnimation(py::module_& m) {
   m.def("read_animation", &ReadAnimationPath, py::arg("path"), py::arg("threads"),
         "read_animation(folder or mesh file, threads) -> (positions, faces, frame_names, "
-        "report dict)");
+        "report dict, frame_times)");
   m.def("write_animation", &WriteAnimationArrays, py::arg("dir"), py::arg("positions").noconvert(),
         py::arg("faces").noconvert(), py::arg("frame_names"), py::arg("format"),
         py::arg("overwrite"), py::arg("threads"),
@@ -178,19 +182,20 @@ void RegisterAnimation(py::module_& m) {
   m.def("read_point_cache", &ReadPointCacheFiles, py::arg("cache"), py::arg("mesh"),
         py::arg("threads"),
         "read_point_cache(PC2/MDD file, base mesh file, threads) -> (positions, faces, "
-        "frame_names, report dict)");
+        "frame_names, report dict, frame_times)");
   m.def("write_point_cache", &WritePointCacheArray, py::arg("path"),
-        py::arg("positions").noconvert(), py::arg("format"), py::arg("overwrite"),
-        "ddc::WritePointCache from an array, one frame copied at a time.");
+        py::arg("positions").noconvert(), py::arg("frame_times"), py::arg("format"),
+        py::arg("overwrite"), "ddc::WritePointCache from an array, one frame copied at a time.");
   m.def("write_gltf", &WriteGltfArrays, py::arg("path"), py::arg("positions").noconvert(),
-        py::arg("faces").noconvert(), py::arg("fps"), py::arg("overwrite"),
+        py::arg("faces").noconvert(), py::arg("frame_times"), py::arg("fps"), py::arg("overwrite"),
         "ddc::WriteGltfAnimation from arrays, one frame copied at a time.");
   m.def("read_gltf", &ReadGltfFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
         "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with face_group "
-        "and welded_vertex_of_input)");
+        "and welded_vertex_of_input, frame_times)");
   m.def("is_gltf_path", &IsGltfPath, py::arg("path"), "ddc::IsGltfPath");
   m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),
-        py::arg("seed"), "ddc::MakeProceduralAnimation -> (positions, faces, frame_names)");
+        py::arg("seed"),
+        "ddc::MakeProceduralAnimation -> (positions, faces, frame_names, frame_times)");
   py::list kinds;
   for (const ProceduralKind kind : {ProceduralKind::kTube, ProceduralKind::kCloth,
                                     ProceduralKind::kTwoComponent, ProceduralKind::kSphere}) {

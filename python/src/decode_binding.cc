@@ -31,7 +31,7 @@ py::tuple DecodeBytes(const py::bytes& data, uint32_t first_frame, uint32_t fram
   const uint32_t frames = mesh.num_frames;
   const uint32_t vertices = mesh.num_vertices;
   return py::make_tuple(PositionsToArray(std::move(mesh.positions), frames, vertices), faces,
-                        mesh.frame_names);
+                        mesh.frame_names, mesh.frame_times);
 }
 
 FrameDecoder OpenFrameDecoder(const py::bytes& data, const DecoderLimits& limits) {
@@ -77,6 +77,7 @@ py::dict InspectBytes(const py::bytes& data, const DecoderLimits& limits) {
   const StreamLayout layout = ValueOrThrow(InspectStream(stream.data, stream.size, limits));
   const auto metadata = ValueOrThrow(ReadStreamMetadata(stream.data, stream.size, limits));
   const auto names = ValueOrThrow(ReadStreamFrameNames(stream.data, stream.size, limits));
+  const auto times = ValueOrThrow(ReadStreamFrameTimes(stream.data, stream.size, limits));
   const StreamInfo& info = layout.info;
   const double vertex_frames = double(info.num_vertices) * info.num_frames;
   auto bpfv = [&](uint64_t n) { return vertex_frames > 0 ? 8.0 * double(n) / vertex_frames : 0.0; };
@@ -99,6 +100,9 @@ py::dict InspectBytes(const py::bytes& data, const DecoderLimits& limits) {
   for (const std::string& name : names) frame_names.append(py::str(name));
   d["metadata"] = options;
   d["frame_names"] = frame_names;
+  py::list frame_times;
+  for (const double t : times) frame_times.append(t);
+  d["frame_times"] = frame_times;
   py::list chunks;
   chunks.append(chunk("header", 0, layout.header_bytes));
   for (const StreamChunk& c : layout.chunks) {
@@ -126,6 +130,7 @@ void BindFrameDecoder(py::module_& m) {
       .def_property_readonly("faces",
                              [](const FrameDecoder& d) { return FacesToArray(d.triangles()); })
       .def_property_readonly("frame_names", &FrameDecoder::frame_names)
+      .def_property_readonly("frame_times", &FrameDecoder::frame_times)
       .def("decode_frames", &DecodeFrameRange, py::arg("first"), py::arg("count"),
            "Frames [first, first + count) as a float32 (count, V, 3) array.");
 }
@@ -136,7 +141,7 @@ void RegisterDecode(py::module_& m) {
   m.def("decode", &DecodeBytes, py::arg("data"), py::arg("first_frame"), py::arg("frame_count"),
         py::arg("limits"),
         "decode(bytes, first_frame, frame_count (~0: all), DecoderLimits) -> "
-        "(positions float32 (F, V, 3), faces int32 (T, 3), frame_names)");
+        "(positions float32 (F, V, 3), faces int32 (T, 3), frame_names, frame_times)");
   m.def("peek", &PeekBytes, py::arg("data"), "The stream header as a dict.");
   m.def("inspect", &InspectBytes, py::arg("data"), py::arg("limits"),
         "What `ddinfo --json` prints of a stream, less 'file' and the --verify fields.");

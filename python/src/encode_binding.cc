@@ -25,10 +25,11 @@ py::bytes BytesOf(const std::vector<uint8_t>& bytes) {
 }
 
 py::tuple EncodeArrays(const PositionsArray& positions, const FacesArray& faces,
-                       const std::vector<std::string>& frame_names, const EncoderOptions& options,
+                       const std::vector<std::string>& frame_names,
+                       const std::vector<double>& frame_times, const EncoderOptions& options,
                        const std::optional<RateControlOptions>& rate_control) {
-  const AnimationView view =
-      ViewOfArrays(positions, faces, frame_names.empty() ? nullptr : &frame_names);
+  AnimationView view = ViewOfArrays(positions, faces, frame_names.empty() ? nullptr : &frame_names);
+  view.frame_times = &frame_times;
   if (!rate_control) {
     Result<EncodedStream> encoded = [&] {
       py::gil_scoped_release release;
@@ -61,9 +62,10 @@ py::tuple EncodeArrays(const PositionsArray& positions, const FacesArray& faces,
 void RegisterEncode(py::module_& m) {
   // noconvert: an array of another dtype or layout is refused, never silently copied.
   m.def("encode", &EncodeArrays, py::arg("positions").noconvert(), py::arg("faces").noconvert(),
-        py::arg("frame_names"), py::arg("options"), py::arg("rate_control"),
+        py::arg("frame_names"), py::arg("frame_times"), py::arg("options"), py::arg("rate_control"),
         "encode(positions float32 (F, V, 3) C-contiguous, faces uint32 (T, 3) C-contiguous, "
-        "frame_names, EncoderOptions, RateControlOptions or None) -> (bytes, stats dict)");
+        "frame_names, frame_times (seconds, or empty), EncoderOptions, RateControlOptions or "
+        "None) -> (bytes, stats dict)");
 }
 
 }  // namespace ddc::python

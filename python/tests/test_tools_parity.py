@@ -127,6 +127,36 @@ def test_gltf_is_what_dddec_writes(tools, cloth_folder, tmp_path):
     assert mine.read_bytes()[:4] == b"glTF"
 
 
+def test_frame_times_travel_like_the_tools_carry_them(tools, cloth_folder, tmp_path):
+    # MDD times -> stream -> decode / FrameDecoder / inspect / glTF key times, as with the tools.
+    read = ddcodec.read_animation(cloth_folder)
+    assert read.frame_times.shape == (0,)  # a folder has no times
+    times = 0.5 + np.arange(read.num_frames) / 24.0
+    mdd = tmp_path / "timed.mdd"
+    ddcodec.write_point_cache(mdd, read, frame_times=times)
+    ddcodec.write_animation(tmp_path / "base", read.positions[:1], read.faces)
+    base = next((tmp_path / "base").iterdir())
+    cached = ddcodec.read_animation(mdd, mesh=base)
+    np.testing.assert_array_equal(cached.frame_times, times.astype(np.float32))
+    stream = tmp_path / "timed.ddm"
+    tools.run("ddenc", mdd, "--mesh", base, "-o", stream, "--quiet")
+    data = stream.read_bytes()
+    assert ddcodec.encode(cached)[0] == data
+    decoded = ddcodec.decode(data)
+    np.testing.assert_allclose(decoded.frame_times, cached.frame_times, rtol=2**-23)
+    np.testing.assert_array_equal(ddcodec.FrameDecoder(data).frame_times, decoded.frame_times)
+    assert ddcodec.inspect(data)["frame_times"] == list(decoded.frame_times)
+    np.testing.assert_array_equal(ddcodec.decode(data, 3, 2).frame_times, decoded.frame_times[3:5])
+    by_tool, mine = tmp_path / "by_tool.glb", tmp_path / "mine.glb"
+    tools.run("dddec", stream, "-o", by_tool, "--quiet")
+    ddcodec.write_gltf(mine, decoded)
+    assert mine.read_bytes() == by_tool.read_bytes()
+    with pytest.raises(ddcodec.InvalidInput, match="times must increase"):
+        ddcodec.encode(read, frame_times=times[::-1])
+    with pytest.raises(ValueError, match="expected 24 times"):
+        ddcodec.encode(read, frame_times=times[:3])
+
+
 SHARED_GLTF = Path(__file__).resolve().parents[3] / "shared" / "datasets" / "gltf"
 
 

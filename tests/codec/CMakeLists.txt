@@ -7,6 +7,7 @@ ddc_add_gtest(NAME codec_tests SOURCES
   decode_robustness_test.cc
   encode_view_test.cc
   frame_decoder_test.cc
+  frame_times_test.cc
   point_grid_test.cc
   reference_extent_test.cc
   stream_section_test.cc)

@@ -63,8 +63,11 @@ TEST_P(CodecRoundTripTest, FullRankAndFineStepsReconstructAlmostExactly) {
     ASSERT_EQ(out.triangles.size(), animation.triangles.size());
     EXPECT_LT(stream.value().stats.kg, 0.01);
     if (mode == OrderMode::kNone) continue;
-    if (mode == OrderMode::kAll) EXPECT_EQ(out.triangles, animation.triangles);
-    if (mode == OrderMode::kVertices) EXPECT_NE(out.triangles, animation.triangles);
+    if (mode == OrderMode::kAll) {
+      EXPECT_EQ(out.triangles, animation.triangles);
+    } else {
+      EXPECT_NE(out.triangles, animation.triangles);
+    }
     EXPECT_FALSE(FindUnmatchedTriangle(out.triangles.data(), out.num_triangles(),
                                        animation.triangles.data(), animation.num_triangles())
                      .found);

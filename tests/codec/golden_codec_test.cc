@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Golden streams of every format version that carries an animation (2, 3): the decoder still
+// Golden streams of every format version that carries an animation (2 to 5): the decoder still
 // reads them, to the same integers (symbol-layer hash) and within tolerance of the reference
 // positions; the encoder writes the newest version's symbols again on this build's reference
 // platform.
@@ -25,7 +25,7 @@ std::vector<uint8_t> ReadBytes(const std::string& path) {
 }
 
 // The newest golden directory: what the encoder writes today.
-constexpr const char* kCurrentGoldenVersion = "v4";
+constexpr const char* kCurrentGoldenVersion = "v5";
 
 std::string GoldenDir(const std::string& version) {
   return ddc::testing::TestDataDir() + "/golden/" + version + "/";
@@ -49,7 +49,8 @@ class CodecGoldenTest : public ::testing::TestWithParam<const char*> {
 };
 
 TEST_P(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
-  // Older directories hold the streams of their day (version 4 added tube_dd_vertex_order).
+  // Older directories hold the streams of their day (version 4 added tube_dd_vertex_order,
+  // version 5 the two with frame times).
   if (std::string(GetParam()) == kCurrentGoldenVersion) {
     ASSERT_EQ(expected_.size(), ddc::testing::CodecGoldenStreams().size());
   }
@@ -75,6 +76,11 @@ TEST_P(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
       sum_sq += d * d;
     }
     EXPECT_LE(max_abs, e["max_abs_error"].get<double>());
+    // Times are float64 on the wire and computed in one way: equal, not within a tolerance.
+    const std::vector<double> times = e.contains("frame_times")
+                                          ? e["frame_times"].get<std::vector<double>>()
+                                          : std::vector<double>{};
+    EXPECT_EQ(decoded.value().frame_times, times);
     EXPECT_LE(std::sqrt(sum_sq / static_cast<double>(ref.size())), e["rmse"].get<double>());
   }
 }
@@ -115,7 +121,7 @@ TEST(CodecGoldenEncoderTest, SymbolLayerIsReproducedByTheEncoder) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest, ::testing::Values("v2", "v3", "v4"),
+INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest, ::testing::Values("v2", "v3", "v4", "v5"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
                            return std::string(info.param);
                          });

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "tests/codec/golden_streams.h"
 
+#include <cstdint>
+
 #include "ddcodec/procedural.h"
 
 namespace ddc::testing {
@@ -16,6 +18,19 @@ AnimatedMesh Make(ProceduralKind kind, uint32_t frames, uint32_t resolution) {
 
 AnimatedMesh SmallTube() { return Make(ProceduralKind::kTube, 8, 6); }
 AnimatedMesh SmallTwoComponent() { return Make(ProceduralKind::kTwoComponent, 6, 4); }
+
+// Frame times (format version 5 on): 24 fps from 0.5 s, stored as start and step; and
+// irregular times, stored as a list.
+AnimatedMesh SmallTubeAt24Fps() {
+  AnimatedMesh tube = SmallTube();
+  for (uint32_t f = 0; f < tube.num_frames; ++f) tube.frame_times.push_back(0.5 + f / 24.0);
+  return tube;
+}
+AnimatedMesh SmallTubeAtListedTimes() {
+  AnimatedMesh tube = SmallTube();
+  for (uint32_t f = 0; f < tube.num_frames; ++f) tube.frame_times.push_back(0.1 * f * f - 1.0);
+  return tube;
+}
 
 // Every option a golden stream depends on is spelled out, with the value it was generated
 // with: a later change of a library default must not change what these streams are.
@@ -52,6 +67,9 @@ std::vector<GoldenStream> CodecGoldenStreams() {
       {"tube_mv_average", &SmallTube, With(LaplacianKind::kMeanValueAverage, OrderMode::kAll)},
       {"two_component_tutte_reordered", &SmallTwoComponent,
        With(LaplacianKind::kTutte, OrderMode::kNone)},
+      {"tube_dd_uniform_times", &SmallTubeAt24Fps, With(LaplacianKind::kDd, OrderMode::kVertices)},
+      {"tube_dd_listed_times", &SmallTubeAtListedTimes,
+       With(LaplacianKind::kDd, OrderMode::kVertices)},
   };
 }
 

@@ -452,6 +452,20 @@ TEST(HostileStreamTest, ReadStreamFrameNamesRefusesTheNamesDecodeRefuses) {
   EXPECT_TRUE(Mentions(count, "3 frame names for 4 frames")) << count.ToString();
 }
 
+TEST(HostileStreamTest, ReadStreamFrameTimesRefusesTheTimesDecodeRefuses) {
+  size_t checked = 0;
+  for (const test::HostileStream& h : test::CorruptHostileStreams()) {
+    if (h.name.rfind("times-", 0) != 0) continue;
+    ++checked;
+    const Status times = ReadStreamFrameTimes(h.bytes.data(), h.bytes.size()).status();
+    EXPECT_EQ(times.code(), StatusCode::kCorruptData) << h.name << ": " << times.ToString();
+    EXPECT_TRUE(Mentions(times, h.message)) << h.name << ": " << times.ToString();
+    EXPECT_TRUE(ReadStreamMetadata(h.bytes.data(), h.bytes.size()).ok()) << h.name;
+    EXPECT_TRUE(ReadStreamFrameNames(h.bytes.data(), h.bytes.size()).ok()) << h.name;
+  }
+  EXPECT_GE(checked, 10u);
+}
+
 TEST(HostileStreamTest, HostileStreamsAreSmallVariationsOfAValidOne) {
   // The crafted streams differ from a decodable one only in what they test.
   const std::vector<uint8_t> valid = test::SmallStreamParts().Bytes();

@@ -2,8 +2,12 @@
 #include "tests/codec/hostile_streams.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "bitstream/byte_io.h"
 #include "bitstream/container_reader.h"
@@ -42,6 +46,24 @@ HostileStream WithParameters(const std::string& name, const std::string& message
   codec::StreamParameters p = s.Parameters();
   patch(&p);
   s.SetParameters(p);
+  return {name, s.Bytes(), message};
+}
+
+// The frame_times value: a form byte, then float64 little-endian values (FORMAT.md).
+std::string FrameTimesValue(uint8_t form, const std::vector<double>& values) {
+  std::string value(1, static_cast<char>(form));
+  for (const double v : values) {
+    uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i) value.push_back(static_cast<char>(bits >> (8 * i)));
+  }
+  return value;
+}
+
+HostileStream WithFrameTimes(const std::string& name, const std::string& message,
+                             const std::string& value) {
+  StreamParts s = SmallStreamParts();  // 4 frames
+  s.SetFrameTimesValue(value);
   return {name, s.Bytes(), message};
 }
 
@@ -169,6 +191,10 @@ void StreamParts::SetFrameNames(const std::vector<std::string>& names) {
   Find(codec::ChunkId::kMetadata)->payload = bitstream::EncodeMetadata({{"frame_names", joined}});
 }
 
+void StreamParts::SetFrameTimesValue(const std::string& value) {
+  Find(codec::ChunkId::kMetadata)->payload = bitstream::EncodeMetadata({{"frame_times", value}});
+}
+
 StreamParts SmallStreamParts(uint32_t frames) {
   ProceduralOptions options;
   options.frames = frames;
@@ -249,6 +275,24 @@ std::vector<HostileStream> CorruptHostileStreams() {
   out.push_back(WithFrameNames("name-empty", "empty name", {"a", "", "c", "d"}));
   out.push_back(WithFrameNames("name-escape", "\\x1b]0;", {"a", "b", "c", "d\x1b]0;owned\x07"}));
   out.push_back(WithFrameNames("name-order", "natural order", {"a", "c", "b", "d"}));
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.push_back(WithFrameTimes("times-empty", "empty value", ""));
+  out.push_back(WithFrameTimes("times-form", "unknown form 2", FrameTimesValue(2, {0, 1})));
+  out.push_back(
+      WithFrameTimes("times-partial", "whole float64s", FrameTimesValue(1, {0, 1, 2, 3}) + "x"));
+  out.push_back(
+      WithFrameTimes("times-count", "3 times for 4 frames", FrameTimesValue(1, {0, 1, 2})));
+  out.push_back(WithFrameTimes("times-uniform-count", "expected start and step",
+                               FrameTimesValue(0, {0, 1, 2})));
+  out.push_back(
+      WithFrameTimes("times-order", "times must increase", FrameTimesValue(1, {0, 2, 1, 3})));
+  out.push_back(WithFrameTimes("times-nan", "not finite", FrameTimesValue(1, {0, nan, 2, 3})));
+  out.push_back(WithFrameTimes("times-step", "times must increase", FrameTimesValue(0, {1, 0})));
+  out.push_back(WithFrameTimes("times-overflow", "not finite", FrameTimesValue(0, {0, inf})));
+  // A step below the start's precision: start + f * step does not increase.
+  out.push_back(
+      WithFrameTimes("times-tiny-step", "times must increase", FrameTimesValue(0, {1e6, 1e-12})));
   out.push_back(BusyVertexStream());
   AddOrderFlagStreams(&out);
   return out;

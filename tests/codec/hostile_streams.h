@@ -32,6 +32,7 @@ struct StreamParts {
   codec::StreamParameters Parameters() const;
   void SetParameters(const codec::StreamParameters& parameters);
   void SetFrameNames(const std::vector<std::string>& names);  // replaces the metadata chunk
+  void SetFrameTimesValue(const std::string& value);          // replaces the metadata chunk
 };
 
 // The parts of a real stream: a tube of 23 vertices, `frames` frames (default 4), r = 2,

@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
                              // Decoders agree within floating-point tolerance, not bit for bit.
                              {"max_abs_error", 1e-4},
                              {"rmse", 1e-5}};
+    // Version 5 on: the times Decode must return (the test compares them exactly).
+    if (!decoded.value().frame_times.empty()) {
+      expected[golden.name]["frame_times"] = decoded.value().frame_times;
+    }
     std::printf("%s: %zu bytes, KG %.4f %%\n", golden.name.c_str(), bytes.size(),
                 stream.value().stats.kg);
   }

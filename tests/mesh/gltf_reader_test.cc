@@ -70,6 +70,7 @@ TEST(GltfReader, LinearWeightsAtKeysAndBetween) {
   EXPECT_EQ(a.num_frames, 3u);
   EXPECT_EQ(a.num_vertices, 3u);
   EXPECT_TRUE(a.frame_names.empty());
+  EXPECT_EQ(a.frame_times, (std::vector<double>{0, 1, 2}));  // the key times
   EXPECT_EQ(a.triangles, (std::vector<uint32_t>{0, 1, 2}));
   ExpectMorphed(a, 0, 0, 0);
   ExpectMorphed(a, 1, 1, 0);
@@ -79,6 +80,7 @@ TEST(GltfReader, LinearWeightsAtKeysAndBetween) {
   auto sampled = ReadText(dir, "m.glb", b.Glb(), fps);
   ASSERT_TRUE(sampled.ok()) << sampled.status().message();
   ASSERT_EQ(sampled.value().animation.num_frames, 9u);
+  for (uint32_t f = 0; f < 9; ++f) EXPECT_EQ(sampled.value().animation.frame_times[f], f / 4.0);
   ExpectMorphed(sampled.value().animation, 1, 0.25, 0);
   ExpectMorphed(sampled.value().animation, 6, 1 - 0.5 * 0.5, 0.5);  // t = 1.5
 }

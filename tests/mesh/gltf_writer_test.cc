@@ -202,6 +202,48 @@ TEST(GltfWriterTest, StructureAccessorsAndAnimation) {
   EXPECT_GT(CheckRebuiltFrames(glb, anim), 0u);
 }
 
+// Frame times become the key times: as given when the first is >= 0 (the animation's own,
+// or the options' for the producer overload), moved to start at 0 when it is negative; an
+// explicit fps wins over them.
+TEST(GltfWriterTest, FrameTimesAreTheKeyTimes) {
+  TempDir dir;
+  AnimatedMesh anim = Cloth(3);
+  const auto key_times = [&](const std::string& name) {
+    const Glb glb = Glb::Parse(ReadBytes(dir.Sub(name)));
+    const json& sampler = glb.gltf["animations"][0]["samplers"][0];
+    const json& accessor = glb.gltf["accessors"][sampler["input"].get<int>()];
+    const std::vector<float> times = glb.Floats(sampler["input"]);
+    EXPECT_EQ(accessor["min"][0].get<double>(), times.front());
+    EXPECT_EQ(accessor["max"][0].get<double>(), times.back());
+    return times;
+  };
+  anim.frame_times = {0.25, 0.5, 2.0};
+  ASSERT_TRUE(WriteGltfAnimation(anim, dir.Sub("own.glb")).ok());
+  EXPECT_EQ(key_times("own.glb"), (std::vector<float>{0.25f, 0.5f, 2.0f}));
+  anim.frame_times = {-1.0, 0.0, 0.5};
+  ASSERT_TRUE(WriteGltfAnimation(anim, dir.Sub("shifted.glb")).ok());
+  EXPECT_EQ(key_times("shifted.glb"), (std::vector<float>{0.0f, 1.0f, 1.5f}));
+  GltfWriteOptions options;
+  options.fps = 10;
+  ASSERT_TRUE(WriteGltfAnimation(anim, dir.Sub("fps.glb"), options).ok());
+  EXPECT_EQ(key_times("fps.glb"), (std::vector<float>{0.0f, 0.1f, 0.2f}));
+  options = {};
+  options.frame_times = {1.0, 3.0, 4.0};
+  ASSERT_TRUE(WriteGltfAnimation(
+                  anim.num_vertices, anim.num_frames, anim.triangles,
+                  [&](uint32_t f, float* out) {
+                    std::copy_n(anim.frame(f), anim.num_vertices * 3, out);
+                    return OkStatus();
+                  },
+                  dir.Sub("produced.glb"), options)
+                  .ok());
+  EXPECT_EQ(key_times("produced.glb"), (std::vector<float>{1.0f, 3.0f, 4.0f}));
+  anim.frame_times.clear();
+  ASSERT_TRUE(WriteGltfAnimation(anim, dir.Sub("default.glb")).ok());
+  EXPECT_EQ(key_times("default.glb"),
+            (std::vector<float>{0.0f, static_cast<float>(1 / 30.0), static_cast<float>(2 / 30.0)}));
+}
+
 // Coordinates of every magnitude and sign, frame 0 far from the others: the float32 rebuild
 // bound of the header holds, and is exact in the Sterbenz range.
 TEST(GltfWriterTest, RebuiltFramesWithinOneUlp) {
@@ -267,10 +309,18 @@ TEST(GltfWriterTest, RefusalsWriteNothing) {
   Status s = WriteGltfAnimation(anim.num_vertices, kMaxGltfFrames + 1, anim.triangles, never, path);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("2048"), std::string::npos) << s.message();
-  for (const double fps : {0.0, -1.0, std::nan(""), 1e300}) {
+  for (const double fps : {-1.0, std::nan(""), 1e300}) {
     GltfWriteOptions options;
     options.fps = fps;
     EXPECT_EQ(WriteGltfAnimation(anim, path, options).code(), StatusCode::kInvalidArgument) << fps;
+  }
+  // Frame times: one per frame, increasing, and still increasing in float32.
+  for (const std::vector<double>& times :
+       std::vector<std::vector<double>>{{0.0, 1.0}, {0.0, 2.0, 1.0}, {1.0, 1.0 + 1e-12, 2.0}}) {
+    GltfWriteOptions options;
+    options.frame_times = times;
+    const Status refused = WriteGltfAnimation(anim, path, options);
+    EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument) << refused.message();
   }
   // A failing producer, a NaN coordinate, a missing folder.
   const FrameProducer failing = [](uint32_t f, float* positions) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
@@ -104,6 +105,44 @@ TEST_F(PointCacheTest, HandBuiltMddReadsToTheExpectedFloats) {
   ASSERT_TRUE(read.ok()) << read.status().ToString();
   EXPECT_EQ(read.value().animation.num_frames, 2u);
   EXPECT_EQ(read.value().animation.positions, kPositions);
+  EXPECT_EQ(read.value().animation.frame_times, (std::vector<double>{0.0, 0.25}));
+}
+
+TEST_F(PointCacheTest, MddTimesThatDoNotIncreaseAreNotFrameTimes) {
+  // Exporters that write zeros: the positions are read, the times are unknown.
+  const auto read = ReadBytes("zeros.mdd", MddBytes(2, 2, {kZero, kZero}, kPositionBits));
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_TRUE(read.value().animation.frame_times.empty());
+  const auto pc2 = ReadBytes("rate.pc2", Pc2Bytes(1, 2, kZero, kOne, 2, kPositionBits));
+  ASSERT_TRUE(pc2.ok()) << pc2.status().ToString();
+  EXPECT_TRUE(pc2.value().animation.frame_times.empty());
+}
+
+TEST_F(PointCacheTest, MddStoresTheFrameTimes) {
+  AnimatedMesh animation = test::TwoTriangleAnimation();
+  animation.frame_times = {0.5, 0.75};
+  const std::string mesh = dir_.Sub("square.obj");
+  ASSERT_TRUE(WriteMeshFile(animation, 0, mesh, MeshFormat::kObj).ok());
+  const std::string path = dir_.Sub("timed.mdd");
+  ASSERT_TRUE(WritePointCache(animation, path, PointCacheFormat::kMdd).ok());
+  const auto read = ReadPointCache(path, mesh);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_EQ(read.value().animation.frame_times, animation.frame_times);
+  // The producer overload takes them as an argument, and refuses times that do not increase.
+  const FrameProducer copy = [&](uint32_t f, float* out) {
+    std::copy_n(animation.frame(f), animation.num_vertices * 3, out);
+    return OkStatus();
+  };
+  const std::string produced = dir_.Sub("produced.mdd");
+  ASSERT_TRUE(WritePointCache(animation.num_vertices, 2, copy, produced, PointCacheFormat::kMdd,
+                              false, {2.0, 4.0})
+                  .ok());
+  EXPECT_EQ(ReadPointCache(produced, mesh).value().animation.frame_times,
+            (std::vector<double>{2.0, 4.0}));
+  const Status refused = WritePointCache(animation.num_vertices, 2, copy, dir_.Sub("bad.mdd"),
+                                         PointCacheFormat::kMdd, false, {4.0, 2.0});
+  EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument) << refused.message();
+  EXPECT_FALSE(std::filesystem::exists(dir_.Sub("bad.mdd")));
 }
 
 TEST_F(PointCacheTest, ExtensionIsCaseInsensitive) {
