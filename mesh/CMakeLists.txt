@@ -10,12 +10,11 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   gltf_draco.cc
   gltf_evaluate.cc
   gltf_load.cc
-  gltf_math.cc
   gltf_reader.cc
   gltf_sampler.cc
   gltf_scene.cc
   gltf_tinygltf.cc
-  gltf_weld.cc
+  mat4.cc
   mdd_format.cc
   mesh_format.cc
   obj_parser.cc
@@ -24,7 +23,9 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   ply_parser.cc
   point_cache_io.cc
   procedural.cc
+  sample_times.cc
   temporary_file.cc
-  topology_report.cc)
+  topology_report.cc
+  trajectory_weld.cc)
 # tinygltf's own implementation: its warnings are not ours to fix.
 set_source_files_properties(gltf_tinygltf.cc PROPERTIES COMPILE_OPTIONS "-w")

@@ -17,20 +17,14 @@
 #include <vector>
 
 #include "ddcodec/status.h"
+#include "mesh/mat4.h"
+#include "mesh/trajectory_weld.h"
 
 namespace ddc::mesh {
 
 // Reads path (.glb or .gltf, told apart by content) into model. Errors name the file:
 // kIoError for a missing file or buffer, kInvalidArgument otherwise.
 Status LoadGltfModel(const std::string& path, tinygltf::Model* model);
-
-// Column-major 4x4 matrix, as glTF stores them.
-using Mat4 = std::array<double, 16>;
-Mat4 Identity4();
-Mat4 Multiply(const Mat4& a, const Mat4& b);
-// translation, rotation (x, y, z, w unit quaternion), scale -> T * R * S.
-Mat4 ComposeTrs(const double t[3], const double q[4], const double s[3]);
-void TransformPoint(const Mat4& m, const float in[3], double out[3]);
 
 // An accessor's elements as floats (count x components), sparse substitution applied,
 // normalized integers mapped per the glTF spec. `what` names the use in messages.
@@ -63,13 +57,6 @@ Result<Sampler> ReadSampler(const tinygltf::Model& model, const tinygltf::Animat
                             int width, bool quaternion, const std::string& what);
 // The sampler's value at time t (clamped to its keys) into out[0 .. width).
 void EvaluateSampler(const Sampler& sampler, double t, double* out);
-
-// Input vertices whose trajectories (all frames, bitwise float32) are equal become one.
-// positions: num_frames x num_input x 3. Returns welded_of_input; *num_welded is set and
-// *welded_positions holds num_frames x num_welded x 3.
-std::vector<uint32_t> WeldByTrajectory(const std::vector<float>& positions, uint32_t num_input,
-                                       uint32_t num_frames, uint32_t* num_welded,
-                                       std::vector<float>* welded_positions);
 
 }  // namespace ddc::mesh
 

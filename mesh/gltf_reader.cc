@@ -8,18 +8,17 @@
 #include <new>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/gltf_scene.h"
+#include "mesh/sample_times.h"
 
 namespace ddc {
 namespace {
-
-constexpr size_t kMaxKeyframeTimes = 10000;
-constexpr double kFallbackFps = 30;
 
 std::string LowerExtension(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
@@ -34,19 +33,7 @@ Result<std::vector<double>> FrameTimes(const mesh::GltfScene& scene, double fps,
   for (const mesh::GltfChannel& channel : scene.channels) {
     keys.insert(keys.end(), channel.sampler.times.begin(), channel.sampler.times.end());
   }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  if (fps == 0 && keys.size() <= kMaxKeyframeTimes) return keys;
-  if (fps == 0) fps = kFallbackFps;
-  const double start = keys.front(), end = keys.back();
-  const double count = std::floor((end - start) * fps + 1e-9) + 1;
-  if (count > 1e8) {
-    return InvalidArgument(path + ": " + scene.animation_label + " at " + std::to_string(fps) +
-                           " fps gives too many frames");
-  }
-  std::vector<double> times(static_cast<size_t>(count));
-  for (size_t k = 0; k < times.size(); ++k) times[k] = start + static_cast<double>(k) / fps;
-  return times;
+  return mesh::SampleTimes(std::move(keys), fps, path + ": " + scene.animation_label);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The few 4x4 matrix operations glTF node transforms and skins need, in double precision.
-#include "mesh/gltf_internal.h"
+// Mat4 (mesh/mat4.h): glTF's and Assimp's node transforms and skins, in double precision.
+#include "mesh/mat4.h"
 
 namespace ddc::mesh {
 

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Welding glTF vertices whose positions are bit-identical in every frame, so that the
-// unwelded triangle soups many exporters write get the connectivity the codec needs.
+// WeldByTrajectory (mesh/trajectory_weld.h), shared by the glTF and Assimp readers.
+#include "mesh/trajectory_weld.h"
+
 #include <cstring>
 #include <unordered_map>
 #include <vector>
-
-#include "mesh/gltf_internal.h"
 
 namespace ddc::mesh {
 namespace {
