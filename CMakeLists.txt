@@ -25,12 +25,21 @@ option(DDC_BUILD_APPS "Build the command-line tools" ${DDC_WHOLE_LIBRARY_DEFAULT
 option(DDC_BUILD_BENCH "Build the benchmarks" ${DDC_WHOLE_LIBRARY_DEFAULT})
 option(DDC_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 option(DDC_WITH_CHOLMOD "Use SuiteSparse CHOLMOD (GPL-2.0+ Supernodal module) for sparse Cholesky" ON)
+# Reading FBX, Collada and the other animated formats Assimp imports (mesh/assimp_*.cc,
+# ReadAssimpAnimation). Part of the mesh files, so off (and refused) in a decoder-only build.
+if(DDC_DECODER_ONLY)
+  set(DDC_ASSIMP_DEFAULT OFF)
+else()
+  set(DDC_ASSIMP_DEFAULT ON)
+endif()
+option(DDC_WITH_ASSIMP "Read FBX, Collada and other animated formats through Assimp (libassimp-dev)" ${DDC_ASSIMP_DEFAULT})
 option(DDC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DDC_INSTALL "Generate install and export rules" ${DDC_WHOLE_LIBRARY_DEFAULT})
 option(DDC_CHECK_LAYERS "Link one executable per layer to prove it uses only the layers below it" ${DDC_WHOLE_LIBRARY_DEFAULT})
 if(DDC_DECODER_ONLY)
   foreach(whole_library_option IN ITEMS DDC_BUILD_TESTS DDC_BUILD_APPS DDC_BUILD_BENCH
-                                       DDC_BUILD_FUZZERS DDC_INSTALL DDC_CHECK_LAYERS)
+                                       DDC_BUILD_FUZZERS DDC_INSTALL DDC_CHECK_LAYERS
+                                       DDC_WITH_ASSIMP)
     if(${whole_library_option})
       message(FATAL_ERROR "${whole_library_option} needs the whole library; "
                           "DDC_DECODER_ONLY builds only ddcodec_decoder")

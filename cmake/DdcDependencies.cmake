@@ -28,6 +28,16 @@ endif()
 if(DDC_WITH_CHOLMOD)
   find_package(CHOLMOD REQUIRED)
 endif()
+if(DDC_WITH_ASSIMP)
+  # FBX, Collada, ... for mesh/assimp_*.cc (ReadAssimpAnimation); Debian's package is a shared
+  # library whose config also finds draco.
+  find_package(assimp CONFIG)
+  if(NOT assimp_FOUND OR NOT TARGET assimp::assimp)
+    message(FATAL_ERROR "DDC_WITH_ASSIMP is ON but Assimp was not found: install the Debian "
+                        "package libassimp-dev (scripts/install-deps.sh), or configure with "
+                        "-DDDC_WITH_ASSIMP=OFF")
+  endif()
+endif()
 
 # Debian's draco and zstd export either a shared or a static target: take the first that exists.
 foreach(candidate IN ITEMS draco::draco draco::draco_static)
@@ -50,6 +60,9 @@ set(DDC_PRIVATE_DEPENDENCIES Eigen3::Eigen ${DDC_DRACO_TARGET} ${DDC_ZSTD_TARGET
     Threads::Threads)
 if(DDC_WITH_CHOLMOD)
   list(APPEND DDC_PRIVATE_DEPENDENCIES CHOLMOD::CHOLMOD)
+endif()
+if(DDC_WITH_ASSIMP)
+  list(APPEND DDC_PRIVATE_DEPENDENCIES assimp::assimp)
 endif()
 
 # The public API carries no dependency types, so every dependency is PRIVATE; for a static

@@ -1,6 +1,14 @@
-# mesh/: animation files (OBJ, PLY, OFF folders; PC2, MDD point caches; glTF 2.0 animations),
-# topology report, procedural animations.
+# mesh/: animation files (OBJ, PLY, OFF folders; PC2, MDD point caches; glTF 2.0 animations;
+# FBX, Collada, ... through Assimp with DDC_WITH_ASSIMP), topology report, procedural animations.
+if(DDC_WITH_ASSIMP)
+  set(DDC_MESH_ASSIMP_SOURCES assimp_channels.cc assimp_evaluate.cc assimp_reader.cc
+      assimp_scene.cc)
+else()
+  set(DDC_MESH_ASSIMP_SOURCES assimp_unavailable.cc)
+endif()
 ddc_add_layer(NAME mesh DEPENDS base SOURCES
+  ${DDC_MESH_ASSIMP_SOURCES}
+  assimp_extensions.cc
   animation_reader.cc
   animation_writer.cc
   face_sink.cc

@@ -10,6 +10,7 @@ packages=(
   libdraco-dev draco     # Edgebreaker connectivity coding; draco_encoder for the baseline
   libzstd-dev zstd       # metadata chunk compression; zstd baseline
   libxxhash-dev          # XXH64 chunk checksums
+  libassimp-dev          # FBX, Collada, ... input (mesh/assimp_*.cc, CMake option DDC_WITH_ASSIMP)
   libtinygltf-dev        # glTF 2.0 parsing (mesh/gltf_*.cc; header only, see DdcDependencies.cmake)
   libcli11-dev           # command-line parsing for the tools
   libspectra-dev         # Lanczos condition-number estimates

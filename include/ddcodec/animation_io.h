@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Reading and writing animations as folders of mesh files, one file per frame (OBJ, PLY, OFF),
-// or as point caches (PC2, MDD) beside a base mesh, and a report of the mesh's topology
-// (components, boundary, defects).
+// or as point caches (PC2, MDD) beside a base mesh; reading glTF 2.0 and, through Assimp,
+// FBX, Collada and other animated scenes; and a report of the mesh's topology (components,
+// boundary, defects).
 #ifndef DDCODEC_ANIMATION_IO_H_
 #define DDCODEC_ANIMATION_IO_H_
 
@@ -62,8 +63,9 @@ struct MeshReport {
 struct AnimationReadResult {
   AnimatedMesh animation;
   MeshReport report;
-  // ReadGltfAnimation only (empty for every other reader): face_group[t] is the index, in
-  // reading order, of the glTF primitive triangle t came from; welded_vertex_of_input[i] is
+  // ReadGltfAnimation and ReadAssimpAnimation only (empty for every other reader):
+  // face_group[t] is the index, in reading order, of the glTF primitive (Assimp: the drawn
+  // mesh) triangle t came from; welded_vertex_of_input[i] is
   // the vertex of `animation` that input vertex i (primitives' vertices concatenated in
   // reading order) became, so a writer can give back every input vertex in its order.
   std::vector<uint32_t> face_group;
@@ -319,6 +321,74 @@ DDC_EXPORT Result<AnimationReadResult> ReadGltfAnimation(const std::string& path
 
 // True when path ends in .glb or .gltf (case-insensitive).
 DDC_EXPORT bool IsGltfPath(const std::string& path);
+
+struct AssimpReadOptions {
+  // The aiAnimation to sample: its name, or its decimal index when no animation has that
+  // name; empty = the first.
+  std::string animation;
+  // As GltfReadOptions::fps: > 0: start + k / fps up to the animation's last key; 0: the
+  // union of its key times, or 30 fps when that union holds more than 10 000 times.
+  double fps = 0;
+};
+
+// Reads an animated scene with Assimp (FBX, Collada .dae, DirectX .x, MilkShape .ms3d, SMD,
+// 3DS, Blitz3D, ...: the formats IsAssimpPath names, or any file Assimp imports) and samples
+// it into an AnimatedMesh. Only with HasAssimpSupport(); otherwise kInvalidArgument saying the
+// library was built without Assimp. Evaluated as follows:
+//   Import: aiProcess_Triangulate and aiProcess_ValidateDataStructure only (nothing that
+//   reorders or joins vertices: welding is done here). Faces that are not triangles after
+//   Triangulate (points, lines) are dropped; a mesh left without triangles is not drawn.
+//   Geometry: the meshes the node hierarchy draws, depth first from the root in child order,
+//   each node's meshes in its order (a mesh drawn by two nodes is two instances).
+//   Time: key times are in ticks, seconds = ticks / mTicksPerSecond; mTicksPerSecond 0 ("not
+//   specified") is read as 25, as Assimp's viewer plays it. frame_times holds the sample
+//   times in seconds.
+//   Nodes: a node with a channel (aiNodeAnim, matched by node name; the first node of that
+//   name, in the order above) gets T * R * S from its position, rotation and scaling keys,
+//   interpolated linearly (rotations: slerp along the shorter arc); a kind of key the channel
+//   lacks keeps the node's own transform's component (aiMatrix4x4::Decompose). Before the
+//   first key and after the last, the first / last key holds: mPreState / mPostState are
+//   read as aiAnimBehaviour_CONSTANT (DEFAULT, LINEAR and REPEAT are not honoured). Nodes
+//   without a channel keep their transform; a channel naming no node is ignored.
+//   Morph: a mesh's aiAnimMesh targets (absolute positions) blend as base + sum of
+//   w_i * (target_i - base), whatever aiMesh::mMethod says, with the weights of the
+//   aiMeshMorphAnim channel named after the drawing node (else after the mesh), linearly
+//   interpolated between keys (a target a key omits weighs 0 there); without a channel,
+//   the targets' aiAnimMesh::mWeight.
+//   Skins: linear blend skinning after morphing, v' = sum of w_i * global(bone node_i) *
+//   mOffsetMatrix_i * v over the mesh's aiBones (bones matched to nodes by name). The mesh
+//   node's own transform is not applied on top: Assimp's offset matrices take the mesh from
+//   its bind pose into the bone's space (FBX, Collada and glTF importers alike), so the
+//   result is in scene space; this is glTF's rule too. Weights are used as stored (not
+//   normalized); a vertex no bone weighs follows its node's global transform. Meshes without
+//   bones get their node's global transform.
+//   Not supported: vertex-keyframe channels (aiMeshAnim: an error), cameras, lights.
+//   Welding, face_group (here: the drawn mesh's index in drawing order) and
+//   welded_vertex_of_input as ReadGltfAnimation; frame_names is empty; report is
+//   AnalyzeAnimation's of the welded mesh, with bytes_read.
+// Errors (each message names the file, and the element: "animation 'walk' channel 3 'Hips'",
+// "mesh 2 'Body' bone 4 'Arm'", ...):
+//   kIoError: the file is missing or not a regular file.
+//   kInvalidArgument: Assimp cannot import it (its GetErrorString() quoted); "FILE: no
+//     animation"; none by that name or index; no mesh with triangles drawn; no key in the
+//     animation; a bone naming no node; indices or weights out of range; non-decreasing key
+//     times broken; aiMeshAnim channels; fps negative or not finite; NaN/Inf input or result;
+//     built without Assimp.
+//   kResourceExhausted: allocation failed.
+// Thread-safe: one Assimp::Importer per call, Assimp's logger never created.
+DDC_EXPORT Result<AnimationReadResult> ReadAssimpAnimation(const std::string& path,
+                                                           const AssimpReadOptions& options = {});
+
+// True when the path's extension (case-insensitive) is one ddcodec routes to Assimp: .fbx,
+// .dae, .zae, .x, .ms3d, .smd, .vta, .md2, .md3, .md5mesh, .mdc, .mdl, .3ds, .ase, .ask, .b3d,
+// .bvh, .csm, .iqm, .irr, .lws, .lwo, .ogex, .pmx, .blend, .assbin (formats Assimp 5.2 imports
+// that can be animated; many of them, e.g. .md2, .md3, .blend, import without animation).
+// Never .obj, .ply, .off, .glb or .gltf, which have readers of their own. The same in a
+// build without Assimp (ReadAssimpAnimation then explains).
+DDC_EXPORT bool IsAssimpPath(const std::string& path);
+
+// True when the library was built with Assimp (CMake option DDC_WITH_ASSIMP).
+DDC_EXPORT bool HasAssimpSupport();
 
 // Natural order of file names, as ReadAnimationFolder sorts them: digit runs compare by
 // numeric value ("2" < "10"), other characters bytewise; names equal in that sense

@@ -14,6 +14,10 @@ ddc_add_gtest(NAME mesh_tests SOURCES
   gltf_writer_test.cc
   gltf_test_builder.cc
   gltf_reader_test.cc)
+if(DDC_WITH_ASSIMP)
+  # Builds its scenes with Assimp's own types and exporter.
+  target_sources(mesh_tests PRIVATE assimp_reader_test.cc)
+endif()
 
 # Reads the five shared sequences and the shared glTF files (skips visibly when
 # ../shared/datasets is absent).
