@@ -41,8 +41,9 @@ using ddc::cli::Phase;
 struct Flags {
   std::string input;
   std::string mesh;           // --mesh: the base mesh of a point-cache input
-  ddc::GltfReadOptions gltf;  // --animation, --fps: a .glb / .gltf input
+  ddc::GltfReadOptions gltf;  // --animation, --fps: a glTF or Assimp input
   bool gltf_options_given = false;
+  std::string input_format;  // --input-format: the reader, whatever the extension says
   std::string output;
   bool force = false;
   bool quiet = false;
@@ -84,6 +85,7 @@ struct Request {
   Flags flags;
   bool point_cache = false;       // the input is a .pc2 / .mdd file read against flags.mesh
   bool gltf = false;              // the input is a .glb / .gltf animation
+  bool assimp = false;            // the input is read with Assimp (FBX, Collada, ...)
   bool stream_to_stdout = false;  // -o -
   ddc::EncoderOptions options;    // the base options of rate control when targeted
   bool targeted = false;
@@ -115,6 +117,12 @@ struct Encoding {
   bool target_met() const { return !search || search->target_met; }
 };
 
+// What INPUT's help says Assimp adds.
+std::string AssimpFormatsHelp() {
+  if (!ddc::HasAssimpSupport()) return "this build has no Assimp";
+  return ".fbx, .dae, .x, .ms3d, .smd, .3ds, .b3d, .bvh, .md5mesh and other formats it imports";
+}
+
 // Returns -1 when the tool should go on, otherwise the exit code to return now.
 int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   CLI::App app{
@@ -135,23 +143,31 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
       "  ddenc frames/ -o anim.ddm --basis-size 55 --basis-bits 14 --delta-step 0.002 --force\n"
       "  ddenc cache.pc2 --mesh base.obj -o anim.ddm     # point cache (also .mdd)\n"
       "  ddenc anim.glb --animation walk -o anim.ddm     # glTF 2.0 (also .gltf)\n"
+      "  ddenc anim.fbx --fps 30 -o anim.ddm             # FBX, Collada, ... through Assimp\n"
+      "  ddenc anim.glb --input-format assimp -o a.ddm   # the glTF read by Assimp instead\n"
       "  ddenc frames/ -o - | dddec - -o decoded/        # through a pipe");
 
   ddc::EncoderOptions& options = line->options;
   ddc::RateControlOptions& rc = line->rc;
   app.add_option("INPUT", line->flags.input,
-                 "folder of mesh frames, a .pc2 / .mdd point cache (with --mesh), or a .glb / "
-                 ".gltf animation")
+                 "folder of mesh frames, a .pc2 / .mdd point cache (with --mesh), a .glb / "
+                 ".gltf animation, or an animated scene Assimp reads (" +
+                     AssimpFormatsHelp() + ")")
       ->required();
   app.add_option("--mesh", line->flags.mesh,
                  "base mesh (OBJ/PLY/OFF) giving a point cache's connectivity");
   auto* animation_opt =
       app.add_option("--animation", line->flags.gltf.animation,
-                     "glTF input: the animation to read, by name or index (default: the first)");
-  auto* fps_opt = app.add_option("--fps", line->flags.gltf.fps,
-                                 "glTF input: sample at N frames per second (default: at the "
-                                 "keyframe times, or 30 when they exceed 10000)")
-                      ->check(CLI::NonNegativeNumber);
+                     "glTF or Assimp input: the animation to read, by name or index (default: "
+                     "the first)");
+  auto* fps_opt =
+      app.add_option("--fps", line->flags.gltf.fps,
+                     "glTF or Assimp input: sample at N frames per second (default: at the "
+                     "keyframe times, or 30 when they exceed 10000)")
+          ->check(CLI::NonNegativeNumber);
+  app.add_option("--input-format", line->flags.input_format,
+                 "read INPUT as this, whatever its extension: folder, gltf, pc2, mdd (with "
+                 "--mesh) or assimp (e.g. a .glb read through Assimp to compare)");
   app.callback([line, animation_opt, fps_opt] {
     line->flags.gltf_options_given = animation_opt->count() > 0 || fps_opt->count() > 0;
   });
@@ -300,15 +316,46 @@ int CheckRateControl(const CommandLine& line, const ddc::EncoderOptions& options
   return -1;
 }
 
+// The reader --input-format names, or the one the input's extension chooses. Returns -1
+// when the tool should go on, otherwise the exit code to return now.
+int ChooseReader(const Flags& flags, const ddc::cli::FailureReport& fail, Request* request) {
+  const bool folder = ddc::cli::IsDirectory(flags.input);
+  if (flags.input_format.empty()) {
+    request->point_cache = ddc::PointCacheFormatForPath(flags.input).ok() && !folder;
+    request->gltf = ddc::IsGltfPath(flags.input) && !folder;
+    request->assimp = ddc::IsAssimpPath(flags.input) && !folder;
+    return -1;
+  }
+  const std::string& format = flags.input_format;
+  if (format == "folder") return -1;
+  if (format == "gltf") {
+    request->gltf = true;
+  } else if (format == "assimp") {
+    request->assimp = true;
+  } else if (format == "pc2" || format == "mdd") {
+    // ReadPointCache takes the cache's format from its extension: it must agree.
+    const auto from_path = ddc::PointCacheFormatForPath(flags.input);
+    if (!from_path.ok() || format != ddc::PointCacheFormatName(from_path.value())) {
+      return fail(ExitCode::kUsage, "--input-format " + format + " needs a ." + format +
+                                        " file (the point cache reader goes by the extension); " +
+                                        flags.input + " is not one");
+    }
+    request->point_cache = true;
+  } else {
+    return fail(ExitCode::kUsage, "--input-format: unknown format '" + format +
+                                      "' (accepted: folder, gltf, pc2, mdd, assimp)");
+  }
+  return -1;
+}
+
 // The input's kind (a point cache needs --mesh, a folder takes none) and a stdout output.
 int CheckInputAndOutput(const Flags& flags, const ddc::cli::FailureReport& fail, Request* request) {
-  request->point_cache =
-      ddc::PointCacheFormatForPath(flags.input).ok() && !ddc::cli::IsDirectory(flags.input);
-  request->gltf = ddc::IsGltfPath(flags.input) && !ddc::cli::IsDirectory(flags.input);
-  if (!request->gltf && flags.gltf_options_given) {
+  if (const int code = ChooseReader(flags, fail, request); code >= 0) return code;
+  if (!request->gltf && !request->assimp && flags.gltf_options_given) {
     return fail(ExitCode::kUsage,
-                "--animation and --fps are only for a glTF input (.glb / .gltf); " + flags.input +
-                    " is not one");
+                "--animation and --fps are only for a glTF input (.glb / .gltf) or one read "
+                "with Assimp (.fbx, .dae, ...); " +
+                    flags.input + " is neither");
   }
   if (request->point_cache && flags.mesh.empty()) {
     return fail(ExitCode::kUsage, "point cache input " + flags.input +
@@ -400,6 +447,11 @@ ddc::Status ReadInput(Request* request, ddc::cli::Progress* progress, Input* inp
   ddc::cli::RunWithProgress(progress, "reading", nullptr, [&] {
     if (request->gltf) {
       read.emplace(ddc::ReadGltfAnimation(request->flags.input, request->flags.gltf));
+    } else if (request->assimp) {
+      ddc::AssimpReadOptions assimp_options;
+      assimp_options.animation = request->flags.gltf.animation;
+      assimp_options.fps = request->flags.gltf.fps;
+      read.emplace(ddc::ReadAssimpAnimation(request->flags.input, assimp_options));
     } else if (request->point_cache) {
       read.emplace(ddc::ReadPointCache(request->flags.input, request->flags.mesh, read_options));
     } else {

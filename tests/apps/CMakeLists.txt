@@ -80,3 +80,11 @@ if(TARGET ddgen AND TARGET ddenc AND TARGET dddec)
       ${CMAKE_CURRENT_BINARY_DIR}/gltf_output_work)
   set_tests_properties(gltf_output_cli PROPERTIES LABELS cli TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
+if(TARGET ddenc AND TARGET dddec AND DDC_WITH_ASSIMP)
+  # Assimp input (Collada written by the test, bad files, --input-format, Fox.glb read both ways).
+  add_test(NAME assimp_input_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/assimp_input_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/assimp_input_work
+      ${DDC_SHARED_DATASETS_DIR}/gltf)
+  set_tests_properties(assimp_input_cli PROPERTIES LABELS cli TIMEOUT 120)
+endif()
