@@ -231,6 +231,33 @@ TEST(AssimpReader, ColladaSkinAndNodeAnimationMatchHandComputedPositions) {
   }
 }
 
+// Assimp's FBX importer folds the skinned mesh node's bind transform into the offset
+// matrices (offset = inverse(TransformLink) * Transform): KnownScene's Skinned node
+// translation (0, 0, 2) comes back inside them. Applying the mesh node's transform on top would
+// count it twice. Its ASCII FBX exporter keeps one key per channel (the first), so only the
+// rest pose is compared; its binary FBX output does not import back here (Assimp 5.2.5:
+// "FBX-Tokenize ... block offset is out of range").
+TEST(AssimpReader, FbxSkinIsInSceneSpaceWithTheMeshNodeBindTransformOnce) {
+  test::TempDir dir;
+  const std::string path = dir.Sub("known.fbx");
+  Assimp::Exporter exporter;
+  const std::unique_ptr<aiScene> scene = KnownScene();
+  ASSERT_EQ(exporter.Export(scene.get(), "fbxa", path), AI_SUCCESS) << exporter.GetErrorString();
+  auto r = ReadAssimpAnimation(path);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  const AnimatedMesh& a = r.value().animation;
+  ASSERT_EQ(a.num_frames, 1u);
+  ASSERT_EQ(a.num_vertices, 8u);
+  const std::vector<double> expected = ExpectedKnown(0);
+  for (int v = 0; v < 8; ++v) {
+    for (int c = 0; c < 3; ++c) {
+      const double lift = v < 4 && c == 2 ? 2 : 0;  // the Skinned node's bind translation
+      EXPECT_NEAR(a.frame(0)[v * 3 + c], expected[v * 3 + c] + lift, 1e-5)
+          << "vertex " << v << " coordinate " << c;
+    }
+  }
+}
+
 TEST(AssimpReader, AnimationChosenByNameOrIndex) {
   test::TempDir dir;
   const std::string path = ExportKnownScene(dir);
@@ -272,7 +299,9 @@ std::string SkinAndMorphGlb() {
         {{{"attributes", {{"POSITION", morph_position}}},
           {"targets", {{{"POSITION", target0}}, {{"POSITION", target1}}}}}}},
        {"weights", {0, 0}}}};
-  j["nodes"] = {{{"name", "skinned"}, {"mesh", 0}, {"skin", 0}},
+  // The skinned node's translation must be ignored (glTF 2.0 3.7.3); Assimp's offsets are the
+  // inverse bind matrices alone.
+  j["nodes"] = {{{"name", "skinned"}, {"mesh", 0}, {"skin", 0}, {"translation", {5, 0, 0}}},
                 {{"name", "root_joint"}, {"children", {2}}},
                 {{"name", "tip_joint"}, {"translation", {0, 1, 0}}},
                 {{"name", "morphed"}, {"mesh", 1}, {"translation", {0, 0, 1}}}};
