@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // ReadGltfAnimation: loads the file (gltf_load.cc), reads the scene (gltf_scene.cc), samples the
-// animation at its frame times (gltf_evaluate.cc) and welds the vertices (gltf_weld.cc).
+// animation at its frame times (gltf_evaluate.cc) and welds the vertices (trajectory_weld.cc).
 #include <algorithm>
 #include <cctype>
 #include <cmath>

@@ -357,11 +357,12 @@ struct AssimpReadOptions {
 //   the targets' aiAnimMesh::mWeight.
 //   Skins: linear blend skinning after morphing, v' = sum of w_i * global(bone node_i) *
 //   mOffsetMatrix_i * v over the mesh's aiBones (bones matched to nodes by name). The mesh
-//   node's own transform is not applied on top: Assimp's offset matrices take the mesh from
-//   its bind pose into the bone's space (FBX, Collada and glTF importers alike), so the
-//   result is in scene space; this is glTF's rule too. Weights are used as stored (not
-//   normalized); a vertex no bone weighs follows its node's global transform. Meshes without
-//   bones get their node's global transform.
+//   node's own transform is not applied on top: the offset matrices take the mesh's vertices
+//   into the bone's space, so the result is in scene space. (Assimp's FBX importer folds the
+//   mesh node's bind transform into them: inverse(TransformLink) * Transform. Its Collada and
+//   glTF importers give the inverse bind matrices; glTF's rule ignores the node too.) Weights
+//   are used as stored (not normalized); a vertex no bone weighs follows its node's global
+//   transform. Meshes without bones get their node's global transform.
 //   Not supported: vertex-keyframe channels (aiMeshAnim: an error), cameras, lights.
 //   Welding, face_group (here: the drawn mesh's index in drawing order) and
 //   welded_vertex_of_input as ReadGltfAnimation; frame_names is empty; report is
