@@ -16,9 +16,11 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ddcodec/animation_io.h"
+#include "mesh/assimp_extensions.h"
 #include "tests/mesh/gltf_test_builder.h"
 #include "tests/mesh/mesh_test_util.h"
 #include "tests/support/test_paths.h"
@@ -258,6 +260,26 @@ TEST(AssimpReader, FbxSkinIsInSceneSpaceWithTheMeshNodeBindTransformOnce) {
   }
 }
 
+// One Importer per call and no logger: concurrent reads give what a lone read gives.
+TEST(AssimpReader, ConcurrentReadsAgree) {
+  test::TempDir dir;
+  const std::string path = ExportKnownScene(dir);
+  auto alone = ReadAssimpAnimation(path);
+  ASSERT_TRUE(alone.ok()) << alone.status().message();
+  std::vector<std::vector<float>> positions(4);
+  std::vector<std::thread> threads;
+  for (size_t i = 0; i < positions.size(); ++i) {
+    threads.emplace_back([&path, &positions, i] {
+      for (int repeat = 0; repeat < 5; ++repeat) {
+        auto r = ReadAssimpAnimation(path);
+        if (r.ok()) positions[i] = r.value().animation.positions;
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  for (const std::vector<float>& p : positions) EXPECT_EQ(p, alone.value().animation.positions);
+}
+
 TEST(AssimpReader, AnimationChosenByNameOrIndex) {
   test::TempDir dir;
   const std::string path = ExportKnownScene(dir);
@@ -410,15 +432,16 @@ TEST(AssimpReader, BadInputNamesTheFile) {
 
 TEST(AssimpReader, RoutesOnlyExtensionsAssimpImportsAndWeDoNotReadOurselves) {
   Assimp::Importer importer;
-  for (const char* name :
-       {"a.fbx", "b.DAE", "c.x", "d.ms3d", "e.smd", "f.md2", "g.md3", "h.md5mesh", "i.3ds",
-        "j.blend", "k.b3d", "l.bvh", "m.ase", "n.zae", "o.lws", "p.ogex", "q.iqm", "r.pmx"}) {
+  for (const char* const* e = kAssimpExtensions; *e != nullptr; ++e) {
+    EXPECT_TRUE(importer.IsExtensionSupported(*e)) << *e;
+    EXPECT_TRUE(IsAssimpPath(std::string("dir/scene") + *e)) << *e;
+  }
+  for (const char* name : {"a.FBX", "b.Dae", "c.x", "d.ms3d", "e.smd", "f.md2", "g.md3",
+                           "h.md5mesh", "i.3ds", "j.blend"}) {
     EXPECT_TRUE(IsAssimpPath(name)) << name;
-    const std::string extension = std::filesystem::path(name).extension().string();
-    EXPECT_TRUE(importer.IsExtensionSupported(extension)) << name;
   }
   for (const char* name : {"a.obj", "b.ply", "c.off", "d.glb", "e.gltf", "f.pc2", "g.mdd", "h.stl",
-                           "fbx", "dir/.fbx"}) {
+                           "fbx", "dir/.fbx", "a.fbx/"}) {
     EXPECT_FALSE(IsAssimpPath(name)) << name;
   }
 }
