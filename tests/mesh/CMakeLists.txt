@@ -14,9 +14,13 @@ ddc_add_gtest(NAME mesh_tests SOURCES
   gltf_writer_test.cc
   gltf_test_builder.cc
   gltf_reader_test.cc)
+target_sources(mesh_tests PRIVATE assimp_support_test.cc)
 if(DDC_WITH_ASSIMP)
   # Builds its scenes with Assimp's own types and exporter.
   target_sources(mesh_tests PRIVATE assimp_reader_test.cc)
+  target_compile_definitions(mesh_tests PRIVATE DDC_TEST_WITH_ASSIMP=1)
+else()
+  target_compile_definitions(mesh_tests PRIVATE DDC_TEST_WITH_ASSIMP=0)
 endif()
 
 # Reads the five shared sequences and the shared glTF files (skips visibly when
