@@ -1,6 +1,14 @@
-# mesh/: animation files (OBJ, PLY, OFF folders; PC2, MDD point caches; glTF 2.0 animations),
-# topology report, procedural animations.
+# mesh/: animation files (OBJ, PLY, OFF folders; PC2, MDD point caches; glTF 2.0 animations;
+# FBX, Collada, ... through Assimp with DDC_WITH_ASSIMP), topology report, procedural animations.
+if(DDC_WITH_ASSIMP)
+  set(DDC_MESH_ASSIMP_SOURCES assimp_channels.cc assimp_evaluate.cc assimp_reader.cc
+      assimp_scene.cc)
+else()
+  set(DDC_MESH_ASSIMP_SOURCES assimp_unavailable.cc)
+endif()
 ddc_add_layer(NAME mesh DEPENDS base SOURCES
+  ${DDC_MESH_ASSIMP_SOURCES}
+  assimp_extensions.cc
   animation_reader.cc
   animation_writer.cc
   face_sink.cc
@@ -10,12 +18,11 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   gltf_draco.cc
   gltf_evaluate.cc
   gltf_load.cc
-  gltf_math.cc
   gltf_reader.cc
   gltf_sampler.cc
   gltf_scene.cc
   gltf_tinygltf.cc
-  gltf_weld.cc
+  mat4.cc
   mdd_format.cc
   mesh_format.cc
   obj_parser.cc
@@ -24,7 +31,9 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   ply_parser.cc
   point_cache_io.cc
   procedural.cc
+  sample_times.cc
   temporary_file.cc
-  topology_report.cc)
+  topology_report.cc
+  trajectory_weld.cc)
 # tinygltf's own implementation: its warnings are not ours to fix.
 set_source_files_properties(gltf_tinygltf.cc PROPERTIES COMPILE_OPTIONS "-w")
