@@ -260,6 +260,31 @@ async function main() {
     check(b.title === a.title, 'b. file picker: expected the title of a., "' + a.title +
                                '", saw "' + b.title + '"' + (b.timedOut ? ' (timed out)' : ''));
 
+    // g. The JS API gives the stream's frame times (none for tube.ddm, f / 12 s for timed.ddm).
+    const times = await bounded(page.evaluate(async () => {
+      const {DDCodec} = await import('../ddcodec.js');
+      const result = {};
+      for (const name of ['tube', 'timed']) {
+        const buffer = await (await fetch('../streams/' + name + '.ddm')).arrayBuffer();
+        const anim = await DDCodec.open(buffer);
+        result[name] = Array.from(anim.frameTimes);
+        anim.close();
+      }
+      return result;
+    }), 30000, null);
+    check(times !== null, 'g. frame times: expected an answer within 30 s, saw none');
+    if (times !== null) {
+      log('g. frame times: tube ' + times.tube.length + ', timed ' + times.timed.length +
+          ' (last ' + times.timed[times.timed.length - 1] + ' s)');
+      check(times.tube.length === 0,
+            'g. tube.ddm: expected no frame times, saw ' + times.tube.length);
+      const wrong = times.timed.findIndex((t, f) => Math.abs(t - f / 12) > 1e-6);
+      check(times.timed.length === native.frames && wrong === -1,
+            'g. timed.ddm: expected ' + native.frames + ' times f / 12 s, saw ' +
+                times.timed.length + (wrong >= 0 ? ', frame ' + wrong + ' at ' +
+                times.timed[wrong] + ' s' : ''));
+    }
+
     // c., d., e. Streams the page must refuse, each with the decoder's or the fetch's reason.
     const viewer = base + '/viewer/?src=../streams/';
     await checkError('c. corrupt stream', browser, viewer + 'corrupt.ddm', /checksum|corrupt/i);

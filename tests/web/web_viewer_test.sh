@@ -44,6 +44,9 @@ fi
 streams="$run/site/streams"
 "$bin/ddenc" "$run/orig" -o "$streams/tube.ddm" -q
 "$bin/dddec" "$streams/tube.ddm" -o "$run/tube.pc2" -q
+# A stream with frame times: the animation as a glTF at 12 fps, encoded again.
+"$bin/dddec" "$streams/tube.ddm" -o "$run/tube12.glb" --fps 12 -q
+"$bin/ddenc" "$run/tube12.glb" -o "$streams/timed.ddm" -q
 size="$(stat -c %s "$streams/tube.ddm")"
 cp "$streams/tube.ddm" "$streams/corrupt.ddm"
 for offset in $((size / 2)) $((size / 2 + 1)) $((size / 2 + 2)) $((size / 2 + 3)); do

@@ -61,6 +61,7 @@ async function open(bytes) {
     laplacian: decoder.laplacian(),
     order: decoder.order(),
     frameNames: decoder.frameNames(),
+    frameTimes: decoder.frameTimes().slice(),  // a copy out of the wasm heap
     indices: decoder.indices().slice(),  // a copy out of the wasm heap
     streamBytes: data.length,
     openMs: performance.now() - started,

@@ -23,6 +23,8 @@ class Animation {
     this.numTriangles = info.numTriangles;
     this.indices = info.indices;
     this.frameNames = info.frameNames;
+    // When each frame is shown, in seconds (a Float64Array; empty when the stream stores none).
+    this.frameTimes = info.frameTimes;
     this.formatVersion = info.formatVersion;
     this.basisSize = info.basisSize;
     this.laplacian = info.laplacian;

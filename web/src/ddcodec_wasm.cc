@@ -62,6 +62,14 @@ class WasmDecoder {
     return names;
   }
 
+  // A view of the frame times in seconds (empty when the stream stores none), valid until the
+  // next open().
+  emscripten::val FrameTimes() const {
+    if (!decoder_) return emscripten::val::null();
+    const std::vector<double>& times = decoder_->frame_times();
+    return emscripten::val(emscripten::typed_memory_view(times.size(), times.data()));
+  }
+
   // Synthesizes frame f into the buffer that positions() views (V x 3 floats).
   std::string Frame(uint32_t f) {
     if (!decoder_) return "no stream is open";
@@ -94,6 +102,7 @@ EMSCRIPTEN_BINDINGS(ddcodec) {
       .function("order", &WasmDecoder::Order)
       .function("indices", &WasmDecoder::Indices)
       .function("frameNames", &WasmDecoder::FrameNames)
+      .function("frameTimes", &WasmDecoder::FrameTimes)
       .function("frame", &WasmDecoder::Frame)
       .function("positions", &WasmDecoder::Positions);
 }

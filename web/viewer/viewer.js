@@ -10,7 +10,7 @@ import * as THREE from 'three';
 import {OrbitControls} from 'three/addons/controls/OrbitControls.js';
 import {DDCodec} from '../ddcodec.js';
 
-// The stream stores no frame rate (yet): play at ddgen's and dddec's default.
+// Streams without frame times play at dddec's default rate.
 const FRAMES_PER_SECOND = 30;
 // Decoded frames kept for playback; frames past it are decoded again when shown.
 const FRAME_CACHE_BYTES = 256 * 1024 * 1024;
@@ -223,6 +223,32 @@ async function decodeAll(session) {
       ' vertices, sum ' + sum.toPrecision(10) + ', sumsq ' + sumOfSquares.toPrecision(10);
 }
 
+// Playback time: the stream's frame times (from its first), else FRAMES_PER_SECOND. The last
+// frame is shown for one mean frame interval before the loop starts again.
+function frameStartMs(session, f) {
+  const times = session.anim.frameTimes;
+  return times.length > 0 ? 1000 * (times[f] - times[0]) : f * 1000 / FRAMES_PER_SECOND;
+}
+
+function loopMs(session) {
+  const n = session.anim.numFrames;
+  const times = session.anim.frameTimes;
+  if (times.length < 2) return n * 1000 / FRAMES_PER_SECOND;
+  const span = 1000 * (times[n - 1] - times[0]);
+  return span + span / (n - 1);
+}
+
+// The last frame whose start is at or before ms into the loop (binary search).
+function frameAtMs(session, ms) {
+  const t = ms % loopMs(session);
+  let lo = 0, hi = session.anim.numFrames - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (frameStartMs(session, mid) <= t) lo = mid; else hi = mid - 1;
+  }
+  return lo;
+}
+
 function startPlayback(session, firstFrame, latencyMs) {
   elements.firstFrame.textContent = latencyMs.toFixed(1) + ' ms';
   session.mesh = makeMesh(session.anim);
@@ -273,7 +299,7 @@ function tick(now) {
     if (session.playing) {
       // rAF's time is the frame's start, which can precede playStart, taken later.
       const elapsedMs = Math.max(0, now - session.playStart);
-      const frame = Math.floor(elapsedMs * FRAMES_PER_SECOND / 1000) % session.anim.numFrames;
+      const frame = frameAtMs(session, elapsedMs);
       if (frame !== session.wantedFrame) {
         session.wantedFrame = frame;
         elements.timeline.value = frame;
@@ -296,7 +322,7 @@ elements.play.addEventListener('click', () => {
   session.playing = !session.playing;
   // Resume from the frame on screen.
   if (session.playing) {
-    session.playStart = performance.now() - session.wantedFrame * 1000 / FRAMES_PER_SECOND;
+    session.playStart = performance.now() - frameStartMs(session, session.wantedFrame);
   }
   elements.play.textContent = session.playing ? 'Pause' : 'Play';
 });
