@@ -25,6 +25,17 @@ Status ParseMddHeader(const unsigned char* data, size_t size, const std::string&
   const int32_t num_points = static_cast<int32_t>(LoadUint32(data + 4, true));
   layout->big_endian = true;
   Status status = CheckPointCacheSize(num_points, num_frames, kCountBytes, 4, size, path, layout);
+  if (!status.ok() && num_points > 0 && num_frames > 0) {
+    // Blender's export_mdd.py writes a rest frame between the times and the numFrames frames
+    // (its importer skips it): a file exactly one frame longer is that layout.
+    const uint64_t rest_frame = uint64_t{static_cast<uint32_t>(num_points)} * 12;
+    if (size > rest_frame &&
+        CheckPointCacheSize(num_points, num_frames, kCountBytes, 4, size - rest_frame, path, layout)
+            .ok()) {
+      layout->positions_offset += rest_frame;
+      status = OkStatus();
+    }
+  }
   if (!status.ok()) return status;
   layout->times.resize(layout->num_frames);
   for (uint32_t f = 0; f < layout->num_frames; ++f) {

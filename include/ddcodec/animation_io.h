@@ -190,7 +190,9 @@ DDC_EXPORT Result<PointCacheFormat> PointCacheFormatForPath(const std::string& p
 // PointCacheFormatForPath) and the base mesh file mesh_path (anything ReadMeshFile reads),
 // which gives the connectivity; its own positions are not used. frame_names is empty (caches
 // store none). PC2: signature "POINTCACHE2\0", version 1, then the point and sample counts;
-// MDD: frame and point counts, then one time per frame. The stored start frame, sample rate
+// MDD: frame and point counts, then one time per frame (a file one frame longer than that,
+// as Blender's exporter writes, has a rest frame first, which is skipped). The stored start
+// frame, sample rate
 // and times are only checked to be finite. frame_times: MDD's times when they increase (else
 // empty: some exporters write zeros); empty for PC2, whose start and rate count frames at a
 // rate it does not store. report is the base mesh's, with num_frames and

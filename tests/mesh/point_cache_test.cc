@@ -108,6 +108,19 @@ TEST_F(PointCacheTest, HandBuiltMddReadsToTheExpectedFloats) {
   EXPECT_EQ(read.value().animation.frame_times, (std::vector<double>{0.0, 0.25}));
 }
 
+TEST_F(PointCacheTest, BlendersMddRestFrameIsSkipped) {
+  // export_mdd.py: header, times, a rest frame, then the header's frames.
+  std::vector<uint32_t> with_rest(6, kOne);
+  with_rest.insert(with_rest.end(), kPositionBits.begin(), kPositionBits.end());
+  const auto read = ReadBytes("blender.mdd", MddBytes(2, 2, {kZero, kQuarter}, with_rest));
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_EQ(read.value().animation.num_frames, 2u);
+  EXPECT_EQ(read.value().animation.positions, kPositions);
+  // Two frames more is no known layout.
+  with_rest.insert(with_rest.begin(), 6, kOne);
+  ExpectRefused("two-more.mdd", MddBytes(2, 2, {kZero, kQuarter}, with_rest), "longer");
+}
+
 TEST_F(PointCacheTest, MddTimesThatDoNotIncreaseAreNotFrameTimes) {
   // Exporters that write zeros: the positions are read, the times are unknown.
   const auto read = ReadBytes("zeros.mdd", MddBytes(2, 2, {kZero, kZero}, kPositionBits));
