@@ -40,10 +40,11 @@ using ddc::cli::Phase;
 // The flags every stage reads as given.
 struct Flags {
   std::string input;
-  std::string mesh;           // --mesh: the base mesh of a point-cache input
-  ddc::GltfReadOptions gltf;  // --animation, --fps: a glTF or Assimp input
-  bool gltf_options_given = false;
-  std::string input_format;  // --input-format: the reader, whatever the extension says
+  std::string mesh;              // --mesh: the base mesh of a point-cache input
+  ddc::GltfReadOptions gltf;     // --animation, --fps: a glTF or Assimp input
+  bool animation_given = false;  // --animation
+  bool fps_given = false;        // --fps
+  std::string input_format;      // --input-format: the reader, whatever the extension says
   std::string output;
   bool force = false;
   bool quiet = false;
@@ -163,13 +164,15 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   auto* fps_opt =
       app.add_option("--fps", line->flags.gltf.fps,
                      "glTF or Assimp input: sample at N frames per second (default: at the "
-                     "keyframe times, or 30 when they exceed 10000)")
+                     "keyframe times, or 30 when they exceed 10000); other inputs: frame f is "
+                     "shown at f / N seconds (stored in the stream; replaces an MDD's times)")
           ->check(CLI::NonNegativeNumber);
   app.add_option("--input-format", line->flags.input_format,
                  "read INPUT as this, whatever its extension: folder, gltf, pc2, mdd (with "
                  "--mesh) or assimp (e.g. a .glb read through Assimp to compare)");
   app.callback([line, animation_opt, fps_opt] {
-    line->flags.gltf_options_given = animation_opt->count() > 0 || fps_opt->count() > 0;
+    line->flags.animation_given = animation_opt->count() > 0;
+    line->flags.fps_given = fps_opt->count() > 0;
   });
   app.add_option("-o,--output", line->flags.output, "output .ddm file, or - for stdout")
       ->required();
@@ -351,11 +354,16 @@ int ChooseReader(const Flags& flags, const ddc::cli::FailureReport& fail, Reques
 // The input's kind (a point cache needs --mesh, a folder takes none) and a stdout output.
 int CheckInputAndOutput(const Flags& flags, const ddc::cli::FailureReport& fail, Request* request) {
   if (const int code = ChooseReader(flags, fail, request); code >= 0) return code;
-  if (!request->gltf && !request->assimp && flags.gltf_options_given) {
+  const bool scene = request->gltf || request->assimp;
+  if (!scene && flags.animation_given) {
     return fail(ExitCode::kUsage,
-                "--animation and --fps are only for a glTF input (.glb / .gltf) or one read "
-                "with Assimp (.fbx, .dae, ...); " +
+                "--animation is only for a glTF input (.glb / .gltf) or one read with Assimp "
+                "(.fbx, .dae, ...); " +
                     flags.input + " is neither");
+  }
+  if (!scene && flags.fps_given && !(flags.gltf.fps > 0)) {
+    return fail(ExitCode::kUsage, "--fps must be positive for " + flags.input +
+                                      " (0, the keyframe times, is for glTF and Assimp inputs)");
   }
   if (request->point_cache && flags.mesh.empty()) {
     return fail(ExitCode::kUsage, "point cache input " + flags.input +
@@ -460,6 +468,13 @@ ddc::Status ReadInput(Request* request, ddc::cli::Progress* progress, Input* inp
   });
   if (!read->ok()) return read->status();
   input->animation = std::move(read->value().animation);
+  if (!request->gltf && !request->assimp && request->flags.fps_given) {
+    ddc::AnimatedMesh& timed = input->animation;
+    timed.frame_times.resize(timed.num_frames);
+    for (uint32_t f = 0; f < timed.num_frames; ++f) {
+      timed.frame_times[f] = f / request->flags.gltf.fps;
+    }
+  }
   const ddc::AnimatedMesh& animation = input->animation;
   input->num_frames = animation.num_frames;
   input->num_vertices = animation.num_vertices;

@@ -101,7 +101,7 @@ cp "$work/lift.dae" "$work/lift.scene"
 expect 2 "lift.dae" "$ddenc" "$work/lift.dae" --input-format gltf -o "$work/as_gltf.ddm"
 expect 1 "accepted: folder, gltf, pc2, mdd, assimp" \
   "$ddenc" "$work/lift.dae" --input-format maya -o "$work/maya.ddm"
-expect 1 "only for a glTF input" "$ddenc" "$work/lift" --fps 5 -o "$work/folder.ddm"
+expect 1 "only for a glTF input" "$ddenc" "$work/lift" --animation 0 -o "$work/folder.ddm"
 
 # Bad input: exit 2, the file named, no output.
 printf '\001\002garbage, not a scene\377\376' > "$work/x.fbx"

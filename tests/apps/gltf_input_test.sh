@@ -33,13 +33,29 @@ animation=',"animations":[{"name":"rise","samplers":[{"input":2,"output":3}],"ch
 gltf "$animation" > "$work/ok.gltf"
 "$ddenc" "$work/ok.gltf" -o "$work/ok.ddm" -q --fps 10
 "$ddinfo" "$work/ok.ddm" | output_has "frames 11" || fail "ok.gltf at --fps 10: not 11 frames"
+# The sample times travel: stored, shown by ddinfo, written back as the .glb's key times.
+"$ddinfo" "$work/ok.ddm" | output_has "frame times: 0 s ... 1 s, 10 fps" ||
+  fail "ok.ddm: ddinfo does not show the times 0 ... 1 s at 10 fps"
+"$dddec" "$work/ok.ddm" -o "$work/ok-out.glb" -q
+"$ddenc" "$work/ok-out.glb" -o "$work/ok-again.ddm" -q
+"$ddinfo" "$work/ok-again.ddm" | output_has "frame times: 0 s ... 1 s, 10 fps" ||
+  fail "ok.ddm -> .glb -> ddenc: the times 0 ... 1 s at 10 fps did not come back"
+# A folder has no times; --fps gives them.
+"$dddec" "$work/ok.ddm" -o "$work/frames" -q
+"$ddenc" "$work/frames" -o "$work/frames.ddm" -q
+"$ddinfo" "$work/frames.ddm" | output_has "frame times: none stored" ||
+  fail "a folder's stream claims frame times"
+"$ddenc" "$work/frames" -o "$work/frames24.ddm" -q --fps 24
+"$ddinfo" "$work/frames24.ddm" | output_has "frame times: 0 s ... 0.416667 s, 24 fps" ||
+  fail "a folder at --fps 24: ddinfo does not show 24 fps"
 
 gltf "" > "$work/none.gltf"
 expect 2 "none.gltf.*no animation" "$ddenc" "$work/none.gltf" -o "$work/none.ddm"
 expect 2 "animation 'walk'" "$ddenc" "$work/ok.gltf" --animation walk -o "$work/walk.ddm"
 gltf "$animation" "absent.bin" > "$work/buffer.gltf"
 expect 2 "buffer.gltf.*absent.bin" "$ddenc" "$work/buffer.gltf" -o "$work/buffer.ddm"
-expect 1 "only for a glTF input" "$ddenc" "$work" --fps 5 -o "$work/folder.ddm"
+expect 1 "only for a glTF input" "$ddenc" "$work" --animation 0 -o "$work/folder.ddm"
+expect 1 "must be positive" "$ddenc" "$work" --fps 0 -o "$work/folder.ddm"
 for name in none walk buffer folder; do
   [ ! -e "$work/$name.ddm" ] || fail "a failed ddenc wrote $name.ddm"
 done
