@@ -370,8 +370,11 @@ int CheckInputAndOutput(const Flags& flags, const ddc::cli::FailureReport& fail,
                                       " needs --mesh BASE (an OBJ/PLY/OFF file with its faces)");
   }
   if (!request->point_cache && !flags.mesh.empty()) {
+    const char* read_as = request->gltf     ? "a glTF animation"
+                          : request->assimp ? "a scene through Assimp"
+                                            : "a folder of frames";
     return fail(ExitCode::kUsage, "--mesh is only for a point cache input (.pc2 / .mdd); " +
-                                      flags.input + " is read as a folder of frames");
+                                      flags.input + " is read as " + read_as);
   }
   request->stream_to_stdout = ddc::cli::IsStandardStream(flags.output);
   if (request->stream_to_stdout && flags.json) {

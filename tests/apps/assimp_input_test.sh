@@ -102,6 +102,8 @@ expect 2 "lift.dae" "$ddenc" "$work/lift.dae" --input-format gltf -o "$work/as_g
 expect 1 "accepted: folder, gltf, pc2, mdd, assimp" \
   "$ddenc" "$work/lift.dae" --input-format maya -o "$work/maya.ddm"
 expect 1 "only for a glTF input" "$ddenc" "$work/lift" --animation 0 -o "$work/folder.ddm"
+expect 1 "lift.dae is read as a scene through Assimp" "$ddenc" "$work/lift.dae" --mesh x.obj \
+  -o "$work/folder.ddm"
 
 # Bad input: exit 2, the file named, no output.
 printf '\001\002garbage, not a scene\377\376' > "$work/x.fbx"

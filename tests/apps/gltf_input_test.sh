@@ -56,6 +56,8 @@ gltf "$animation" "absent.bin" > "$work/buffer.gltf"
 expect 2 "buffer.gltf.*absent.bin" "$ddenc" "$work/buffer.gltf" -o "$work/buffer.ddm"
 expect 1 "only for a glTF input" "$ddenc" "$work" --animation 0 -o "$work/folder.ddm"
 expect 1 "must be positive" "$ddenc" "$work" --fps 0 -o "$work/folder.ddm"
+expect 1 "ok.gltf is read as a glTF animation" "$ddenc" "$work/ok.gltf" --mesh x.obj \
+  -o "$work/folder.ddm"
 for name in none walk buffer folder; do
   [ ! -e "$work/$name.ddm" ] || fail "a failed ddenc wrote $name.ddm"
 done
