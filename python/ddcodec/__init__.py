@@ -12,10 +12,12 @@ Reading and writing
     read_animation(path)            a folder with one OBJ/PLY/OFF file per frame (what ddenc
                                     reads), or one mesh file -> Animation
     read_animation("a.glb")         a glTF 2.0 animation (morph targets, skins, Draco)
+    read_animation("a.fbx")         FBX, Collada, ... through Assimp (if has_assimp)
     read_animation(cache, mesh=m)   a PC2/MDD point cache with its base mesh
     write_animation(folder, anim)   one file per frame (OBJ, PLY, OFF), all or nothing
     write_point_cache(path, anim)   a PC2/MDD point cache (Blender, 3ds Max)
-    write_gltf(path, anim, fps=30)  a .glb with the frames as morph targets (web viewers)
+    write_gltf(path, anim)          a .glb with the frames as morph targets (web viewers),
+                                    at the animation's frame_times (or fps=N)
     procedural(kind, frames=60)     generated animations: tube, cloth, two-component, sphere
                                     (what ddgen writes)
 
@@ -59,14 +61,14 @@ from ._api import (Animation, FrameDecoder, compare, decode, encode, inspect, la
                    presets, procedural, read_animation, write_animation, write_gltf,
                    write_point_cache)
 from ._ddcodec import (DecoderLimits, EncoderOptions, MetricOptions, RateControlOptions,
-                       StedOptions, __version__, mesh_formats, procedural_kinds)
+                       StedOptions, __version__, has_assimp, mesh_formats, procedural_kinds)
 
 __all__ = [
     "Animation", "FrameDecoder", "compare", "decode", "encode", "inspect", "laplacians", "peek",
     "presets", "procedural", "read_animation", "write_animation", "write_gltf",
     "write_point_cache",
     "DecoderLimits",
-    "EncoderOptions", "MetricOptions", "RateControlOptions", "StedOptions", "mesh_formats",
+    "EncoderOptions", "MetricOptions", "RateControlOptions", "StedOptions", "has_assimp", "mesh_formats",
     "procedural_kinds", "Error", "InvalidInput", "IoError", "CorruptStream", "TruncatedStream",
     "UnsupportedVersion", "LimitExceeded", "ResourceExhausted", "NumericalFailure",
     "InternalError", "StatusCode", "__version__",

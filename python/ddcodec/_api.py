@@ -111,26 +111,31 @@ def read_animation(path, *, mesh=None, animation=None, fps=None, threads=0):
     """Reads an animation, as ddenc does: a folder with one OBJ, PLY or OFF file per frame
     (frames in natural order of their names, which become ``frame_names``); a glTF 2.0 file
     (.glb, .gltf: morph targets, skins, Draco primitives; ``animation=`` its name or index,
-    default the first; ``fps=`` sampling rate, default the keyframe times); a point cache
+    default the first; ``fps=`` sampling rate, default the keyframe times); an FBX, Collada
+    (.dae) or other scene Assimp imports (when the library was built with it:
+    ``ddcodec.has_assimp``; same ``animation=`` and ``fps=``); a point cache
     (.pc2, .mdd) with ``mesh=`` the base mesh file that gives the connectivity; or one mesh
     file as a one-frame animation. Polygons are fan-triangulated.
 
-    Returns an Animation with ``report``; for glTF the report also holds ``face_group`` (the
+    Returns an Animation with ``report`` and, for glTF and Assimp scenes and MDD caches,
+    ``frame_times``; for glTF and Assimp the report also holds ``face_group`` (the
     primitive of each triangle) and ``welded_vertex_of_input`` (the vertex each input vertex
     became: coincident vertices are welded). Raises IoError (missing or unreadable path) or
     InvalidInput (parse error, mismatched frames or point counts, NaN coordinate, ...),
     naming the file.
     """
     path = str(path)
-    if _ddcodec.is_gltf_path(path):
+    scene_reader = (_ddcodec.read_gltf if _ddcodec.is_gltf_path(path) else
+                    _ddcodec.read_assimp if _ddcodec.is_assimp_path(path) else None)
+    if scene_reader is not None:
         if mesh is not None:
-            raise ValueError(f"{path}: mesh= is for point caches; a glTF file has its own")
+            raise ValueError(f"{path}: mesh= is for point caches; a scene file has its own")
         chosen = "" if animation is None else str(animation)
-        positions, faces, names, report, times = _ddcodec.read_gltf(path, chosen,
-                                                                    float(fps or 0))
+        positions, faces, names, report, times = scene_reader(path, chosen, float(fps or 0))
         return Animation(positions, faces, names, report, times)
     if animation is not None or fps is not None:
-        raise ValueError(f"{path}: animation= and fps= are for glTF files (.glb, .gltf)")
+        raise ValueError(f"{path}: animation= and fps= are for glTF files (.glb, .gltf) and "
+                         "scenes read with Assimp (.fbx, .dae, ...)")
     if mesh is not None:
         read = _ddcodec.read_point_cache(path, str(mesh), threads)
     elif path.lower().endswith(_POINT_CACHE_SUFFIXES):

@@ -155,6 +155,17 @@ py::tuple ReadGltfFile(const std::string& path, const std::string& animation, do
   return ReadResultTuple(std::move(read));
 }
 
+py::tuple ReadAssimpFile(const std::string& path, const std::string& animation, double fps) {
+  AssimpReadOptions options;
+  options.animation = animation;
+  options.fps = fps;
+  Result<AnimationReadResult> read = [&] {
+    py::gil_scoped_release release;
+    return ReadAssimpAnimation(path, options);
+  }();
+  return ReadResultTuple(std::move(read));
+}
+
 py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t resolution,
                          uint64_t seed) {
   const ProceduralKind kind = ValueOrThrow(ParseProceduralKind(kind_name));
@@ -193,6 +204,11 @@ void RegisterAnimation(py::module_& m) {
         "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with face_group "
         "and welded_vertex_of_input, frame_times)");
   m.def("is_gltf_path", &IsGltfPath, py::arg("path"), "ddc::IsGltfPath");
+  m.def("read_assimp", &ReadAssimpFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
+        "ddc::ReadAssimpAnimation -> (positions, faces, frame_names, report dict with "
+        "face_group and welded_vertex_of_input, frame_times)");
+  m.def("is_assimp_path", &IsAssimpPath, py::arg("path"), "ddc::IsAssimpPath");
+  m.attr("has_assimp") = HasAssimpSupport();
   m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),
         py::arg("seed"),
         "ddc::MakeProceduralAnimation -> (positions, faces, frame_names, frame_times)");

@@ -175,3 +175,17 @@ def test_gltf_errors(tmp_path, tube):
     with pytest.raises(ddcodec.IoError):
         ddcodec.write_gltf(tmp_path / "missing" / "d.glb", tube)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.glb"]
+
+
+def test_assimp_inputs_are_routed_and_their_errors_name_the_file(tmp_path):
+    garbage = tmp_path / "x.fbx"
+    garbage.write_bytes(b"not an FBX file at all\n" * 4)
+    # With Assimp the importer refuses it; without, the library says it has no Assimp.
+    expected = "Assimp cannot read it" if ddcodec.has_assimp else "without Assimp"
+    with pytest.raises(ddcodec.InvalidInput, match=expected) as refused:
+        ddcodec.read_animation(garbage)
+    assert str(garbage) in str(refused.value)
+    with pytest.raises(ValueError, match="mesh= is for point caches"):
+        ddcodec.read_animation(garbage, mesh=tmp_path / "base.obj")
+    with pytest.raises(ValueError, match="scenes read with Assimp"):
+        ddcodec.read_animation(tmp_path, fps=10)
