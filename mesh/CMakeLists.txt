@@ -32,6 +32,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   point_cache_io.cc
   procedural.cc
   sample_times.cc
+  sampled_scene.cc
   temporary_file.cc
   topology_report.cc
   trajectory_weld.cc)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // ReadAssimpAnimation: imports the file with Assimp (one Importer per call, no logger), reads
 // the scene (assimp_scene.cc), samples the animation (assimp_evaluate.cc) at the times
-// sample_times.cc gives, and welds the vertices (trajectory_weld.cc).
+// sample_times.cc gives, and welds the vertices (sampled_scene.cc).
 #include <assimp/postprocess.h>
 
 #include <assimp/Importer.hpp>
@@ -17,7 +17,7 @@
 #include "ddcodec/animation_io.h"
 #include "mesh/assimp_scene.h"
 #include "mesh/sample_times.h"
-#include "mesh/trajectory_weld.h"
+#include "mesh/sampled_scene.h"
 
 namespace ddc {
 namespace {
@@ -54,50 +54,19 @@ Result<AnimationReadResult> ReadAssimpAnimation(const std::string& path,
         mesh::SampleTimes(assimp.key_times, options.fps, path + ": " + assimp.animation_label);
     if (!times.ok()) return times.status();
 
-    AnimationReadResult result;
-    std::vector<uint32_t> triangles;
-    uint64_t num_input = 0;
+    mesh::SceneGeometry geometry;
     uint32_t group = 0;
     for (const mesh::AssimpInstance& instance : assimp.instances) {
       for (uint32_t index : instance.triangles) {
-        triangles.push_back(static_cast<uint32_t>(num_input + index));
+        geometry.triangles.push_back(static_cast<uint32_t>(geometry.num_input + index));
       }
-      result.face_group.insert(result.face_group.end(), instance.triangles.size() / 3, group);
-      num_input += instance.mesh->mNumVertices;
+      geometry.face_group.insert(geometry.face_group.end(), instance.triangles.size() / 3, group);
+      geometry.num_input += instance.mesh->mNumVertices;
       ++group;
     }
-    if (num_input > UINT32_MAX / 4 || times.value().size() > UINT32_MAX) {
-      return InvalidArgument(path + ": too many vertices or frames");
-    }
-    const uint32_t num_frames = static_cast<uint32_t>(times.value().size());
-    std::vector<float> positions(size_t{num_frames} * num_input * 3);
-    for (uint32_t f = 0; f < num_frames; ++f) {
-      const Status evaluated = mesh::EvaluateAssimpScene(
-          assimp, times.value()[f], positions.data() + size_t{f} * num_input * 3);
-      if (!evaluated.ok()) {
-        return InvalidArgument(path + ": " + assimp.animation_label + " frame " +
-                               std::to_string(f) + ": " + evaluated.message());
-      }
-    }
-
-    AnimatedMesh& animation = result.animation;
-    animation.num_frames = num_frames;
-    result.welded_vertex_of_input =
-        mesh::WeldByTrajectory(positions, static_cast<uint32_t>(num_input), num_frames,
-                               &animation.num_vertices, &animation.positions);
-    animation.triangles.reserve(triangles.size());
-    for (uint32_t index : triangles) {
-      animation.triangles.push_back(result.welded_vertex_of_input[index]);
-    }
-    animation.frame_times = std::move(times.value());
-    Result<MeshReport> report = AnalyzeAnimation(animation);
-    if (!report.ok()) {
-      return InvalidArgument(path +
-                             ": the sampled animation is not valid: " + report.status().message());
-    }
-    result.report = report.value();
-    result.report.bytes_read = std::filesystem::file_size(path, ec);
-    return result;
+    return mesh::SampleScene(
+        path, assimp.animation_label, std::move(geometry), std::move(times.value()),
+        [&](double t, float* out) { return mesh::EvaluateAssimpScene(assimp, t, out); });
   } catch (const std::bad_alloc&) {
     return OutOfMemory(path + ": out of memory reading the file with Assimp");
   } catch (const std::exception& e) {  // Assimp's importers may throw through ReadFile

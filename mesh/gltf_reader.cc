@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // ReadGltfAnimation: loads the file (gltf_load.cc), reads the scene (gltf_scene.cc), samples the
-// animation at its frame times (gltf_evaluate.cc) and welds the vertices (trajectory_weld.cc).
+// animation at its frame times (gltf_evaluate.cc) and welds the vertices (sampled_scene.cc).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -16,6 +16,7 @@
 #include "ddcodec/animation_io.h"
 #include "mesh/gltf_scene.h"
 #include "mesh/sample_times.h"
+#include "mesh/sampled_scene.h"
 
 namespace ddc {
 namespace {
@@ -57,53 +58,22 @@ Result<AnimationReadResult> ReadGltfAnimation(const std::string& path,
     Result<std::vector<double>> times = FrameTimes(scene.value(), options.fps, path);
     if (!times.ok()) return times.status();
 
-    AnimationReadResult result;
-    std::vector<uint32_t> triangles;
-    uint64_t num_input = 0;
+    mesh::SceneGeometry geometry;
     uint32_t group = 0;
     for (const mesh::GltfInstance& instance : scene.value().instances) {
       for (const mesh::GltfPrimitive& primitive : instance.primitives) {
         for (uint32_t index : primitive.triangles) {
-          triangles.push_back(static_cast<uint32_t>(num_input + index));
+          geometry.triangles.push_back(static_cast<uint32_t>(geometry.num_input + index));
         }
-        result.face_group.insert(result.face_group.end(), primitive.triangles.size() / 3, group);
-        num_input += primitive.num_vertices();
+        geometry.face_group.insert(geometry.face_group.end(), primitive.triangles.size() / 3,
+                                   group);
+        geometry.num_input += primitive.num_vertices();
         ++group;
       }
     }
-    if (num_input > UINT32_MAX / 4 || times.value().size() > UINT32_MAX) {
-      return InvalidArgument(path + ": too many vertices or frames");
-    }
-    const uint32_t num_frames = static_cast<uint32_t>(times.value().size());
-    std::vector<float> positions(size_t{num_frames} * num_input * 3);
-    for (uint32_t f = 0; f < num_frames; ++f) {
-      const Status evaluated = mesh::EvaluateScene(model, scene.value(), times.value()[f],
-                                                   positions.data() + size_t{f} * num_input * 3);
-      if (!evaluated.ok()) {
-        return InvalidArgument(path + ": " + scene.value().animation_label + " frame " +
-                               std::to_string(f) + ": " + evaluated.message());
-      }
-    }
-
-    AnimatedMesh& animation = result.animation;
-    animation.num_frames = num_frames;
-    animation.frame_times = std::move(times.value());
-    result.welded_vertex_of_input =
-        mesh::WeldByTrajectory(positions, static_cast<uint32_t>(num_input), num_frames,
-                               &animation.num_vertices, &animation.positions);
-    animation.triangles.reserve(triangles.size());
-    for (uint32_t index : triangles) {
-      animation.triangles.push_back(result.welded_vertex_of_input[index]);
-    }
-    Result<MeshReport> report = AnalyzeAnimation(animation);
-    if (!report.ok()) {
-      return InvalidArgument(path +
-                             ": the sampled animation is not valid: " + report.status().message());
-    }
-    result.report = report.value();
-    std::error_code ec;
-    result.report.bytes_read = std::filesystem::file_size(path, ec);
-    return result;
+    return mesh::SampleScene(
+        path, scene.value().animation_label, std::move(geometry), std::move(times.value()),
+        [&](double t, float* out) { return mesh::EvaluateScene(model, scene.value(), t, out); });
   } catch (const std::bad_alloc&) {
     return OutOfMemory(path + ": out of memory reading the glTF file");
   }
