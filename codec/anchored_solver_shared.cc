@@ -64,17 +64,21 @@ Status AnchoredSolver::SolveBlock(const Eigen::MatrixXi& deltas,
 
 Status AnchoredSolver::SolveBlocks(
     const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values, double step,
+    unsigned threads,
     const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const {
   DDC_RETURN_IF_ERROR(CheckShapes(deltas, anchor_values));
   // A few columns at a time: the right-hand sides and CHOLMOD's solution and workspace then
-  // cost O(V · kColumnsPerSolve) doubles instead of several more V x r matrices next to the
-  // factor. Each column's solve is independent of the others.
-  Eigen::MatrixXd solution;
-  for (Eigen::Index c0 = 0; c0 < deltas.cols(); c0 += kColumnsPerSolve) {
+  // cost O(V · kColumnsPerSolve) doubles per worker instead of several more V x r matrices
+  // next to the factor. Each column's solve is independent of the others.
+  const size_t num_blocks =
+      static_cast<size_t>((deltas.cols() + kColumnsPerSolve - 1) / kColumnsPerSolve);
+  return ParallelFor(num_blocks, threads, [&](size_t block, unsigned) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(block) * kColumnsPerSolve;
+    Eigen::MatrixXd solution;
     DDC_RETURN_IF_ERROR(SolveBlock(deltas, anchor_values, step, c0, &solution));
     visit(c0, solution);
-  }
-  return OkStatus();
+    return OkStatus();
+  });
 }
 
 Result<Eigen::MatrixXd> AnchoredSolver::Solve(const Eigen::MatrixXi& deltas,

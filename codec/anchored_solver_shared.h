@@ -43,11 +43,13 @@ class AnchoredSolver {
                                 double step, unsigned threads = 1) const;
 
   // The same columns of C, kColumnsPerSolve at a time: visit(first_column, block) with block
-  // V x n, for callers that consume C block by block (the encoder's self-check). Errors as
-  // Solve's; a failed block stops before its visit.
+  // V x n, for callers that consume C block by block (the encoder's self-check). Blocks are
+  // solved on `threads` workers (0 = all cores), so visits of distinct blocks may run
+  // concurrently: visit must only touch what belongs to its columns. Each block is the same
+  // whatever the thread count. Errors as Solve's; a failed block is not visited.
   static constexpr Eigen::Index kColumnsPerSolve = 8;
   Status SolveBlocks(const Eigen::MatrixXi& deltas, const Eigen::MatrixXi& anchor_values,
-                     double step,
+                     double step, unsigned threads,
                      const std::function<void(Eigen::Index, const Eigen::MatrixXd&)>& visit) const;
 
  private:

@@ -290,7 +290,8 @@ Result<Model> BuildModel(const AnimationView& input, const EncoderOptions& optio
 // C̃ is solved a few columns at a time and subtracted from C in place, so the check holds the
 // decoder's factor but no second V x r matrix. Until the normal equations are factored a
 // failure leaves the model as it was (*consumed stays false), for a retry.
-Result<double> VerifyStream(const std::vector<uint8_t>& bytes, Model* model, bool* consumed) {
+Result<double> VerifyStream(const std::vector<uint8_t>& bytes, unsigned threads, Model* model,
+                            bool* consumed) {
   const auto symbols = DecodeSymbols(bytes.data(), bytes.size(), DecoderLimits());
   DDC_FAIL_IF(!symbols.ok(), kInternal,
               "the encoded stream does not decode: " + symbols.status().ToString());
@@ -311,7 +312,7 @@ Result<double> VerifyStream(const std::vector<uint8_t>& bytes, Model* model, boo
   Eigen::MatrixXd& difference = model->coefficients;  // becomes C - C̃
   DDC_RETURN_IF_ERROR(solver.value().SolveBlocks(
       decoded.deltas, decoded.anchors.quantized_coefficients, decoded.parameters.delta_step,
-      [&](Eigen::Index c0, const Eigen::MatrixXd& block) {
+      threads, [&](Eigen::Index c0, const Eigen::MatrixXd& block) {
         difference.middleCols(c0, block.cols()) -= block;
       }));
   const Eigen::MatrixXd basis_gram = model->basis_hat.transpose() * model->basis_hat;
@@ -453,7 +454,8 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
 Result<EncodedStream> FinishStream(Model* model, const EncoderOptions& options, bool* consumed) {
   DDC_ASSIGN_OR_RETURN(EncodedStream result, WriteStream(*model, options));
   StageTimer timer(&result.stats);
-  DDC_ASSIGN_OR_RETURN(result.stats.kg, VerifyStream(result.bytes, model, consumed));
+  DDC_ASSIGN_OR_RETURN(result.stats.kg,
+                       VerifyStream(result.bytes, options.threads, model, consumed));
   timer.Lap("verification");
   return result;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/anchored_solver_shared.h"
 #include "ddcodec/decoder.h"
 #include "ddcodec/encoder.h"
 #include "ddcodec/metrics.h"
@@ -130,6 +131,7 @@ INSTANTIATE_TEST_SUITE_P(AllKinds, CodecRoundTripTest, ::testing::ValuesIn(kAllK
 TEST(CodecTest, EncodingIsByteDeterministicAcrossThreadCounts) {
   const AnimatedMesh animation = Procedural(ProceduralKind::kCloth, 20);
   EncoderOptions options;
+  options.basis_size = 24;  // three blocks of columns for the self-check's solve
   options.threads = 1;
   const Result<EncodedStream> one = Encode(animation, options);
   options.threads = 2;
@@ -138,6 +140,9 @@ TEST(CodecTest, EncodingIsByteDeterministicAcrossThreadCounts) {
   ASSERT_TRUE(one.ok() && two.ok() && again.ok());
   EXPECT_EQ(one.value().bytes, two.value().bytes);
   EXPECT_EQ(two.value().bytes, again.value().bytes);
+  // The self-check solves its blocks of columns on the threads too: the same KG, bit for bit.
+  EXPECT_GT(one.value().stats.basis_size, 2 * codec::AnchoredSolver::kColumnsPerSolve);
+  EXPECT_EQ(one.value().stats.kg, two.value().stats.kg);
 }
 
 TEST(CodecTest, FrameRangeDecodeMatchesFullDecode) {
