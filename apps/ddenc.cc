@@ -128,10 +128,11 @@ std::string AssimpFormatsHelp() {
 int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   CLI::App app{
       "ddenc: encodes an animated mesh (a folder with one OBJ/PLY/OFF file per frame, all with\n"
-      "the same connectivity, or a .pc2 / .mdd point cache with --mesh giving the connectivity)\n"
-      "into one .ddm stream (-o - writes it to stdout; the summary then goes to stderr). Fixed "
-      "parameters come from a preset\n"
-      "(default: balanced) and the options below; with --target-bpfv, --target-kg or\n"
+      "the same connectivity; a .pc2 / .mdd point cache with --mesh giving the connectivity; a\n"
+      "glTF animation; or an FBX, Collada, ... scene read through Assimp) into one .ddm stream\n"
+      "(-o - writes it to stdout; the summary then goes to stderr). Frame times (glTF and\n"
+      "Assimp sample times, MDD times, or --fps) are stored with it. Fixed parameters come from\n"
+      "a preset (default: balanced) and the options below; with --target-bpfv, --target-kg or\n"
       "--target-sted, rate control searches the basis size, basis bits, anchor count and step\n"
       "for the least distortion at that rate (or the least rate at that distortion); options\n"
       "given explicitly are then held fixed."};
