@@ -144,26 +144,26 @@ void WriteGltfArrays(const std::string& path, const PositionsArray& positions,
   });
 }
 
-py::tuple ReadGltfFile(const std::string& path, const std::string& animation, double fps) {
-  GltfReadOptions options;
+// A scene file (glTF, or anything Assimp reads): both readers take an animation and an fps.
+template <typename Options>
+py::tuple ReadSceneFile(Result<AnimationReadResult> (*reader)(const std::string&, const Options&),
+                        const std::string& path, const std::string& animation, double fps) {
+  Options options;
   options.animation = animation;
   options.fps = fps;
   Result<AnimationReadResult> read = [&] {
     py::gil_scoped_release release;
-    return ReadGltfAnimation(path, options);
+    return reader(path, options);
   }();
   return ReadResultTuple(std::move(read));
 }
 
+py::tuple ReadGltfFile(const std::string& path, const std::string& animation, double fps) {
+  return ReadSceneFile(&ReadGltfAnimation, path, animation, fps);
+}
+
 py::tuple ReadAssimpFile(const std::string& path, const std::string& animation, double fps) {
-  AssimpReadOptions options;
-  options.animation = animation;
-  options.fps = fps;
-  Result<AnimationReadResult> read = [&] {
-    py::gil_scoped_release release;
-    return ReadAssimpAnimation(path, options);
-  }();
-  return ReadResultTuple(std::move(read));
+  return ReadSceneFile(&ReadAssimpAnimation, path, animation, fps);
 }
 
 py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t resolution,
