@@ -4,9 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 #include "base/frame_times.h"
+#include "bitstream/byte_io.h"
+#include "codec/integer_math_shared.h"
 #include "ddcodec/version.h"
 
 namespace ddc::codec {
@@ -19,9 +20,9 @@ std::string Number(double v) {
 }
 
 void AppendFloat64(std::string* out, double value) {
-  uint64_t bits;
-  std::memcpy(&bits, &value, sizeof bits);
-  for (int i = 0; i < 8; ++i) out->push_back(static_cast<char>((bits >> (8 * i)) & 0xFF));
+  uint8_t bytes[8];
+  bitstream::StoreLe64(DoubleToBits(value), bytes);
+  out->append(reinterpret_cast<const char*>(bytes), sizeof bytes);
 }
 
 // start + f * step as every decoder computes it, when that reproduces every time to a

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "codec/stream_metadata_shared.h"
 
-#include <cstring>
-
 #include "base/frame_names.h"
 #include "base/frame_times.h"
+#include "bitstream/byte_io.h"
+#include "codec/integer_math_shared.h"
 
 namespace ddc::codec {
 Result<std::vector<std::string>> FrameNamesFromMetadata(const bitstream::Metadata& metadata,
@@ -38,11 +38,7 @@ Result<std::vector<std::string>> FrameNamesFromMetadata(const bitstream::Metadat
 namespace {
 
 double LoadFloat64(const char* p) {
-  uint64_t bits = 0;
-  for (int i = 7; i >= 0; --i) bits = (bits << 8) | static_cast<unsigned char>(p[i]);
-  double value;
-  std::memcpy(&value, &bits, sizeof value);
-  return value;
+  return BitsToDouble(bitstream::LoadLe64(reinterpret_cast<const uint8_t*>(p)));
 }
 
 Status CorruptTimes(const std::string& problem) {
