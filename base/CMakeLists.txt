@@ -6,6 +6,7 @@ ddc_add_layer(NAME base SOURCES
   frame_names.cc
   frame_times.cc
   laplacian_kind.cc
+  mesh_attributes.cc
   natural_sort.cc
   parallel.cc
   status.cc)

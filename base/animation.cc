@@ -6,6 +6,7 @@
 
 #include "base/animation_storage.h"
 #include "base/frame_times.h"
+#include "base/mesh_attributes.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 
@@ -73,6 +74,10 @@ Status ValidateAnimation(const AnimationView& animation) {
                              std::to_string(animation.triangles[t]) + " out of range (" +
                              std::to_string(num_vertices) + " vertices)");
     }
+  }
+  if (animation.attributes != nullptr) {
+    DDC_RETURN_IF_ERROR(base::CheckMeshAttributes(*animation.attributes, animation.num_vertices,
+                                                  animation.triangles, animation.num_triangles));
   }
   const size_t num_floats = size_t{animation.num_frames} * num_vertices * 3;
   for (size_t i = 0; i < num_floats; ++i) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ddcodec/export.h"
+#include "ddcodec/mesh_attributes.h"
 #include "ddcodec/status.h"
 
 namespace ddc {
@@ -23,6 +24,8 @@ namespace ddc {
 //   frame_times: empty (no timing known), or one time per frame in seconds, finite and
 //                strictly increasing: when frame f is shown (e.g. a glTF sample time, an MDD
 //                frame time, or f / fps).
+//   attributes: polygons, texture coordinates, colours and face labels, the same in every frame
+//               (ddcodec/mesh_attributes.h); empty when the input had none.
 struct AnimatedMesh {
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
@@ -30,6 +33,7 @@ struct AnimatedMesh {
   std::vector<float> positions;
   std::vector<std::string> frame_names;
   std::vector<double> frame_times;
+  MeshAttributes attributes;
 
   size_t num_triangles() const { return triangles.size() / 3; }
   // Pointer to frame f's num_vertices x 3 positions. Precondition: f < num_frames.
@@ -50,6 +54,7 @@ struct AnimationView {
   const float* positions = nullptr;  // num_frames * num_vertices * 3 floats, frame-major
   const std::vector<std::string>* frame_names = nullptr;  // null: no names
   const std::vector<double>* frame_times = nullptr;       // null: no times
+  const MeshAttributes* attributes = nullptr;             // null: no attributes
 
   // Pointer to frame f's num_vertices x 3 positions. Precondition: f < num_frames.
   const float* frame(uint32_t f) const { return positions + size_t{f} * num_vertices * 3; }
@@ -67,19 +72,22 @@ inline AnimationView ViewOf(const AnimatedMesh& animation) {
   view.positions = animation.positions.data();
   view.frame_names = &animation.frame_names;
   view.frame_times = &animation.frame_times;
+  view.attributes = &animation.attributes;
   return view;
 }
 
 // Checks the invariants above: array sizes agree with the counts, at least one vertex,
 // frame and triangle, every index in range, every coordinate finite, frame_names empty or
-// of size num_frames, frame_times empty or of size num_frames, finite and strictly increasing.
+// of size num_frames, frame_times empty or of size num_frames, finite and strictly increasing,
+// and the attributes' rules (ddcodec/mesh_attributes.h: sizes, indices in range, polygons that
+// are the triangles' fans, colours and texture coordinates finite, colours in [0, 1]).
 // Returns kInvalidArgument naming the first violation (e.g. "frame 3, vertex 17: coordinate is
 // NaN"). Thread-safe; reads only its argument.
 DDC_EXPORT Status ValidateAnimation(const AnimatedMesh& animation);
 // The same rules and messages for a view, whose array sizes are the counts themselves: a null
 // triangles or positions pointer (with the nonzero counts a valid animation has) is
-// kInvalidArgument naming the pointer; frame_names (frame_times) null or empty means no names
-// (no times).
+// kInvalidArgument naming the pointer; frame_names (frame_times, attributes) null or empty means
+// no names (no times, no attributes).
 DDC_EXPORT Status ValidateAnimation(const AnimationView& animation);
 
 }  // namespace ddc
