@@ -19,7 +19,7 @@ inline constexpr uint8_t kContainerMagic[4] = {0x89, 'D', 'D', 'M'};
 // animation); 3 = the parameters chunk carries the mean trajectory's origin; 4 = the order
 // mode "vertex order kept, faces in the coder's order" (a header flag and a connectivity flag);
 // 5 = the metadata key frame_times. The container layout itself is the same in all five.
-inline constexpr uint16_t kContainerFormatVersion = 5;
+inline constexpr uint16_t kContainerFormatVersion = 6;
 
 // Header: magic[4], u16 version, u32 flags, u32 num_vertices, u32 num_triangles, u32 num_frames,
 // u32 basis_size, u64 XXH64(seed 0) of the preceding 26 bytes.

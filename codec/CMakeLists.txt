@@ -4,6 +4,7 @@
 ddc_add_layer(NAME codec_dec DEPENDS base bitstream pca laplacian connectivity SOURCES
   # shared
   anchored_solver_shared.cc
+  polygon_faces_shared.cc
   average_frame_shared.cc
   dd_weight_coding_shared.cc
   order_mode_shared.cc
@@ -12,6 +13,7 @@ ddc_add_layer(NAME codec_dec DEPENDS base bitstream pca laplacian connectivity S
   stream_parameters_shared.cc
   # decoder
   anchors_decoder.cc
+  attributes_decoder.cc
   average_frame_decoder.cc
   chunk_table_decoder.cc
   dd_weight_decoder.cc
@@ -24,6 +26,7 @@ ddc_add_layer(NAME codec_enc
   anchor_selection_encoder.cc
   point_grid_encoder.cc
   anchors_encoder.cc
+  attributes_encoder.cc
   average_frame_encoder.cc
   dd_weight_encoder.cc
   delta_quantizer_encoder.cc

@@ -17,6 +17,7 @@ enum class ChunkId : uint32_t {
   kAnchors = 5,       // required: anchor indices and their quantized coefficients
   kDeltas = 6,        // required: quantized δ-trajectories
   kMetadata = 7,      // skippable: frame names, encoder version and options
+  kAttributes = 8,    // skippable (version 6 on): polygons, texture coordinates, colours, labels
 };
 
 }  // namespace ddc::codec

@@ -20,7 +20,7 @@ constexpr KnownChunk kKnownChunks[] = {
     {ChunkId::kParameters, "parameters", true}, {ChunkId::kConnectivity, "connectivity", true},
     {ChunkId::kBasis, "basis", true},           {ChunkId::kLaplacian, "laplacian", true},
     {ChunkId::kAnchors, "anchors", true},       {ChunkId::kDeltas, "deltas", true},
-    {ChunkId::kMetadata, "metadata", false},
+    {ChunkId::kMetadata, "metadata", false},     {ChunkId::kAttributes, "attributes", false},
 };
 
 const KnownChunk* FindKnown(uint32_t id) {
@@ -61,8 +61,8 @@ bitstream::ContainerLimits ToContainerLimits(const DecoderLimits& limits) {
 }
 
 Status CheckChunkTable(const bitstream::ContainerView& view) {
-  // view.chunks holds known ids only, at most 7 distinct: the quadratic scan stops at the
-  // first repeat, so it never runs past 8 chunks.
+  // view.chunks holds known ids only, at most 8 distinct: the quadratic scan stops at the
+  // first repeat, so it never runs past 9 chunks.
   for (size_t i = 0; i < view.chunks.size(); ++i) {
     const bitstream::ChunkView& chunk = view.chunks[i];
     for (size_t j = 0; j < i; ++j) {

@@ -202,6 +202,14 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size,
     DDC_ASSIGN_OR_RETURN(model.frame_names, FrameNamesFromMetadata(metadata, F));
     DDC_ASSIGN_OR_RETURN(model.frame_times, FrameTimesFromMetadata(metadata, F));
   }
+  const bitstream::ChunkView* attributes_chunk =
+      view.Find(static_cast<uint32_t>(ChunkId::kAttributes));
+  if (attributes_chunk != nullptr && header.format_version >= 6) {
+    DDC_ASSIGN_OR_RETURN(model.attributes,
+                         InChunk(ChunkId::kAttributes,
+                                 DecodeAttributes(attributes_chunk->data, attributes_chunk->size,
+                                                  V, model.triangles)));
+  }
   return model;
 }
 
@@ -316,6 +324,24 @@ uint64_t SymbolLayerHash(const DecodedSymbols& symbols) {
   add(symbols.anchors.quantized_coefficients.data(),
       static_cast<size_t>(symbols.anchors.quantized_coefficients.size()) * sizeof(int32_t));
   add(symbols.deltas.data(), static_cast<size_t>(symbols.deltas.size()) * sizeof(int32_t));
+  if (symbols.attributes) {  // streams without the chunk hash as they did before version 6
+    const MeshAttributes& a = symbols.attributes->attributes;
+    const auto add_vector = [&add](const auto& v) {
+      add(v.data(), v.size() * sizeof(v[0]));
+    };
+    add_vector(symbols.attributes->triangles);
+    add_vector(a.polygon_sizes);
+    add_vector(a.texcoords);
+    add_vector(a.texcoord_indices);
+    add(&a.color_channels, sizeof a.color_channels);
+    add_vector(a.colors);
+    add_vector(a.face_groups);
+    add_vector(a.face_materials);
+    for (const auto* names : {&a.group_names, &a.material_names}) {
+      for (const std::string& name : *names) add(name.c_str(), name.size() + 1);
+    }
+    add(a.material_library.c_str(), a.material_library.size() + 1);
+  }
   const uint64_t hash = XXH64_digest(state);
   XXH64_freeState(state);
   return hash;
@@ -474,6 +500,7 @@ struct FrameDecoder::Model {
   std::vector<uint32_t> triangles;
   std::vector<std::string> frame_names;
   std::vector<double> frame_times;
+  MeshAttributes attributes;
   codec::DecodedModel model;
 };
 
@@ -496,7 +523,12 @@ Result<FrameDecoder> FrameDecoder::Open(const uint8_t* data, size_t size,
       }
       DDC_ASSIGN_OR_RETURN(model->model, std::move(reconstructed));
       model->num_frames = symbols.header.num_frames;
-      model->triangles = std::move(symbols.triangles);
+      if (symbols.attributes) {
+        model->triangles = std::move(symbols.attributes->triangles);
+        model->attributes = std::move(symbols.attributes->attributes);
+      } else {
+        model->triangles = std::move(symbols.triangles);
+      }
       model->frame_names = std::move(symbols.frame_names);
       model->frame_times = std::move(symbols.frame_times);
     }
@@ -513,6 +545,7 @@ uint32_t FrameDecoder::num_frames() const { return model_->num_frames; }
 const std::vector<uint32_t>& FrameDecoder::triangles() const { return model_->triangles; }
 const std::vector<std::string>& FrameDecoder::frame_names() const { return model_->frame_names; }
 const std::vector<double>& FrameDecoder::frame_times() const { return model_->frame_times; }
+const MeshAttributes& FrameDecoder::attributes() const { return model_->attributes; }
 
 Status FrameDecoder::DecodeFrames(uint32_t first_frame, uint32_t frame_count,
                                   float* positions) const {
@@ -540,6 +573,7 @@ Result<AnimatedMesh> FrameDecoder::Frames(uint32_t first_frame, uint32_t frame_c
     out.positions.resize(size_t{frame_count} * out.num_vertices * 3);
     DDC_RETURN_IF_ERROR(DecodeFrames(first_frame, frame_count, out.positions.data()));
     out.triangles = model_->triangles;
+    out.attributes = model_->attributes;
     if (!model_->frame_names.empty()) {
       out.frame_names.assign(model_->frame_names.begin() + first_frame,
                              model_->frame_names.begin() + first_frame + frame_count);

@@ -22,6 +22,7 @@
 #include "codec/anchor_selection_encoder.h"
 #include "codec/anchored_solver_shared.h"
 #include "codec/anchors_encoder.h"
+#include "codec/attributes_encoder.h"
 #include "codec/average_frame_encoder.h"
 #include "codec/chunk_ids_shared.h"
 #include "codec/dd_weight_encoder.h"
@@ -190,6 +191,7 @@ struct Model {
   uint32_t num_vertices = 0;
   uint32_t num_frames = 0;
   std::vector<uint8_t> connectivity_payload;
+  std::vector<uint8_t> attributes_payload;  // empty: no attributes chunk
   std::vector<uint8_t> basis_payload;
   uint64_t mean_bytes = 0;
   double mean_step = 0.0;
@@ -235,6 +237,17 @@ Result<Model> BuildModel(const AnimationView& input, const EncoderOptions& optio
   // included, must see them in the decoder's order), over the input's vertex numbering with
   // kVertices (positions need no permutation). Trajectories are gathered from the float input
   // in row blocks, never widened whole (V x 3F doubles would be twice the input again).
+  if (input.attributes != nullptr && !input.attributes->empty()) {
+    DecodedOrder order;
+    order.decoded_triangles = &view.triangles;
+    order.face_order = &connectivity.face_order;
+    order.vertex_order = &connectivity.vertex_order;
+    DDC_ASSIGN_OR_RETURN(AttributeEncoding attributes,
+                         EncodeAttributes(*input.attributes, input.num_vertices, input_triangles,
+                                          order, options.texcoord_bits, options.color_bits));
+    model.attributes_payload = std::move(attributes.payload);
+    model.stats.polygons_triangulated = attributes.polygons_triangulated;
+  }
   model.triangles =
       options.keep_order == OrderMode::kAll ? std::move(input_triangles) : view.triangles;
   const std::vector<uint32_t>& triangles = model.triangles;
@@ -427,6 +440,10 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
       writer.AddChunk(static_cast<uint32_t>(ChunkId::kDeltas), required, delta_payload));
   DDC_RETURN_IF_ERROR(
       writer.AddChunk(static_cast<uint32_t>(ChunkId::kMetadata), 0, metadata_payload));
+  if (!model.attributes_payload.empty()) {
+    DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kAttributes), 0,
+                                        model.attributes_payload));
+  }
   result.bytes = writer.Finish();
   timer.Lap("entropy_coding");
 
@@ -441,6 +458,9 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   AddSection(&stats, StreamSection::kAnchors, anchor_payload.size(), vertex_frames);
   AddSection(&stats, StreamSection::kDeltas, delta_payload.size(), vertex_frames);
   AddSection(&stats, StreamSection::kMetadata, metadata_payload.size(), vertex_frames);
+  if (!model.attributes_payload.empty()) {
+    AddSection(&stats, StreamSection::kAttributes, model.attributes_payload.size(), vertex_frames);
+  }
   uint64_t payload_bytes = 0;
   for (const auto& s : stats.sections) payload_bytes += s.bytes;
   AddSection(&stats, StreamSection::kContainer, result.bytes.size() - payload_bytes, vertex_frames);

@@ -33,6 +33,8 @@ const char* StreamSectionName(StreamSection section) {
       return "metadata";
     case StreamSection::kContainer:
       return "container";
+    case StreamSection::kAttributes:
+      return "attributes";
   }
   return "unknown";
 }
@@ -61,6 +63,8 @@ Status ValidateEncoderOptions(const EncoderOptions& o) {
   if (o.average_frame_bits < 4 || o.average_frame_bits > 24) {
     return OutOfRange("average_frame_bits", "in 4..24");
   }
+  if (o.texcoord_bits > 24) return OutOfRange("texcoord_bits", "0 (exact) or in 1..24");
+  if (o.color_bits < 1 || o.color_bits > 16) return OutOfRange("color_bits", "in 1..16");
   if (o.keep_order != OrderMode::kAll && o.keep_order != OrderMode::kVertices &&
       o.keep_order != OrderMode::kNone) {
     return OutOfRange("keep_order", "all, vertices or none");

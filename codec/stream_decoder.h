@@ -17,6 +17,7 @@
 #include "bitstream/container_shared.h"
 #include "codec/anchored_solver_shared.h"
 #include "codec/anchors_decoder.h"
+#include "codec/attributes_decoder.h"
 #include "codec/average_frame_shared.h"
 #include "codec/stream_parameters_shared.h"
 #include "ddcodec/decoder.h"
@@ -37,6 +38,8 @@ struct DecodedSymbols {
   Eigen::MatrixXi deltas;  // V x r
   std::vector<std::string> frame_names;
   std::vector<double> frame_times;  // seconds; empty when the stream stores none
+  // The attributes chunk (version 6 on), with the output triangles; absent without one.
+  std::optional<DecodedAttributes> attributes;
 };
 
 // Errors: as Decode() in ddcodec/decoder.h, except kNumericalFailure. Safe on untrusted input.

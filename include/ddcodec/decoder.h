@@ -83,14 +83,19 @@ DDC_EXPORT Result<std::vector<double>> ReadStreamFrameTimes(const uint8_t* data,
 
 // Decodes exactly one complete stream; trailing bytes are kCorruptData.
 // Returns positions frame-major (F x V x 3 floats) in encoder input units, triangles with 3
-// vertex indices per face, and the frame names and times stored by the encoder.
+// vertex indices per face, and the frame names, times and mesh attributes stored by the encoder.
+// With polygons (MeshAttributes::polygon_sizes) the triangles come as the polygons' fans, each
+// polygon's triangles together, polygons in the order of the connectivity's triangles (with
+// OrderMode::kAll: the input's polygons exactly, in their order and corner order; otherwise
+// each polygon a cyclic rotation of an input polygon).
 // Frames [first_frame, first_frame + frame_count) only are materialized when frame_count is
 // not ~0u (kInvalidArgument when the range exceeds the stream); the rest are never
 // computed.
 // Errors: kTruncated, kCorruptData (also for content that checksums cannot catch: a repeated
 // chunk, a known chunk with the wrong required flag, parameters outside docs/FORMAT.md's bounds,
 // a decoded coordinate that is not a finite float, zero frames, frame names the folder writer
-// would refuse, frame times that are not finite and increasing), kUnsupportedVersion,
+// would refuse, frame times that are not finite and increasing, attributes that break
+// docs/FORMAT.md's rules), kUnsupportedVersion,
 // kLimitExceeded (header exceeds `limits`), kNumericalFailure (the normal equations could not be
 // factored), kResourceExhausted. Safe on untrusted input: malformed data yields an error, never a
 // crash, abort or exception. Thread-safe: calls share no state.
@@ -122,6 +127,9 @@ class DDC_EXPORT FrameDecoder {
   const std::vector<std::string>& frame_names() const;
   // Times stored by the encoder (seconds, one per frame), or empty.
   const std::vector<double>& frame_times() const;
+  // The mesh's attributes (polygons, texture coordinates, colours, face labels) as the stream
+  // stores them, for triangles(); empty when it stores none (ddcodec/mesh_attributes.h).
+  const MeshAttributes& attributes() const;
 
   // Writes frames [first_frame, first_frame + frame_count) to `positions`, frame-major,
   // frame_count x V x 3 floats (the AnimatedMesh::positions layout).
@@ -130,7 +138,8 @@ class DDC_EXPORT FrameDecoder {
   // `positions` then holds garbage).
   Status DecodeFrames(uint32_t first_frame, uint32_t frame_count, float* positions) const;
 
-  // The same frames as an AnimatedMesh, with the triangles and the frames' names and times.
+  // The same frames as an AnimatedMesh, with the triangles, the attributes and the frames'
+  // names and times.
   // Errors: as above, and kResourceExhausted.
   Result<AnimatedMesh> Frames(uint32_t first_frame, uint32_t frame_count) const;
 

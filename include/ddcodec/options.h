@@ -58,6 +58,13 @@ struct EncoderOptions {
   // library does not expose the correspondence with the input.
   OrderMode keep_order = OrderMode::kVertices;
 
+  // The input's MeshAttributes (ddcodec/mesh_attributes.h), when it has any: bits per texture
+  // coordinate, 1..24, quantized over their bounding box (error at most half a step), or 0 to
+  // keep the float32 values exactly; bits per colour channel, 1..16 (8 restores 8-bit colours
+  // exactly). Polygons and face labels are always exact.
+  uint32_t texcoord_bits = 12;
+  uint32_t color_bits = 8;
+
   // Worker threads for encoding; 0 = hardware concurrency. The output bytes do not depend
   // on it.
   uint32_t threads = 0;
@@ -76,11 +83,12 @@ enum class StreamSection : int {
   kAnchors = 5,
   kDeltas = 6,
   kMetadata = 7,
-  kContainer = 8,  // framing and checksums
+  kContainer = 8,   // framing and checksums
+  kAttributes = 9,  // polygons, texture coordinates, colours and face labels
 };
 
 // "connectivity", "mean", "basis", "weights", "average_frame", "anchors", "deltas",
-// "metadata", "container"; "unknown" for any other value. Never null.
+// "metadata", "container", "attributes"; "unknown" for any other value. Never null.
 DDC_EXPORT const char* StreamSectionName(StreamSection section);
 
 // Where the bytes of a stream went.
@@ -114,6 +122,9 @@ struct EncodeStats {
                              // encoder decodes its own stream before returning it
   double dd_ridge_used = 0;  // DD: ridge actually applied (may exceed the request when the
                              // data are rank deficient)
+  // Input polygons the stream cannot rebuild as polygons (one with a repeated corner, or
+  // whose diagonal is also a side of other triangles): they decode as their triangles.
+  uint32_t polygons_triangulated = 0;
 };
 
 }  // namespace ddc

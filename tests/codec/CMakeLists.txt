@@ -1,6 +1,7 @@
 ddc_add_gtest(NAME codec_tests SOURCES
   anchor_selection_test.cc
   animation_test.cc
+  attributes_test.cc
   codec_roundtrip_test.cc
   coding_blocks_test.cc
   dd_weight_coding_test.cc
