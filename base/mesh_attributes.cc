@@ -29,10 +29,9 @@ Status CheckPolygons(const std::vector<uint32_t>& sizes, const uint32_t* triangl
       const uint32_t* previous = triangles + 3 * (first + k - 1);
       const uint32_t* current = previous + 3;
       if (current[0] != previous[0] || current[1] != previous[2]) {
-        return InvalidArgument("polygon " + std::to_string(p) + ": triangle " +
-                               std::to_string(first + k) +
-                               " does not continue the fan of the polygon's first triangle " +
-                               std::to_string(first));
+        return InvalidArgument(
+            "polygon " + std::to_string(p) + ": triangle " + std::to_string(first + k) +
+            " does not continue the fan of the polygon's first triangle " + std::to_string(first));
       }
     }
     first += n - 2;
@@ -109,8 +108,9 @@ Status CheckColors(const MeshAttributes& a, uint32_t num_vertices) {
   }
   for (size_t i = 0; i < a.colors.size(); ++i) {
     if (!(a.colors[i] >= 0.0f && a.colors[i] <= 1.0f)) {
-      return InvalidArgument("vertex " + std::to_string(i / a.color_channels) + ": colour channel " +
-                             std::to_string(i % a.color_channels) + " is outside [0, 1]");
+      return InvalidArgument("vertex " + std::to_string(i / a.color_channels) +
+                             ": colour channel " + std::to_string(i % a.color_channels) +
+                             " is outside [0, 1]");
     }
   }
   return OkStatus();
@@ -133,8 +133,8 @@ Status CheckMeshAttributes(const MeshAttributes& attributes, uint32_t num_vertic
   DDC_RETURN_IF_ERROR(CheckColors(attributes, num_vertices));
   DDC_RETURN_IF_ERROR(
       CheckLabels("group", attributes.face_groups, attributes.group_names, num_triangles));
-  DDC_RETURN_IF_ERROR(CheckLabels("material", attributes.face_materials,
-                                  attributes.material_names, num_triangles));
+  DDC_RETURN_IF_ERROR(
+      CheckLabels("material", attributes.face_materials, attributes.material_names, num_triangles));
   if (!IsValidLabelName(attributes.material_library)) {
     return InvalidArgument("material library name holds a control byte");
   }

@@ -30,8 +30,7 @@ Result<double> ReadF64(bitstream::ByteReader* in) {
   return BitsToDouble(bits);
 }
 
-Result<TexcoordParameters> ReadTexcoordParameters(bitstream::ByteReader* in,
-                                                  size_t num_corners) {
+Result<TexcoordParameters> ReadTexcoordParameters(bitstream::ByteReader* in, size_t num_corners) {
   TexcoordParameters p;
   DDC_ASSIGN_OR_RETURN(const uint64_t count, in->ReadVarint());
   DDC_FAIL_IF(count == 0 || count > num_corners, kCorruptData,
@@ -94,9 +93,8 @@ Result<std::vector<uint32_t>> DecodeLabels(bitstream::RangeDecoder* dec, size_t 
       continue;
     }
     const uint32_t label = model ? model->Decode(*dec) : dec->DecodeBits(raw_bits);
-    DDC_FAIL_IF(label >= num_names || (t > 0 && label == labels[t - 1]) || !dec->ok(),
-                kCorruptData, std::string(what) + " label of triangle " + std::to_string(t) +
-                                  " is invalid");
+    DDC_FAIL_IF(label >= num_names || (t > 0 && label == labels[t - 1]) || !dec->ok(), kCorruptData,
+                std::string(what) + " label of triangle " + std::to_string(t) + " is invalid");
     labels[t] = label;
   }
   return labels;
@@ -187,7 +185,8 @@ Result<std::vector<float>> DecodeColors(bitstream::RangeDecoder* dec, uint32_t n
 }
 
 // Labels and per-corner indices follow the output triangles (faces' fans).
-std::vector<uint32_t> PermuteLabels(const std::vector<uint32_t>& labels, const PolygonFaces& faces) {
+std::vector<uint32_t> PermuteLabels(const std::vector<uint32_t>& labels,
+                                    const PolygonFaces& faces) {
   std::vector<uint32_t> out(faces.source.size());
   for (size_t j = 0; j < out.size(); ++j) out[j] = labels[faces.source[j]];
   return out;
@@ -205,8 +204,7 @@ std::vector<uint32_t> PermuteCorners(const std::vector<uint32_t>& corners,
 
 }  // namespace
 
-Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size,
-                                           uint32_t num_vertices,
+Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size, uint32_t num_vertices,
                                            const std::vector<uint32_t>& triangles) {
   bitstream::ByteReader in(data, size);
   DDC_ASSIGN_OR_RETURN(const uint8_t content, in.ReadU8());
@@ -256,8 +254,8 @@ Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size,
   }
   std::vector<uint32_t> corner_texcoords;
   if (content & kHasTexcoords) {
-    DDC_RETURN_IF_ERROR(DecodeTexcoords(&dec, texcoords, num_vertices, triangles,
-                                        &corner_texcoords, &a.texcoords));
+    DDC_RETURN_IF_ERROR(
+        DecodeTexcoords(&dec, texcoords, num_vertices, triangles, &corner_texcoords, &a.texcoords));
   }
   if (content & kHasColors) {
     DDC_ASSIGN_OR_RETURN(a.colors, DecodeColors(&dec, num_vertices, color_channels, color_bits));
@@ -266,14 +264,14 @@ Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size,
   std::vector<uint32_t> groups;
   std::vector<uint32_t> materials;
   if (content & kHasGroups) {
-    DDC_ASSIGN_OR_RETURN(groups, DecodeLabels(&dec, num_triangles,
-                                              static_cast<uint32_t>(a.group_names.size()),
-                                              "group"));
+    DDC_ASSIGN_OR_RETURN(
+        groups,
+        DecodeLabels(&dec, num_triangles, static_cast<uint32_t>(a.group_names.size()), "group"));
   }
   if (content & kHasMaterials) {
-    DDC_ASSIGN_OR_RETURN(materials, DecodeLabels(&dec, num_triangles,
-                                                 static_cast<uint32_t>(a.material_names.size()),
-                                                 "material"));
+    DDC_ASSIGN_OR_RETURN(
+        materials, DecodeLabels(&dec, num_triangles, static_cast<uint32_t>(a.material_names.size()),
+                                "material"));
   }
   DDC_RETURN_IF_ERROR(dec.Finish());
 

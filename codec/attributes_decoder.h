@@ -25,8 +25,7 @@ struct DecodedAttributes {
 // outside its range, a coded value the rules exclude, flags that do not make fan polygons,
 // trailing or missing coded bytes), kTruncated (the payload ends inside a field). Safe on
 // untrusted input: allocation is proportional to the triangle count and the payload's size.
-Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size,
-                                           uint32_t num_vertices,
+Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size, uint32_t num_vertices,
                                            const std::vector<uint32_t>& triangles);
 
 }  // namespace ddc::codec

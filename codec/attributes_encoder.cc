@@ -38,7 +38,8 @@ Result<TriangleMap> MapTriangles(uint32_t num_vertices, const std::vector<uint32
   map.source.resize(num_triangles);
   map.rotation.resize(num_triangles);
   for (size_t j = 0; j < num_triangles; ++j) {
-    const uint32_t i = order.face_order->empty() ? static_cast<uint32_t>(j) : (*order.face_order)[j];
+    const uint32_t i =
+        order.face_order->empty() ? static_cast<uint32_t>(j) : (*order.face_order)[j];
     const uint32_t a[3] = {map.new_of_input[input[3 * size_t{i}]],
                            map.new_of_input[input[3 * size_t{i} + 1]],
                            map.new_of_input[input[3 * size_t{i} + 2]]};
@@ -126,8 +127,8 @@ std::vector<uint8_t> PolygonFlags(const MeshAttributes& attributes,
 }
 
 void EncodeTexcoords(const MeshAttributes& attributes, const TriangleMap& map,
-                     uint32_t num_vertices, const std::vector<uint32_t>& decoded,
-                     uint32_t bits, bitstream::ByteWriter* header, bitstream::RangeEncoder* enc) {
+                     uint32_t num_vertices, const std::vector<uint32_t>& decoded, uint32_t bits,
+                     bitstream::ByteWriter* header, bitstream::RangeEncoder* enc) {
   // Corner indices in decoded order, the table renumbered by first use.
   std::vector<uint32_t> corner(decoded.size());
   for (size_t j = 0; j < map.source.size(); ++j) {

@@ -20,7 +20,7 @@ constexpr KnownChunk kKnownChunks[] = {
     {ChunkId::kParameters, "parameters", true}, {ChunkId::kConnectivity, "connectivity", true},
     {ChunkId::kBasis, "basis", true},           {ChunkId::kLaplacian, "laplacian", true},
     {ChunkId::kAnchors, "anchors", true},       {ChunkId::kDeltas, "deltas", true},
-    {ChunkId::kMetadata, "metadata", false},     {ChunkId::kAttributes, "attributes", false},
+    {ChunkId::kMetadata, "metadata", false},    {ChunkId::kAttributes, "attributes", false},
 };
 
 const KnownChunk* FindKnown(uint32_t id) {

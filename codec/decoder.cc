@@ -207,8 +207,8 @@ Result<DecodedSymbols> DecodeSymbolsImpl(const uint8_t* data, size_t size,
   if (attributes_chunk != nullptr && header.format_version >= 6) {
     DDC_ASSIGN_OR_RETURN(model.attributes,
                          InChunk(ChunkId::kAttributes,
-                                 DecodeAttributes(attributes_chunk->data, attributes_chunk->size,
-                                                  V, model.triangles)));
+                                 DecodeAttributes(attributes_chunk->data, attributes_chunk->size, V,
+                                                  model.triangles)));
   }
   return model;
 }
@@ -326,9 +326,7 @@ uint64_t SymbolLayerHash(const DecodedSymbols& symbols) {
   add(symbols.deltas.data(), static_cast<size_t>(symbols.deltas.size()) * sizeof(int32_t));
   if (symbols.attributes) {  // streams without the chunk hash as they did before version 6
     const MeshAttributes& a = symbols.attributes->attributes;
-    const auto add_vector = [&add](const auto& v) {
-      add(v.data(), v.size() * sizeof(v[0]));
-    };
+    const auto add_vector = [&add](const auto& v) { add(v.data(), v.size() * sizeof(v[0])); };
     add_vector(symbols.attributes->triangles);
     add_vector(a.polygon_sizes);
     add_vector(a.texcoords);

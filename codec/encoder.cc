@@ -441,8 +441,8 @@ Result<EncodedStream> WriteStream(const Model& model, const EncoderOptions& opti
   DDC_RETURN_IF_ERROR(
       writer.AddChunk(static_cast<uint32_t>(ChunkId::kMetadata), 0, metadata_payload));
   if (!model.attributes_payload.empty()) {
-    DDC_RETURN_IF_ERROR(writer.AddChunk(static_cast<uint32_t>(ChunkId::kAttributes), 0,
-                                        model.attributes_payload));
+    DDC_RETURN_IF_ERROR(
+        writer.AddChunk(static_cast<uint32_t>(ChunkId::kAttributes), 0, model.attributes_payload));
   }
   result.bytes = writer.Finish();
   timer.Lap("entropy_coding");

@@ -42,9 +42,8 @@ bool BuildFan(const std::vector<uint32_t>& triangles, const CodedEdges& edges,
   uint32_t apex = 0;
   bool found = false;
   for (int c = 0; c < 3 && !found; ++c) {
-    found = std::all_of(group.begin(), group.end(), [&](uint32_t t) {
-      return Contains(&triangles[3 * size_t{t}], first[c]);
-    });
+    found = std::all_of(group.begin(), group.end(),
+                        [&](uint32_t t) { return Contains(&triangles[3 * size_t{t}], first[c]); });
     if (found) apex = first[c];
   }
   if (!found) return false;
@@ -85,8 +84,7 @@ bool BuildFan(const std::vector<uint32_t>& triangles, const CodedEdges& edges,
     if (position[i].first == position[i - 1].first) return false;  // not simple
   }
   auto index_of = [&](uint32_t vertex) {
-    const auto it =
-        std::lower_bound(position.begin(), position.end(), std::make_pair(vertex, 0u));
+    const auto it = std::lower_bound(position.begin(), position.end(), std::make_pair(vertex, 0u));
     return it->second;  // every triangle vertex is on the cycle: checked by the boundary count
   };
   fan->slot_triangle.assign(k, ~0u);
@@ -186,7 +184,8 @@ PolygonFaces BuildPolygonFaces(const std::vector<uint32_t>& triangles, const Cod
   faces.rotation.reserve(num_triangles);
   faces.face_of_triangle.assign(num_triangles, 0);
   auto emit = [&](uint32_t t, uint8_t r) {
-    for (uint32_t c = 0; c < 3; ++c) faces.triangles.push_back(triangles[3 * size_t{t} + (c + r) % 3]);
+    for (uint32_t c = 0; c < 3; ++c)
+      faces.triangles.push_back(triangles[3 * size_t{t} + (c + r) % 3]);
     faces.source.push_back(t);
     faces.rotation.push_back(r);
   };

@@ -70,7 +70,8 @@ AnimatedMesh DecoratedCloth() {
   }
   a.color_channels = 3;
   for (uint32_t v = 0; v < V; ++v) {
-    for (uint32_t k = 0; k < 3; ++k) a.colors.push_back(static_cast<float>((v * 37 + k * 91) % 256) / 255.0f);
+    for (uint32_t k = 0; k < 3; ++k)
+      a.colors.push_back(static_cast<float>((v * 37 + k * 91) % 256) / 255.0f);
   }
   a.group_names = {"even rows", "odd rows"};
   a.material_names = {"left", "right"};
@@ -106,8 +107,7 @@ RoundTrip EncodeDecode(const AnimatedMesh& animation, const EncoderOptions& opti
   EXPECT_TRUE(frames.ok());
   if (frames.ok()) {
     EXPECT_EQ(frames.value().triangles(), decoded.value().triangles);
-    EXPECT_EQ(frames.value().attributes().polygon_sizes,
-              decoded.value().attributes.polygon_sizes);
+    EXPECT_EQ(frames.value().attributes().polygon_sizes, decoded.value().attributes.polygon_sizes);
   }
   return {stream.value().stats, std::move(decoded).value()};
 }
@@ -134,9 +134,9 @@ std::vector<Face> Faces(const AnimatedMesh& m) {
     // The corner slots of the fan: corner 0 of the first triangle, then corner 1 and 2.
     std::vector<uint32_t> slots = {static_cast<uint32_t>(3 * first),
                                    static_cast<uint32_t>(3 * first + 1)};
-    for (uint32_t k = 0; k + 2 < n; ++k) slots.push_back(static_cast<uint32_t>(3 * (first + k) + 2));
-    const size_t start =
-        std::min_element(corners.begin(), corners.end()) - corners.begin();
+    for (uint32_t k = 0; k + 2 < n; ++k)
+      slots.push_back(static_cast<uint32_t>(3 * (first + k) + 2));
+    const size_t start = std::min_element(corners.begin(), corners.end()) - corners.begin();
     Face face;
     for (size_t c = 0; c < n; ++c) {
       const size_t i = (start + c) % n;
@@ -192,10 +192,9 @@ TEST(AttributesTest, OrderAllGivesBackTheInputsPolygonsAndLabelsExactly) {
   // Only the used coordinates are sent: rows 1..6 of the originals, rows 0..1 of the copies.
   EXPECT_EQ(a.texcoords.size() / 2, 6 * 7 + 2 * 7);
   EXPECT_EQ(r.stats.polygons_triangulated, 0u);
-  const auto section = std::find_if(r.stats.sections.begin(), r.stats.sections.end(),
-                                    [](const SectionSize& s) {
-                                      return s.id == StreamSection::kAttributes;
-                                    });
+  const auto section =
+      std::find_if(r.stats.sections.begin(), r.stats.sections.end(),
+                   [](const SectionSize& s) { return s.id == StreamSection::kAttributes; });
   ASSERT_NE(section, r.stats.sections.end());
   EXPECT_GT(section->bytes, 0u);
 }
@@ -247,8 +246,8 @@ TEST(AttributesTest, APolygonWhoseDiagonalIsNonManifoldComesBackAsTriangles) {
   // non-manifold: the stream cannot flag it, so the hexagon is given up; the rest survive.
   AnimatedMesh cloth = DecoratedCloth();
   MeshAttributes& a = cloth.attributes;
-  cloth.triangles.insert(cloth.triangles.end(), {GridVertex(2, 0), GridVertex(0, 0),
-                                                 GridVertex(6, 6)});
+  cloth.triangles.insert(cloth.triangles.end(),
+                         {GridVertex(2, 0), GridVertex(0, 0), GridVertex(6, 6)});
   a.polygon_sizes.push_back(3);
   a.texcoord_indices.insert(a.texcoord_indices.end(), {0, 0, 0});
   a.face_groups.push_back(0);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Golden streams of every format version that carries an animation (2 to 5): the decoder still
+// Golden streams of every format version that carries an animation (2 to 6): the decoder still
 // reads them, to the same integers (symbol-layer hash) and within tolerance of the reference
 // positions; the encoder writes the newest version's symbols again on this build's reference
 // platform.
@@ -25,7 +25,7 @@ std::vector<uint8_t> ReadBytes(const std::string& path) {
 }
 
 // The newest golden directory: what the encoder writes today.
-constexpr const char* kCurrentGoldenVersion = "v5";
+constexpr const char* kCurrentGoldenVersion = "v6";
 
 std::string GoldenDir(const std::string& version) {
   return ddc::testing::TestDataDir() + "/golden/" + version + "/";
@@ -50,7 +50,7 @@ class CodecGoldenTest : public ::testing::TestWithParam<const char*> {
 
 TEST_P(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
   // Older directories hold the streams of their day (version 4 added tube_dd_vertex_order,
-  // version 5 the two with frame times).
+  // version 5 the two with frame times, version 6 the two with attributes).
   if (std::string(GetParam()) == kCurrentGoldenVersion) {
     ASSERT_EQ(expected_.size(), ddc::testing::CodecGoldenStreams().size());
   }
@@ -81,6 +81,17 @@ TEST_P(CodecGoldenTest, EveryGoldenStreamDecodesToItsSymbolsAndReference) {
                                           ? e["frame_times"].get<std::vector<double>>()
                                           : std::vector<double>{};
     EXPECT_EQ(decoded.value().frame_times, times);
+    const MeshAttributes& a = decoded.value().attributes;
+    if (e.contains("attributes")) {
+      const auto& want = e["attributes"];
+      EXPECT_EQ(a.polygon_sizes.size(), want["polygons"].get<size_t>());
+      EXPECT_EQ(a.texcoords.size() / 2, want["texcoords"].get<size_t>());
+      EXPECT_EQ(a.color_channels, want["color_channels"].get<uint32_t>());
+      EXPECT_EQ(a.group_names.size(), want["groups"].get<size_t>());
+      EXPECT_EQ(a.material_names.size(), want["materials"].get<size_t>());
+    } else {
+      EXPECT_TRUE(a.empty());
+    }
     EXPECT_LE(std::sqrt(sum_sq / static_cast<double>(ref.size())), e["rmse"].get<double>());
   }
 }
@@ -121,7 +132,8 @@ TEST(CodecGoldenEncoderTest, SymbolLayerIsReproducedByTheEncoder) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest, ::testing::Values("v2", "v3", "v4", "v5"),
+INSTANTIATE_TEST_SUITE_P(FormatVersions, CodecGoldenTest,
+                         ::testing::Values("v2", "v3", "v4", "v5", "v6"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
                            return std::string(info.param);
                          });

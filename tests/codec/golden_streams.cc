@@ -32,6 +32,50 @@ AnimatedMesh SmallTubeAtListedTimes() {
   return tube;
 }
 
+// Attributes (format version 6 on): the tube's grid cells as quads where two consecutive
+// triangles form a fan, cylindrical texture coordinates with a seam (the last column's corners
+// use u = 1, not 0), colours, groups by triangle parity of the polygon index, two materials.
+AnimatedMesh SmallTubeWithAttributes() {
+  AnimatedMesh tube = SmallTube();
+  MeshAttributes& a = tube.attributes;
+  const size_t T = tube.num_triangles();
+  const uint32_t V = tube.num_vertices;
+  for (size_t t = 0; t < T;) {
+    const uint32_t* p = &tube.triangles[3 * t];
+    const bool quad = t + 1 < T && p[3] == p[0] && p[4] == p[2];
+    a.polygon_sizes.push_back(quad ? 4 : 3);
+    const auto polygon = static_cast<uint32_t>(a.polygon_sizes.size() - 1);
+    for (size_t k = 0; k < (quad ? 2u : 1u); ++k) {
+      a.face_groups.push_back(polygon % 2);
+      a.face_materials.push_back(t < T / 2 ? 0 : 1);
+    }
+    t += quad ? 2 : 1;
+  }
+  // Coordinate v: u from the vertex's index, copy V + v with u + 1 where a triangle wraps.
+  for (uint32_t copy = 0; copy < 2; ++copy) {
+    for (uint32_t v = 0; v < V; ++v) {
+      a.texcoords.push_back(static_cast<float>(v % 6) / 6.0f + static_cast<float>(copy));
+      a.texcoords.push_back(static_cast<float>(v) / static_cast<float>(V));
+    }
+  }
+  for (size_t t = 0; t < T; ++t) {
+    const uint32_t* p = &tube.triangles[3 * t];
+    const bool wraps = (p[0] % 6 == 0 || p[1] % 6 == 0 || p[2] % 6 == 0) &&
+                       (p[0] % 6 == 5 || p[1] % 6 == 5 || p[2] % 6 == 5);
+    for (int c = 0; c < 3; ++c)
+      a.texcoord_indices.push_back(wraps && p[c] % 6 == 0 ? V + p[c] : p[c]);
+  }
+  a.color_channels = 4;
+  for (uint32_t v = 0; v < V; ++v) {
+    for (uint32_t k = 0; k < 4; ++k)
+      a.colors.push_back(static_cast<float>((v * 29 + k * 67) % 256) / 255.0f);
+  }
+  a.group_names = {"even", "odd"};
+  a.material_names = {"skin", ""};
+  a.material_library = "tube.mtl";
+  return tube;
+}
+
 // Every option a golden stream depends on is spelled out, with the value it was generated
 // with: a later change of a library default must not change what these streams are.
 EncoderOptions With(LaplacianKind kind, OrderMode keep_order) {
@@ -45,7 +89,16 @@ EncoderOptions With(LaplacianKind kind, OrderMode keep_order) {
   o.dd_ridge = 1e-4;
   o.average_frame_bits = 14;
   o.keep_order = keep_order;
+  o.texcoord_bits = 12;
+  o.color_bits = 8;
   o.threads = 1;
+  return o;
+}
+
+EncoderOptions WithExactTexcoords(LaplacianKind kind, OrderMode keep_order) {
+  EncoderOptions o = With(kind, keep_order);
+  o.texcoord_bits = 0;
+  o.color_bits = 12;
   return o;
 }
 
@@ -70,6 +123,11 @@ std::vector<GoldenStream> CodecGoldenStreams() {
       {"tube_dd_uniform_times", &SmallTubeAt24Fps, With(LaplacianKind::kDd, OrderMode::kVertices)},
       {"tube_dd_listed_times", &SmallTubeAtListedTimes,
        With(LaplacianKind::kDd, OrderMode::kVertices)},
+      // Version 6 on: the attributes chunk, under the default order mode and under kAll.
+      {"tube_dd_attributes", &SmallTubeWithAttributes,
+       With(LaplacianKind::kDd, OrderMode::kVertices)},
+      {"tube_tutte_exact_attributes", &SmallTubeWithAttributes,
+       WithExactTexcoords(LaplacianKind::kTutte, OrderMode::kAll)},
   };
 }
 

@@ -14,6 +14,7 @@
 #include "bitstream/container_writer.h"
 #include "bitstream/metadata_encoder.h"
 #include "codec/anchors_encoder.h"
+#include "codec/chunk_table_decoder.h"
 #include "codec/integer_columns_encoder.h"
 #include "codec/integer_columns_shared.h"
 #include "codec/pipeline_shared.h"
@@ -106,7 +107,7 @@ HostileStream OverflowingFrames() {
 // A stream taken apart, every chunk copied.
 StreamParts PartsOf(const std::vector<uint8_t>& bytes) {
   Result<bitstream::ContainerView> view =
-      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, {1, 2, 3, 4, 5, 6, 7});
+      bitstream::ReadContainer(bytes.data(), bytes.size(), {}, codec::KnownChunkIds());
   Require(view.ok(), "container");
   StreamParts s;
   s.header = view.value().header;
@@ -235,6 +236,80 @@ void AddOrderFlagStreams(std::vector<HostileStream>* out) {
   }
 }
 
+// The small tube with one kind of attribute, encoded; its attributes chunk's payload to patch.
+StreamParts AttributeStreamParts(void (*decorate)(AnimatedMesh*)) {
+  ProceduralOptions options;
+  options.frames = 4;
+  options.resolution = 3;
+  Result<AnimatedMesh> animation = MakeProceduralAnimation(ProceduralKind::kTube, options);
+  Require(animation.ok(), "animation");
+  decorate(&animation.value());
+  EncoderOptions encoder;
+  encoder.laplacian = LaplacianKind::kTutte;
+  encoder.basis_size = 2;
+  encoder.threads = 1;
+  Result<EncodedStream> encoded = Encode(animation.value(), encoder);
+  Require(encoded.ok(), "encode: " + encoded.status().ToString());
+  StreamParts parts = PartsOf(encoded.value().bytes);
+  Require(parts.Find(codec::ChunkId::kAttributes) != nullptr, "attributes chunk");
+  return parts;
+}
+
+void AddColors(AnimatedMesh* m) {
+  m->attributes.color_channels = 3;
+  m->attributes.colors.assign(size_t{m->num_vertices} * 3, 0.5f);
+}
+void AddTexcoords(AnimatedMesh* m) {
+  for (uint32_t v = 0; v < m->num_vertices; ++v) {
+    m->attributes.texcoords.push_back(static_cast<float>(v) / static_cast<float>(m->num_vertices));
+    m->attributes.texcoords.push_back(0.25f);
+  }
+  m->attributes.texcoord_indices = m->triangles;
+}
+void AddGroups(AnimatedMesh* m) {
+  m->attributes.group_names = {"a", "b"};
+  for (size_t t = 0; t < m->num_triangles(); ++t) m->attributes.face_groups.push_back(t % 2);
+}
+
+HostileStream WithAttributePayload(const std::string& name, const std::string& message,
+                                   void (*decorate)(AnimatedMesh*),
+                                   void (*patch)(std::vector<uint8_t>*)) {
+  StreamParts s = AttributeStreamParts(decorate);
+  patch(&s.Find(codec::ChunkId::kAttributes)->payload);
+  return {name, s.Bytes(), message};
+}
+
+// Attributes chunks (format version 6) breaking docs/FORMAT.md's rules. Payload layouts:
+// colours [4][channels][bits][coded], texture coordinates [2][N][bits][4 x f64][coded],
+// groups [8][G][names][coded].
+void AddAttributeStreams(std::vector<HostileStream>* out) {
+  out->push_back(WithAttributePayload("attributes-unknown-content", "unknown or empty", &AddColors,
+                                      [](std::vector<uint8_t>* p) { (*p)[0] |= 0x40; }));
+  out->push_back(WithAttributePayload("attributes-colour-channels", "colour channels", &AddColors,
+                                      [](std::vector<uint8_t>* p) { (*p)[1] = 5; }));
+  out->push_back(WithAttributePayload("attributes-colour-bits", "colour bits", &AddColors,
+                                      [](std::vector<uint8_t>* p) { (*p)[2] = 17; }));
+  out->push_back(WithAttributePayload("attributes-trailing-byte", "range-coded", &AddColors,
+                                      [](std::vector<uint8_t>* p) { p->push_back(0); }));
+  out->push_back(WithAttributePayload("attributes-texcoord-count", "texture coordinate count",
+                                      &AddTexcoords, [](std::vector<uint8_t>* p) { (*p)[1] = 0; }));
+  out->push_back(WithAttributePayload("attributes-texcoord-bits", "texture coordinate bits",
+                                      &AddTexcoords,
+                                      [](std::vector<uint8_t>* p) { (*p)[2] = 25; }));
+  out->push_back(WithAttributePayload("attributes-texcoord-step", "origin or step", &AddTexcoords,
+                                      [](std::vector<uint8_t>* p) {
+                                        // step_u (after N, bits, two origins) = -1.0
+                                        const double minus_one = -1.0;
+                                        std::memcpy(p->data() + 3 + 16, &minus_one, 8);
+                                      }));
+  out->push_back(WithAttributePayload("attributes-group-name", "control byte", &AddGroups,
+                                      [](std::vector<uint8_t>* p) { (*p)[3] = '\n'; }));
+  // Polygons announced where the encoder sent none: the coded block no longer parses as the
+  // rules say (or flags make no fan), whichever the decoder meets first.
+  out->push_back(WithAttributePayload("attributes-polygon-bit", "attributes chunk", &AddGroups,
+                                      [](std::vector<uint8_t>* p) { (*p)[0] |= 1; }));
+}
+
 }  // namespace
 
 std::vector<HostileStream> CorruptHostileStreams() {
@@ -295,6 +370,7 @@ std::vector<HostileStream> CorruptHostileStreams() {
       WithFrameTimes("times-tiny-step", "times must increase", FrameTimesValue(0, {1e6, 1e-12})));
   out.push_back(BusyVertexStream());
   AddOrderFlagStreams(&out);
+  AddAttributeStreams(&out);
   return out;
 }
 

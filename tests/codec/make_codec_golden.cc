@@ -50,6 +50,15 @@ int main(int argc, char** argv) {
     if (!decoded.value().frame_times.empty()) {
       expected[golden.name]["frame_times"] = decoded.value().frame_times;
     }
+    // Version 6 on: what the attributes chunk holds (the symbol hash covers the values).
+    const ddc::MeshAttributes& a = decoded.value().attributes;
+    if (!a.empty()) {
+      expected[golden.name]["attributes"] = {{"polygons", a.polygon_sizes.size()},
+                                             {"texcoords", a.texcoords.size() / 2},
+                                             {"color_channels", a.color_channels},
+                                             {"groups", a.group_names.size()},
+                                             {"materials", a.material_names.size()}};
+    }
     std::printf("%s: %zu bytes, KG %.4f %%\n", golden.name.c_str(), bytes.size(),
                 stream.value().stats.kg);
   }

@@ -5,7 +5,7 @@ add_executable(decoder_only_tests decoder_only_test.cc)
 target_link_libraries(decoder_only_tests PRIVATE ddcodec::decoder GTest::gtest GTest::gtest_main
   nlohmann_json::nlohmann_json)
 target_compile_definitions(decoder_only_tests PRIVATE
-  DDC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/v5/")
+  DDC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/v6/")
 ddc_target_warnings(decoder_only_tests)
 gtest_discover_tests(decoder_only_tests PROPERTIES LABELS unit TIMEOUT 120)
 
