@@ -209,6 +209,12 @@ int ReadCommandLine(int argc, char** argv, CommandLine* line) {
   app.add_option("--average-frame-bits", options.average_frame_bits,
                  "mv-/cotan-average: bits per average-frame coordinate, 4..24")
       ->capture_default_str();
+  app.add_option("--uv-bits", options.texcoord_bits,
+                 "bits per texture coordinate, 1..24 (quantized over their range), or 0 to keep "
+                 "them exactly")
+      ->capture_default_str();
+  app.add_option("--color-bits", options.color_bits, "bits per vertex colour channel, 1..16")
+      ->capture_default_str();
   auto* keep_order_opt =
       app.add_option("--keep-order", line->keep_order_name,
                      "the input order the decoder gives back: all (vertices and faces), "
@@ -642,7 +648,9 @@ void PrintJson(const Request& request, const Input& input, const Encoding& encod
   j.Number("ridge_used", stats.dd_ridge_used);
   j.Integer("average_frame_bits", used.average_frame_bits);
   j.String("keep_order", ddc::OrderModeName(used.keep_order));
+  j.Integer("uv_bits", used.texcoord_bits).Integer("color_bits", used.color_bits);
   j.EndObject();
+  j.Integer("polygons_triangulated", stats.polygons_triangulated);
   j.Number("pca_kg", stats.pca_kg).Number("decoder_kg", stats.kg);
   j.Number("reference_diagonal", stats.reference_diagonal);
   j.Integer("unreferenced_vertices", stats.unreferenced_vertices);
@@ -729,6 +737,12 @@ void PrintText(const Request& request, const Input& input, const Encoding& encod
                  ddc::KeepsVertexOrder(request.options.keep_order)
                      ? ""
                      : "; STED not measured: the vertex order was not kept");
+  }
+  if (stats.polygons_triangulated > 0) {
+    std::fprintf(out,
+                 "  note: %u polygons cannot be rebuilt from the stream (a repeated corner, or a "
+                 "diagonal that more than two triangles share) and decode as their triangles\n",
+                 stats.polygons_triangulated);
   }
   std::fprintf(out, "  read %.2f s, encode %.2f s, write %.3f s\n", input.seconds, encoding.seconds,
                write_seconds);

@@ -28,8 +28,10 @@ using ddc::cli::Phase;
 
 // Decodes every frame, a block at a time, so that verifying needs the model but never the
 // whole animation; DecodeFrames also checks that every coordinate is finite.
+// *attributes receives the stream's mesh attributes.
 ddc::Status VerifyDecodes(const std::vector<uint8_t>& data,
-                          const ddc::cli::DecodeLimitOptions& limit_options) {
+                          const ddc::cli::DecodeLimitOptions& limit_options,
+                          ddc::MeshAttributes* attributes) {
   const ddc::Result<ddc::StreamInfo> info = ddc::PeekStreamInfo(data.data(), data.size());
   if (!info.ok()) return info.status();
   if (ddc::Status s = ddc::cli::CheckModelMemory(info.value(), limit_options); !s.ok()) return s;
@@ -37,6 +39,7 @@ ddc::Status VerifyDecodes(const std::vector<uint8_t>& data,
       ddc::FrameDecoder::Open(data.data(), data.size(), ddc::cli::ToDecoderLimits(limit_options));
   if (!decoder.ok()) return decoder.status();
   const ddc::FrameDecoder& d = decoder.value();
+  *attributes = d.attributes();
   const size_t frame_floats = size_t{d.num_vertices()} * 3;
   constexpr size_t kBlockFloats = size_t{1} << 21;  // 8 MiB of positions at a time
   const uint32_t per_block = static_cast<uint32_t>(
@@ -47,6 +50,22 @@ ddc::Status VerifyDecodes(const std::vector<uint8_t>& data,
     if (ddc::Status s = d.DecodeFrames(first, count, block.data()); !s.ok()) return s;
   }
   return ddc::OkStatus();
+}
+
+// "84 polygons, 94 texture coordinates, RGBA colours, 2 groups, 2 materials (tube.mtl)", or
+// "none stored".
+std::string AttributeSummary(const ddc::MeshAttributes& a) {
+  std::string out;
+  auto add = [&out](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+  if (!a.polygon_sizes.empty()) add(std::to_string(a.polygon_sizes.size()) + " polygons");
+  if (!a.texcoords.empty()) add(std::to_string(a.texcoords.size() / 2) + " texture coordinates");
+  if (a.color_channels != 0) add(a.color_channels == 4 ? "RGBA colours" : "RGB colours");
+  if (!a.group_names.empty()) add(std::to_string(a.group_names.size()) + " groups");
+  if (!a.material_names.empty()) add(std::to_string(a.material_names.size()) + " materials");
+  if (!a.material_library.empty()) {
+    add("material library " + ddc::cli::DisplayText(a.material_library));
+  }
+  return out.empty() ? "none stored" : out;
 }
 
 int Main(int argc, char** argv) {
@@ -81,9 +100,10 @@ int Main(int argc, char** argv) {
   const auto times = ddc::ReadStreamFrameTimes(data.data(), data.size());
   if (!times.ok()) return ddc::cli::Fail(kTool, times.status(), Phase::kReadStream);
   double decode_seconds = 0;
+  ddc::MeshAttributes attributes;
   if (verify) {
     const auto start = std::chrono::steady_clock::now();
-    const ddc::Status decoded = VerifyDecodes(data, limit_options);
+    const ddc::Status decoded = VerifyDecodes(data, limit_options, &attributes);
     if (!decoded.ok())
       return ddc::cli::Fail(kTool, ddc::cli::WithLimitHint(decoded), Phase::kReadStream);
     decode_seconds = ddc::cli::SecondsSince(start);
@@ -131,7 +151,17 @@ int Main(int argc, char** argv) {
     j.BeginObject().String("name", "end").Integer("offset", l.total_bytes - l.end_chunk_bytes);
     j.Integer("bytes", l.end_chunk_bytes).Number("bpfv", bpfv(l.end_chunk_bytes)).EndObject();
     j.EndArray();
-    if (verify) j.Bool("decoded", true).Number("decode_seconds", decode_seconds);
+    if (verify) {
+      j.Bool("decoded", true).Number("decode_seconds", decode_seconds);
+      j.BeginObject("attributes");
+      j.Integer("polygons", attributes.polygon_sizes.size());
+      j.Integer("texcoords", attributes.texcoords.size() / 2);
+      j.Integer("color_channels", attributes.color_channels);
+      j.Integer("groups", attributes.group_names.size());
+      j.Integer("materials", attributes.material_names.size());
+      j.String("material_library", attributes.material_library);
+      j.EndObject();
+    }
     j.EndObject();
     std::printf("%s\n", j.str().c_str());
     return 0;
@@ -179,6 +209,7 @@ int Main(int argc, char** argv) {
   }
   std::printf("  %-14s %10" PRIu64 " %10s %10" PRIu64 " %9.4f\n", "end",
               l.total_bytes - l.end_chunk_bytes, "-", l.end_chunk_bytes, bpfv(l.end_chunk_bytes));
+  if (verify) std::printf("  attributes: %s\n", AttributeSummary(attributes).c_str());
   std::printf(
       "  container verified (checksums)%s\n",
       verify ? (", decoded in " + std::to_string(decode_seconds).substr(0, 5) + " s").c_str() : "");
