@@ -246,7 +246,8 @@ Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size, uin
   }
 
   bitstream::RangeDecoder dec(in.current(), in.remaining());
-  const CodedEdges edges = FindCodedEdges(triangles);
+  // Without polygons no edge is coded and every triangle is its own face.
+  const CodedEdges edges = (content & kHasPolygons) ? FindCodedEdges(triangles) : CodedEdges{};
   std::vector<uint8_t> flags(edges.first.size(), 0);
   if (content & kHasPolygons) {
     bitstream::AdaptiveBitModel diagonal;
@@ -275,7 +276,8 @@ Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size, uin
   }
   DDC_RETURN_IF_ERROR(dec.Finish());
 
-  PolygonFaces faces = BuildPolygonFaces(triangles, edges, flags);
+  PolygonFaces faces = (content & kHasPolygons) ? BuildPolygonFaces(triangles, edges, flags)
+                                                : LoneTriangleFaces(triangles);
   DDC_FAIL_IF(!faces.invalid_groups.empty(), kCorruptData,
               "polygons: the triangles joined at triangle " +
                   std::to_string(faces.invalid_groups[0][0]) + " do not form a fan polygon");

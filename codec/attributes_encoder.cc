@@ -267,9 +267,10 @@ Result<AttributeEncoding> EncodeAttributes(const MeshAttributes& attributes, uin
   if (attributes.empty()) return result;
   const std::vector<uint32_t>& decoded = *order.decoded_triangles;
   DDC_ASSIGN_OR_RETURN(const TriangleMap map, MapTriangles(num_vertices, input_triangles, order));
-  const CodedEdges edges = FindCodedEdges(decoded);
   std::vector<uint8_t> flags;
+  CodedEdges edges;
   if (!attributes.polygon_sizes.empty()) {
+    edges = FindCodedEdges(decoded);
     flags = PolygonFlags(attributes, input_triangles, map, decoded, edges,
                          &result.polygons_triangulated);
   }

@@ -149,6 +149,18 @@ CodedEdges FindCodedEdges(const std::vector<uint32_t>& triangles) {
   return edges;
 }
 
+PolygonFaces LoneTriangleFaces(const std::vector<uint32_t>& triangles) {
+  const auto num_triangles = static_cast<uint32_t>(triangles.size() / 3);
+  PolygonFaces faces;
+  faces.sizes.assign(num_triangles, 3);
+  faces.triangles = triangles;
+  faces.source.resize(num_triangles);
+  std::iota(faces.source.begin(), faces.source.end(), 0u);
+  faces.rotation.assign(num_triangles, 0);
+  faces.face_of_triangle = faces.source;
+  return faces;
+}
+
 PolygonFaces BuildPolygonFaces(const std::vector<uint32_t>& triangles, const CodedEdges& edges,
                                const std::vector<uint8_t>& flags) {
   const auto num_triangles = static_cast<uint32_t>(triangles.size() / 3);

@@ -55,6 +55,9 @@ struct PolygonFaces {
 PolygonFaces BuildPolygonFaces(const std::vector<uint32_t>& triangles, const CodedEdges& edges,
                                const std::vector<uint8_t>& flags);
 
+// The faces of a triangle list without polygons: each triangle on its own, in order.
+PolygonFaces LoneTriangleFaces(const std::vector<uint32_t>& triangles);
+
 }  // namespace ddc::codec
 
 #endif  // DDC_CODEC_POLYGON_FACES_SHARED_H_

@@ -528,3 +528,85 @@ TEST(HostileStreamTest, ManyFramesInAFewHundredBytesAreRefusedCheaplyByAFrameLim
 
 }  // namespace
 }  // namespace ddc
+
+namespace ddc::test {
+namespace {
+
+// Every damaged byte and every truncation of a real attributes chunk (polygons, per-corner
+// texture coordinates with a seam, colours, groups), re-framed with valid checksums so the
+// payload decoder itself meets the damage: an error or some valid attributes, never a crash
+// (the sanitizer build runs this too).
+TEST(HostileStreamTest, DamagedAttributePayloadsDecodeOrFailCleanly) {
+  ProceduralOptions options;
+  options.frames = 4;
+  options.resolution = 3;
+  AnimatedMesh tube = MakeProceduralAnimation(ProceduralKind::kTube, options).value();
+  MeshAttributes& a = tube.attributes;
+  for (size_t t = 0; t < tube.num_triangles();) {
+    const uint32_t* p = &tube.triangles[3 * t];
+    const bool quad = t + 1 < tube.num_triangles() && p[3] == p[0] && p[4] == p[2];
+    a.polygon_sizes.push_back(quad ? 4 : 3);
+    t += quad ? 2 : 1;
+  }
+  for (uint32_t v = 0; v < 2 * tube.num_vertices; ++v) {
+    a.texcoords.insert(a.texcoords.end(), {0.01f * static_cast<float>(v), 0.5f});
+  }
+  for (size_t c = 0; c < tube.triangles.size(); ++c) {
+    a.texcoord_indices.push_back(tube.triangles[c] + (c % 7 == 0 ? tube.num_vertices : 0));
+  }
+  a.color_channels = 3;
+  a.colors.assign(size_t{tube.num_vertices} * 3, 0.25f);
+  a.group_names = {"a", "b", "c"};
+  for (size_t t = 0; t < tube.num_triangles(); ++t) a.face_groups.push_back(t % 3 == 0 ? 2 : 0);
+  ASSERT_TRUE(ValidateAnimation(tube).ok()) << ValidateAnimation(tube).ToString();
+  EncoderOptions encoder;
+  encoder.laplacian = LaplacianKind::kTutte;
+  encoder.basis_size = 2;
+  encoder.threads = 1;
+  encoder.keep_order = OrderMode::kVertices;
+  const Result<EncodedStream> stream = Encode(tube, encoder);
+  ASSERT_TRUE(stream.ok()) << stream.status().ToString();
+  const StreamParts parts = PartsOf(stream.value().bytes);
+  size_t chunk = 0;
+  while (parts.chunks[chunk].id != static_cast<uint32_t>(codec::ChunkId::kAttributes)) ++chunk;
+  const std::vector<uint8_t>& payload = parts.chunks[chunk].payload;
+  {
+    const Result<AnimatedMesh> intact =
+        Decode(stream.value().bytes.data(), stream.value().bytes.size());
+    ASSERT_TRUE(intact.ok());
+    EXPECT_FALSE(intact.value().attributes.polygon_sizes.empty());
+  }
+  size_t failures = 0;
+  size_t tries = 0;
+  auto attempt = [&](const std::vector<uint8_t>& damaged) {
+    StreamParts s = parts;
+    s.chunks[chunk].payload = damaged;
+    const std::vector<uint8_t> bytes = s.Bytes();
+    const Result<AnimatedMesh> decoded = Decode(bytes.data(), bytes.size());
+    ++tries;
+    if (!decoded.ok()) {
+      ++failures;
+      // A field running past the payload's end is kTruncated, as in the other payloads.
+      EXPECT_TRUE(decoded.status().code() == StatusCode::kCorruptData ||
+                  decoded.status().code() == StatusCode::kTruncated)
+          << decoded.status().ToString();
+    } else {
+      EXPECT_TRUE(ValidateAnimation(decoded.value()).ok());
+    }
+  };
+  for (size_t i = 0; i < payload.size(); ++i) {
+    for (const uint8_t mask : {uint8_t{0x01}, uint8_t{0x80}, uint8_t{0xff}}) {
+      std::vector<uint8_t> damaged = payload;
+      damaged[i] ^= mask;
+      attempt(damaged);
+    }
+  }
+  for (size_t n = 0; n < payload.size(); ++n) {
+    attempt(std::vector<uint8_t>(payload.begin(), payload.begin() + n));
+  }
+  // Most damage is caught; some flips only change a value (a colour, a label) validly.
+  EXPECT_GT(failures, tries / 2);
+}
+
+}  // namespace
+}  // namespace ddc::test

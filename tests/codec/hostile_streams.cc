@@ -104,7 +104,8 @@ HostileStream OverflowingFrames() {
   return {"overflowing-frames", s.Bytes(), "decoded coordinate is infinite"};
 }
 
-// A stream taken apart, every chunk copied.
+}  // namespace
+
 StreamParts PartsOf(const std::vector<uint8_t>& bytes) {
   Result<bitstream::ContainerView> view =
       bitstream::ReadContainer(bytes.data(), bytes.size(), {}, codec::KnownChunkIds());
@@ -116,6 +117,8 @@ StreamParts PartsOf(const std::vector<uint8_t>& bytes) {
   }
   return s;
 }
+
+namespace {
 
 // A vertex with more neighbours than a stream may hold (codec::kMaxVertexNeighbours), whose
 // solve would take minutes: a strip of V vertices is encoded (V - 2 triangles, every degree

@@ -35,6 +35,9 @@ struct StreamParts {
   void SetFrameTimesValue(const std::string& value);          // replaces the metadata chunk
 };
 
+// A stream taken apart, every chunk copied (throws std::runtime_error on an invalid container).
+StreamParts PartsOf(const std::vector<uint8_t>& bytes);
+
 // The parts of a real stream: a tube of 23 vertices, `frames` frames (default 4), r = 2,
 // Tutte Laplacian (no laplacian chunk), vertex order kept.
 StreamParts SmallStreamParts(uint32_t frames = 4);
