@@ -30,6 +30,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   pc2_format.cc
   ply_parser.cc
   point_cache_io.cc
+  polygon_attributes.cc
   procedural.cc
   sample_times.cc
   sampled_scene.cc

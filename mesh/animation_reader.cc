@@ -10,8 +10,10 @@
 #include <new>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
+#include "base/mesh_attributes.h"
 #include "base/natural_sort.h"
 #include "base/parallel.h"
 #include "base/status_builders.h"
@@ -128,6 +130,7 @@ Status ReadReference(FileKind kind, const std::string& path, FileBuffer* buffer,
   Status status = buffer->Read(path);
   if (!status.ok()) return status;
   frame->bytes = buffer->size();
+  frame->info.read_attributes = true;
   FaceSink sink = FaceSink::Storing(&frame->faces);
   status = ParseBuffer(kind, *buffer, path, &frame->positions, &sink, &frame->info);
   if (!status.ok()) return status;
@@ -173,6 +176,20 @@ void Triangulate(const FaceList& faces, std::vector<uint32_t>* triangles, uint64
       triangles->push_back(c[i + 1]);
     }
   }
+}
+
+// Frame 0's triangles and attributes into `animation` (num_vertices set).
+Status TriangulateReference(const std::string& path, ReferenceFrame* reference,
+                            AnimatedMesh* animation, uint64_t* num_split) {
+  Triangulate(reference->faces, &animation->triangles, num_split);
+  animation->attributes = TriangulateAttributes(reference->faces, animation->triangles,
+                                                std::move(reference->info.attributes));
+  // The parsers checked what the file could get wrong; this guards the conversion itself.
+  const Status status =
+      base::CheckMeshAttributes(animation->attributes, animation->num_vertices,
+                                animation->triangles.data(), animation->num_triangles());
+  if (!status.ok()) return Status(StatusCode::kInternal, path + ": " + status.message());
+  return OkStatus();
 }
 
 void FillReport(const ReferenceFrame& reference, const AnimatedMesh& animation, uint64_t num_split,
@@ -284,7 +301,8 @@ Result<AnimationReadResult> ReadFolder(const std::string& dir, const ReadOptions
   if (!status.ok()) return status;
 
   uint64_t num_split = 0;
-  Triangulate(reference.faces, &animation.triangles, &num_split);
+  status = TriangulateReference(files[0].path, &reference, &animation, &num_split);
+  if (!status.ok()) return status;
   uint64_t total_bytes = 0;
   for (uint64_t b : bytes) total_bytes += b;
   FillReport(reference, animation, num_split, total_bytes, &result.report);
@@ -309,7 +327,8 @@ Result<AnimationReadResult> ReadFile(const std::string& path) {
   animation.positions = std::move(reference.positions);
   animation.frame_names = {p.stem().string()};
   uint64_t num_split = 0;
-  Triangulate(reference.faces, &animation.triangles, &num_split);
+  status = TriangulateReference(path, &reference, &animation, &num_split);
+  if (!status.ok()) return status;
   FillReport(reference, animation, num_split, reference.bytes, &result.report);
   return result;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ddcodec/animation_io.h"
+#include "ddcodec/mesh_attributes.h"
 #include "ddcodec/status.h"
 
 namespace ddc::mesh {
@@ -55,9 +56,33 @@ class FaceSink {
   std::string mismatch_;
 };
 
+// Frame 0's attributes as a parser finds them, polygon by polygon; the reader turns them into
+// MeshAttributes (per triangle) once the polygons are triangulated. Every member may be empty.
+struct ParsedAttributes {
+  std::vector<float> texcoords;  // (u, v) pairs, in file order
+  // Per polygon corner, back to back like FaceList::corners: an index into texcoords. Empty
+  // when the file has no per-corner texture coordinates.
+  std::vector<uint32_t> corner_texcoords;
+  // PLY vertex "u v" (or "s t", "texture_u texture_v"): texcoords holds one pair per vertex
+  // and a corner's texture coordinate is its vertex's; corner_texcoords stays empty.
+  bool per_vertex_texcoords = false;
+  uint32_t color_channels = 0;  // 0, 3 or 4
+  std::vector<float> colors;    // per vertex, in [0, 1]
+  // Per polygon: an index into the names (OBJ g or o, usemtl); empty when the file has none.
+  std::vector<uint32_t> polygon_groups;
+  std::vector<std::string> group_names;
+  std::vector<uint32_t> polygon_materials;
+  std::vector<std::string> material_names;
+  std::string material_library;
+};
+
 // What a parser reports besides positions and faces.
 struct ParsedFileInfo {
   MeshFormat format = MeshFormat::kObj;  // for PLY, the encoding found in the header
+  // Set by the caller for frame 0: the parser then fills `attributes` (and checks them: texture
+  // coordinate indices, colour ranges). Other frames leave it false and skip attributes.
+  bool read_attributes = false;
+  ParsedAttributes attributes;
 };
 
 // Each parser reads the whole buffer [data, data + size) (data[size] must be readable; the
@@ -72,6 +97,16 @@ Status ParsePly(const char* data, size_t size, const std::string& name,
                 std::vector<float>* positions, FaceSink* faces, ParsedFileInfo* info);
 Status ParseOff(const char* data, size_t size, const std::string& name,
                 std::vector<float>* positions, FaceSink* faces, ParsedFileInfo* info);
+
+// Frame 0's attributes per triangle (MeshAttributes) for `triangles`, the fan triangulation
+// (c0 ci ci+1) of `faces` in polygon order; polygon_sizes is filled when a face has more than 3
+// corners. `parsed` must be the attributes read with `faces` (indices already checked).
+MeshAttributes TriangulateAttributes(const FaceList& faces, const std::vector<uint32_t>& triangles,
+                                     ParsedAttributes&& parsed);
+
+// The PLY colour encoding, shared by the reader and the writer so a uchar colour read and
+// written back is the same byte: channel k of 0..255 is k / 255 in float32.
+inline float ColorFromByte(uint32_t k) { return static_cast<float>(k) / 255.0f; }
 
 // The parse error every text format reports: "<file>:<line>: <what>", kInvalidArgument.
 inline Status LineError(const std::string& name, uint32_t line, const std::string& what) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Object File Format (Geomview), ASCII: an optional "OFF" header (prefixes ST, C, N accepted:
 // their extra per-vertex values are ignored), a line "V F [E]", V vertex lines "x y z ...",
-// F face lines "n i0 ... i(n-1) [color]" with 0-based indices. '#' starts a comment; blank
+// F face lines "n i0 ... i(n-1) [color]" with 0-based indices (polygons kept: the reader
+// records their sizes; colours, per vertex or per face, are not read). '#' starts a comment; blank
 // lines are skipped. 4OFF / nOFF (other dimensions) and binary OFF are refused.
 #include <cstdint>
 #include <string>
@@ -15,6 +16,7 @@ namespace ddc::mesh {
 Status ParseOff(const char* data, size_t size, const std::string& name,
                 std::vector<float>* positions, FaceSink* faces, ParsedFileInfo* info) {
   info->format = MeshFormat::kOff;
+  info->attributes = ParsedAttributes();  // polygons only: the reader takes them from the faces
   positions->clear();
   const char* p = data;
   const char* const end = data + size;

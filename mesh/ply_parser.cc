@@ -2,7 +2,11 @@
 // PLY (Turk 1994; the format as documented with the original ply library): an ASCII header
 // declaring elements and their properties, then the data in ASCII or in binary of either byte
 // order. We take x, y, z of the "vertex" element and the "vertex_indices" (or "vertex_index")
-// list of the "face" element; every other element and property is skipped.
+// list of the "face" element; for frame 0 (info->read_attributes) also the vertex texture
+// coordinates ("u v", "s t" or "texture_u texture_v") and colours ("red green blue [alpha]",
+// uchar / 255 or float and double as they are, in [0, 1]) and the face list "texcoord" (2 floats
+// per corner, as MeshLab writes it). Every other element and property is skipped.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -97,8 +101,13 @@ std::vector<std::string_view> SplitWords(std::string_view line) {
 class PlyParser {
  public:
   PlyParser(const char* data, size_t size, const std::string& name, std::vector<float>* positions,
-            FaceSink* faces)
-      : data_(data), end_(data + size), name_(name), positions_(positions), faces_(faces) {}
+            FaceSink* faces, ParsedAttributes* attributes)
+      : data_(data),
+        end_(data + size),
+        name_(name),
+        positions_(positions),
+        faces_(faces),
+        attributes_(attributes) {}
 
   Status Parse(ParsedFileInfo* info) {
     Status status = ParseHeader();
@@ -114,8 +123,14 @@ class PlyParser {
         info->format = MeshFormat::kPlyBinaryBigEndian;
         break;
     }
-    if (header_.encoding == Encoding::kAscii) return ParseAsciiBody();
-    return ParseBinaryBody();
+    status = header_.encoding == Encoding::kAscii ? ParseAsciiBody() : ParseBinaryBody();
+    if (!status.ok() || attributes_ == nullptr) return status;
+    // Per-corner texture coordinates, when the faces have them, win over per-vertex ones.
+    if (attributes_->corner_texcoords.empty() && !vertex_texcoords_.empty()) {
+      attributes_->texcoords = std::move(vertex_texcoords_);
+      attributes_->per_vertex_texcoords = true;
+    }
+    return OkStatus();
   }
 
  private:
@@ -213,15 +228,65 @@ class PlyParser {
     }
   }
 
+  // Where an item's scalar goes: x y z, u v, red green blue alpha.
+  enum Slot { kX, kY, kZ, kU, kV, kRed, kGreen, kBlue, kAlpha, kNumSlots };
+
   // Roles of the properties of the elements we read.
   struct Roles {
     int x = -1, y = -1, z = -1;  // vertex element
     int indices = -1;            // face element
+    int texcoords = -1;          // face element, attributes only
+    std::vector<int> slots;      // per property: its Slot, or -1 (skipped)
+    bool has_uv = false;
+    uint32_t color_channels = 0;                         // 0, 3 or 4
+    bool color_bytes[4] = {false, false, false, false};  // uchar 0..255, else float 0..1
   };
+
+  // The attribute roles of the vertex element's properties (frame 0 only).
+  void FindVertexAttributeRoles(const PlyElement& element, Roles* roles) const {
+    auto find = [&](const char* name) {
+      for (size_t i = 0; i < element.properties.size(); ++i) {
+        if (!element.properties[i].is_list && element.properties[i].name == name) {
+          return static_cast<int>(i);
+        }
+      }
+      return -1;
+    };
+    static constexpr const char* kUvNames[][2] = {
+        {"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}};
+    for (const auto& names : kUvNames) {
+      const int u = find(names[0]);
+      const int v = find(names[1]);
+      if (u >= 0 && v >= 0) {
+        roles->slots[u] = kU;
+        roles->slots[v] = kV;
+        roles->has_uv = true;
+        break;
+      }
+    }
+    // Colours of type uchar (0..255), float or double (0..1); other types are skipped.
+    static constexpr const char* kColorNames[4] = {"red", "green", "blue", "alpha"};
+    int color[4];
+    for (int k = 0; k < 4; ++k) {
+      color[k] = find(kColorNames[k]);
+      if (color[k] < 0) continue;
+      const PlyType type = element.properties[color[k]].type;
+      if (type == PlyType::kUint8) {
+        roles->color_bytes[k] = true;
+      } else if (type != PlyType::kFloat32 && type != PlyType::kFloat64) {
+        color[k] = -1;
+      }
+    }
+    if (color[0] < 0 || color[1] < 0 || color[2] < 0) return;
+    roles->color_channels = color[3] >= 0 ? 4 : 3;
+    for (uint32_t k = 0; k < roles->color_channels; ++k) roles->slots[color[k]] = kRed + k;
+  }
 
   Status FindRoles(const PlyElement& element, bool* is_vertex, bool* is_face, Roles* roles) {
     *is_vertex = element.name == "vertex";
     *is_face = element.name == "face";
+    roles->slots.assign(element.properties.size(), -1);
+    if (*is_vertex && attributes_ != nullptr) FindVertexAttributeRoles(element, roles);
     for (size_t i = 0; i < element.properties.size(); ++i) {
       const PlyProperty& prop = element.properties[i];
       const int index = static_cast<int>(i);
@@ -229,6 +294,9 @@ class PlyParser {
         if (prop.name == "x") roles->x = index;
         if (prop.name == "y") roles->y = index;
         if (prop.name == "z") roles->z = index;
+      }
+      if (*is_face && prop.is_list && prop.name == "texcoord" && attributes_ != nullptr) {
+        roles->texcoords = index;
       }
       if (*is_face && prop.is_list &&
           (prop.name == "vertex_indices" || prop.name == "vertex_index")) {
@@ -248,6 +316,10 @@ class PlyParser {
         return Status(StatusCode::kInvalidArgument,
                       name_ + ": 'vertex' element lacks property x, y or z");
       }
+      roles->slots[roles->x] = kX;
+      roles->slots[roles->y] = kY;
+      roles->slots[roles->z] = kZ;
+      if (attributes_ != nullptr) attributes_->color_channels = roles->color_channels;
     }
     if (*is_face) {
       if (seen_face_) {
@@ -262,14 +334,55 @@ class PlyParser {
     return OkStatus();
   }
 
-  Status AddPolygon(uint32_t line, const char* at) {
+  // An error in an item: at its line (ASCII) or byte (binary, line 0).
+  Status ItemError(uint32_t line, const char* at, const std::string& what) const {
+    return line != 0 ? LineError(line, what) : ByteError(at, what);
+  }
+
+  // The face item just read: its polygon and, with a texcoord list, one pair per corner.
+  Status FinishFace(const Roles& roles, uint32_t line, const char* at) {
     if (polygon_.size() < 3) {
-      const std::string what =
-          "face has " + std::to_string(polygon_.size()) + " vertices, at least 3 are needed";
-      return line != 0 ? LineError(line, what) : ByteError(at, what);
+      return ItemError(
+          line, at,
+          "face has " + std::to_string(polygon_.size()) + " vertices, at least 3 are needed");
     }
     if (!faces_->Add(polygon_.data(), static_cast<uint32_t>(polygon_.size()), line)) {
-      return line != 0 ? LineError(line, faces_->Mismatch()) : ByteError(at, faces_->Mismatch());
+      return ItemError(line, at, faces_->Mismatch());
+    }
+    if (roles.texcoords < 0) return OkStatus();
+    if (face_texcoords_.size() != 2 * polygon_.size()) {
+      return ItemError(line, at,
+                       "face " + std::to_string(faces_->count() - 1) + " has " +
+                           std::to_string(face_texcoords_.size()) + " texcoord values for " +
+                           std::to_string(polygon_.size()) + " corners (2 per corner)");
+    }
+    for (size_t c = 0; c < polygon_.size(); ++c) {
+      attributes_->corner_texcoords.push_back(
+          static_cast<uint32_t>(attributes_->texcoords.size() / 2));
+      attributes_->texcoords.push_back(face_texcoords_[2 * c]);
+      attributes_->texcoords.push_back(face_texcoords_[2 * c + 1]);
+    }
+    return OkStatus();
+  }
+
+  // The vertex item just read (values_ by Slot): its position, texture coordinate, colour.
+  Status FinishVertex(const Roles& roles, uint32_t line, const char* at) {
+    positions_->insert(positions_->end(), values_, values_ + 3);
+    if (roles.has_uv)
+      vertex_texcoords_.insert(vertex_texcoords_.end(), values_ + kU, values_ + kV + 1);
+    for (uint32_t k = 0; k < roles.color_channels; ++k) {
+      const float read = values_[kRed + k];
+      float value = read;
+      if (roles.color_bytes[k]) {  // ASCII text may hold any number: outside 0..255 is refused
+        value = read >= 0.0f && read <= 255.0f ? ColorFromByte(static_cast<uint32_t>(read)) : -1.0f;
+      }
+      if (!(value >= 0.0f && value <= 1.0f)) {
+        static constexpr const char* kNames[4] = {"red", "green", "blue", "alpha"};
+        return ItemError(line, at,
+                         "vertex " + std::to_string(positions_->size() / 3 - 1) + ": colour '" +
+                             kNames[k] + "' is outside [0, 1]");
+      }
+      attributes_->colors.push_back(value);
     }
     return OkStatus();
   }
@@ -327,8 +440,9 @@ class PlyParser {
       }
       if (is_vertex) positions_->reserve(static_cast<size_t>(element.count) * 3);
       for (uint64_t item = 0; item < element.count; ++item) {
-        float xyz[3] = {0, 0, 0};
+        std::fill(values_, values_ + kNumSlots, 0.0f);
         polygon_.clear();
+        face_texcoords_.clear();
         for (size_t k = 0; k < element.properties.size(); ++k) {
           const PlyProperty& prop = element.properties[k];
           const int role = static_cast<int>(k);
@@ -338,8 +452,19 @@ class PlyParser {
             if (!s.ok()) return s;
             if (n < 0) return LineError(line, "negative list length");
             const bool indices = is_face && role == roles.indices;
+            const bool texcoords = is_face && role == roles.texcoords;
             for (int64_t i = 0; i < n; ++i) {
-              if (indices) {
+              if (texcoords) {
+                if (!next_token()) return LineError(line, "unexpected end of file in a list");
+                const char* token = p;
+                float value = 0.0f;
+                const NumberError error = ParseFloat(p, end_, &value);
+                if (error != NumberError::kOk) {
+                  return LineError(line, std::string("texcoord: ") + NumberErrorText(error) +
+                                             ", found " + TokenForMessage(token, end_));
+                }
+                face_texcoords_.push_back(value);
+              } else if (indices) {
                 int64_t index = 0;
                 s = read_integer(&index, "a vertex index");
                 if (!s.ok()) return s;
@@ -357,7 +482,7 @@ class PlyParser {
           if (!next_token()) {
             return LineError(line, "unexpected end of file in element '" + element.name + "'");
           }
-          if (is_vertex && (role == roles.x || role == roles.y || role == roles.z)) {
+          if (roles.slots[role] >= 0) {
             const char* token = p;
             float value = 0.0f;
             const NumberError error = ParseFloat(p, end_, &value);
@@ -365,16 +490,14 @@ class PlyParser {
               return LineError(line, std::string(NumberErrorText(error)) + ", found " +
                                          TokenForMessage(token, end_));
             }
-            xyz[role == roles.x ? 0 : (role == roles.y ? 1 : 2)] = value;
+            values_[roles.slots[role]] = value;
           } else {
             p = token_end();
           }
         }
-        if (is_vertex) positions_->insert(positions_->end(), xyz, xyz + 3);
-        if (is_face) {
-          Status s = AddPolygon(line, p);
-          if (!s.ok()) return s;
-        }
+        Status s = is_vertex ? FinishVertex(roles, line, p)
+                             : (is_face ? FinishFace(roles, line, p) : OkStatus());
+        if (!s.ok()) return s;
       }
     }
     return OkStatus();
@@ -476,8 +599,9 @@ class PlyParser {
       }
       if (is_vertex) positions_->reserve(static_cast<size_t>(element.count) * 3);
       for (uint64_t item = 0; item < element.count; ++item) {
-        float xyz[3] = {0, 0, 0};
+        std::fill(values_, values_ + kNumSlots, 0.0f);
         polygon_.clear();
+        face_texcoords_.clear();
         const char* item_start = p;
         for (size_t k = 0; k < element.properties.size(); ++k) {
           const PlyProperty& prop = element.properties[k];
@@ -503,6 +627,12 @@ class PlyParser {
                 }
                 polygon_.push_back(static_cast<uint32_t>(index));
               }
+            } else if (is_face && role == roles.texcoords) {
+              for (int64_t i = 0; i < n; ++i, p += value_size) {
+                const float value = LoadCoordinate(prop.type, p);
+                if (!std::isfinite(value)) return ByteError(p, "texcoord value is not finite");
+                face_texcoords_.push_back(value);
+              }
             } else {
               p += static_cast<size_t>(n) * value_size;
             }
@@ -512,22 +642,20 @@ class PlyParser {
           if (static_cast<size_t>(end_ - p) < value_size) {
             return ByteError(p, "unexpected end of data in element '" + element.name + "'");
           }
-          if (is_vertex && (role == roles.x || role == roles.y || role == roles.z)) {
+          if (roles.slots[role] >= 0) {
             const float value = LoadCoordinate(prop.type, p);
             if (std::isnan(value)) return ByteError(p, "coordinate is NaN");
             if (std::isinf(value)) {
               return ByteError(p, prop.type == PlyType::kFloat64 ? "coordinate out of float32 range"
                                                                  : "coordinate is infinite");
             }
-            xyz[role == roles.x ? 0 : (role == roles.y ? 1 : 2)] = value;
+            values_[roles.slots[role]] = value;
           }
           p += value_size;
         }
-        if (is_vertex) positions_->insert(positions_->end(), xyz, xyz + 3);
-        if (is_face) {
-          Status s = AddPolygon(0, item_start);
-          if (!s.ok()) return s;
-        }
+        Status s = is_vertex ? FinishVertex(roles, 0, item_start)
+                             : (is_face ? FinishFace(roles, 0, item_start) : OkStatus());
+        if (!s.ok()) return s;
       }
     }
     return OkStatus();
@@ -545,10 +673,14 @@ class PlyParser {
   const std::string& name_;
   std::vector<float>* positions_;
   FaceSink* faces_;
+  ParsedAttributes* attributes_;  // null: attributes are not read (frames after the first)
   PlyHeader header_;
   bool seen_vertex_ = false;
   bool seen_face_ = false;
   std::vector<uint32_t> polygon_;
+  float values_[kNumSlots] = {};       // the current vertex's scalars, by Slot
+  std::vector<float> face_texcoords_;  // the current face's texcoord list
+  std::vector<float> vertex_texcoords_;
 };
 
 }  // namespace
@@ -556,7 +688,9 @@ class PlyParser {
 Status ParsePly(const char* data, size_t size, const std::string& name,
                 std::vector<float>* positions, FaceSink* faces, ParsedFileInfo* info) {
   positions->clear();
-  PlyParser parser(data, size, name, positions, faces);
+  info->attributes = ParsedAttributes();
+  PlyParser parser(data, size, name, positions, faces,
+                   info->read_attributes ? &info->attributes : nullptr);
   return parser.Parse(info);
 }
 

@@ -85,14 +85,33 @@ struct ReadOptions {
 //   files in natural order of their names without the extension ("2.obj" before "10.obj";
 //   digit runs compare by value, see NaturalLess); frame_names = those names.
 //   Per file: OBJ "v" lines (x y z, further values ignored) and "f" lines (1-based or negative
-//   relative indices, "a/b/c" forms accepted; vt/vn/vp/g/o/s/usemtl/mtllib/l/p and comments
-//   ignored); PLY ascii, binary_little_endian or binary_big_endian with a "vertex" element
-//   (properties x, y, z of any scalar type) and a "face" element (list "vertex_indices" or
-//   "vertex_index"), other elements and properties skipped; OFF (also COFF/NOFF/STOFF-style
+//   relative indices, "a/b/c" forms accepted; vn/vp/s/l/p and comments ignored); PLY ascii,
+//   binary_little_endian or binary_big_endian with a "vertex" element (properties x, y, z of
+//   any scalar type) and a "face" element (list "vertex_indices" or "vertex_index"), other
+//   elements and properties skipped but those named below; OFF (also COFF/NOFF/STOFF-style
 //   headers with extra per-vertex values ignored). Coordinates are converted to float32 with
 //   correct rounding. Polygons with n > 3 corners are fan-triangulated (c0 ci ci+1), the same
 //   way in every frame. Frame 0 defines the connectivity: every other frame must have the same
 //   vertex count and the same face list (same polygons, same corner order).
+//   Attributes (animation.attributes, ddcodec/mesh_attributes.h) come from frame 0's file
+//   alone; later frames' attributes are neither read nor compared:
+//     polygon_sizes: when a face has more than 3 corners (every format).
+//     OBJ: "vt u [v]" (v 0 when missing, w ignored) and the faces' "a/ta[/na]" references
+//       (1-based or negative, relative to the vt lines so far) give texcoords (the vt table as
+//       read) and texcoord_indices; a face must give a texture coordinate at all of its corners
+//       or at none, and a file's faces all or none (both are errors naming the line); vt lines
+//       no face uses are dropped. "g name ..." gives the groups (its words joined by one space;
+//       "g" alone and faces before the first g: "default"); without any "g", "o" lines give
+//       them the same way. "usemtl name" gives the materials (faces before the first: name "");
+//       the first "mtllib" the material library. Names in order of first use, each once; a name
+//       holding a control byte is an error. Files without g/o (usemtl) have no group (material)
+//       labels. OBJ "v x y z r g b" colours are not read.
+//     PLY: vertex "u v", "s t" or "texture_u texture_v" (any scalar type) give a per-vertex
+//       texture map; a face list "texcoord" (2 values per corner, MeshLab's) a per-corner one,
+//       which wins over the per-vertex one; vertex "red green blue [alpha]" of type uchar
+//       (k / 255) or float / double (as they are, in [0, 1]: else an error naming the vertex)
+//       give the colours (of other types they are skipped).
+//     OFF: polygons only (COFF colours are not read).
 // Errors (each message names the file, and the line for text parse errors):
 //   kIoError: missing folder, not a folder, unreadable file.
 //   kInvalidArgument: empty folder or no mesh files, mixed extensions, parse error, index out
@@ -188,16 +207,15 @@ DDC_EXPORT Result<PointCacheFormat> PointCacheFormatForPath(const std::string& p
 
 // Reads an animation from a point cache (format from cache_path's extension, see
 // PointCacheFormatForPath) and the base mesh file mesh_path (anything ReadMeshFile reads),
-// which gives the connectivity; its own positions are not used. frame_names is empty (caches
-// store none). PC2: signature "POINTCACHE2\0", version 1, then the point and sample counts;
-// MDD: frame and point counts, then one time per frame (a file one frame longer than that,
-// as Blender's exporter writes, has a rest frame first, which is skipped). The stored start
-// frame, sample rate
-// and times are only checked to be finite. frame_times: MDD's times when they increase (else
-// empty: some exporters write zeros); empty for PC2, whose start and rate count frames at a
-// rate it does not store. report is the base mesh's, with num_frames and
-// bytes_read (both files) of the whole animation. The cache is read whole into memory once
-// before its positions are copied out (peak about twice the positions' size).
+// which gives the connectivity and the attributes; its own positions are not used. frame_names
+// is empty (caches store none). PC2: signature "POINTCACHE2\0", version 1, then the point and
+// sample counts; MDD: frame and point counts, then one time per frame (a file one frame longer
+// than that, as Blender's exporter writes, has a rest frame first, which is skipped). The
+// stored start frame, sample rate and times are only checked to be finite. frame_times: MDD's times
+// when they increase (else empty: some exporters write zeros); empty for PC2, whose start and rate
+// count frames at a rate it does not store. report is the base mesh's, with num_frames and
+// bytes_read (both files) of the whole animation. The cache is read whole into memory once before
+// its positions are copied out (peak about twice the positions' size).
 // Errors (each names the file concerned):
 //   kIoError: a file is missing or unreadable.
 //   kInvalidArgument: cache_path's extension is not .pc2 / .mdd; ReadMeshFile's errors for

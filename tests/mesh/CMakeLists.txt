@@ -6,6 +6,7 @@ ddc_add_gtest(NAME mesh_tests SOURCES
   off_reader_test.cc
   topology_report_test.cc
   round_trip_test.cc
+  attribute_io_test.cc
   bad_input_test.cc
   procedural_test.cc
   write_mesh_file_test.cc

@@ -63,7 +63,7 @@ TEST(ObjReaderTest, TriangulatesEveryFrameTheSameWay) {
   EXPECT_EQ(read.value().animation.frame(2)[2], 2.0f);
 }
 
-TEST(ObjReaderTest, IgnoresTexturesNormalsGroupsMaterialsAndComments) {
+TEST(ObjReaderTest, SkipsNormalsSmoothingLinesPointsAndComments) {
   TempDir dir;
   const auto read = ReadText(dir, "full.obj",
                              "# a comment\n"
@@ -83,12 +83,29 @@ TEST(ObjReaderTest, IgnoresTexturesNormalsGroupsMaterialsAndComments) {
                              "\n"
                              "   \t\n"
                              "f 1/1/1 2/2/1 3/3/1\n"
-                             "f 1//1 3//1 2//1\n"
+                             "f 1/1/1 3/3/1 2/2/1\n"
                              "f 3/3 2/2 1/1 # comment after a face\n");
   ASSERT_TRUE(read.ok()) << read.status().ToString();
-  EXPECT_EQ(read.value().animation.num_vertices, 3u);
-  EXPECT_EQ(read.value().animation.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 1, 2, 1, 0}));
-  EXPECT_EQ(read.value().animation.positions, (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
+  const AnimatedMesh& a = read.value().animation;
+  EXPECT_EQ(a.num_vertices, 3u);
+  EXPECT_EQ(a.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 1, 2, 1, 0}));
+  EXPECT_EQ(a.positions, (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}));
+  // "g group1 group2" names one group; "o" is not used when the file has a "g".
+  EXPECT_EQ(a.attributes.group_names, (std::vector<std::string>{"group1 group2"}));
+  EXPECT_EQ(a.attributes.face_groups, (std::vector<uint32_t>{0, 0, 0}));
+  EXPECT_EQ(a.attributes.material_names, (std::vector<std::string>{"red"}));
+  EXPECT_EQ(a.attributes.material_library, "scene.mtl");
+  EXPECT_EQ(a.attributes.texcoord_indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 1, 2, 1, 0}));
+  EXPECT_TRUE(a.attributes.polygon_sizes.empty());
+  EXPECT_TRUE(a.attributes.colors.empty());  // OBJ "v x y z r g b" colours are not read
+}
+
+TEST(ObjReaderTest, NormalOnlyCornersCarryNoTextureCoordinates) {
+  TempDir dir;
+  const auto read = ReadText(dir, "normals.obj",
+                             "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_TRUE(read.value().animation.attributes.empty());  // the vt no face uses is dropped
 }
 
 TEST(ObjReaderTest, ResolvesNegativeIndicesAndFacesBeforeVertices) {

@@ -49,7 +49,7 @@ std::string BinaryPly(bool big_endian) {
                   "element face 2\n"
                   "property list uchar ushort vertex_indices\n"
                   "property uchar flags\n"
-                  "property list uchar float texcoord\n"
+                  "property list uchar float weights\n"
                   "end_header\n";
   for (int v = 0; v < 4; ++v) {
     Put(&s, kPositions[3 * v], big_endian);
