@@ -321,7 +321,7 @@ int Main(int argc, char** argv) {
     }
     written = ddc::cli::WriteFolderAtomically(output, force, [&](const std::string& temp) {
       return ddc::WriteAnimationFolder(decoder.num_vertices(), count, decoder.triangles(),
-                                       frame_names, produce, temp, destination.mesh_format,
+                                       frame_names, {}, produce, temp, destination.mesh_format,
                                        write_options);
     });
   });

@@ -13,6 +13,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   animation_writer.cc
   face_sink.cc
   file_buffer.cc
+  frame_format.cc
   glb_writer.cc
   gltf_accessor.cc
   gltf_draco.cc

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,169 +17,21 @@
 #include <vector>
 
 #include "base/frame_names.h"
+#include "base/mesh_attributes.h"
 #include "base/parallel.h"
 #include "base/status_builders.h"
 #include "ddcodec/animation_io.h"
 #include "mesh/copy_frames.h"
+#include "mesh/frame_format.h"
 
 namespace ddc::mesh {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr bool kHostLittleEndian =
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-    false;
-#else
-    true;
-#endif
-
 // The system's text for an errno value (thread-safe, unlike std::strerror).
 std::string ErrnoText(int error) {
   return std::error_code(error, std::generic_category()).message();
-}
-
-// Shortest decimal that reads back to exactly this float (std::to_chars without precision).
-void AppendFloat(std::string* out, float value) {
-  char buffer[32];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out->append(buffer, r.ptr);
-}
-
-void AppendUint(std::string* out, uint64_t value) {
-  char buffer[24];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out->append(buffer, r.ptr);
-}
-
-template <typename T>
-void AppendBinary(std::string* out, T value, bool little_endian) {
-  unsigned char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  if (little_endian != kHostLittleEndian) {
-    for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
-  }
-  out->append(reinterpret_cast<const char*>(bytes), sizeof(T));
-}
-
-void AppendVertexLines(const float* xyz, uint32_t num_vertices, const char* prefix,
-                       std::string* out) {
-  for (uint32_t v = 0; v < num_vertices; ++v, xyz += 3) {
-    out->append(prefix);
-    AppendFloat(out, xyz[0]);
-    out->push_back(' ');
-    AppendFloat(out, xyz[1]);
-    out->push_back(' ');
-    AppendFloat(out, xyz[2]);
-    out->push_back('\n');
-  }
-}
-
-void FormatObj(const AnimatedMesh& animation, uint32_t f, std::string* out) {
-  AppendVertexLines(animation.frame(f), animation.num_vertices, "v ", out);
-  const std::vector<uint32_t>& t = animation.triangles;
-  for (size_t i = 0; i < t.size(); i += 3) {
-    out->append("f ");
-    AppendUint(out, uint64_t{t[i]} + 1);
-    out->push_back(' ');
-    AppendUint(out, uint64_t{t[i + 1]} + 1);
-    out->push_back(' ');
-    AppendUint(out, uint64_t{t[i + 2]} + 1);
-    out->push_back('\n');
-  }
-}
-
-void FormatOff(const AnimatedMesh& animation, uint32_t f, std::string* out) {
-  out->append("OFF\n");
-  AppendUint(out, animation.num_vertices);
-  out->push_back(' ');
-  AppendUint(out, animation.num_triangles());
-  out->append(" 0\n");
-  AppendVertexLines(animation.frame(f), animation.num_vertices, "", out);
-  const std::vector<uint32_t>& t = animation.triangles;
-  for (size_t i = 0; i < t.size(); i += 3) {
-    out->append("3 ");
-    AppendUint(out, t[i]);
-    out->push_back(' ');
-    AppendUint(out, t[i + 1]);
-    out->push_back(' ');
-    AppendUint(out, t[i + 2]);
-    out->push_back('\n');
-  }
-}
-
-// scalars: null, or num_vertices values written as "property float <scalar_name>".
-void FormatPly(const AnimatedMesh& animation, uint32_t f, MeshFormat format, std::string* out,
-               const float* scalars = nullptr, const std::string& scalar_name = "") {
-  const bool ascii = format == MeshFormat::kPlyAscii;
-  const bool little = format == MeshFormat::kPlyBinaryLittleEndian;
-  const bool wide_indices = animation.num_vertices > 0x7fffffffu;
-  out->append("ply\nformat ");
-  out->append(ascii ? "ascii" : (little ? "binary_little_endian" : "binary_big_endian"));
-  out->append(" 1.0\ncomment written by ddcodec\nelement vertex ");
-  AppendUint(out, animation.num_vertices);
-  out->append("\nproperty float x\nproperty float y\nproperty float z\n");
-  if (scalars != nullptr) {
-    out->append("property float ");
-    out->append(scalar_name);
-    out->push_back('\n');
-  }
-  out->append("element face ");
-  AppendUint(out, animation.num_triangles());
-  out->append(wide_indices ? "\nproperty list uchar uint vertex_indices\nend_header\n"
-                           : "\nproperty list uchar int vertex_indices\nend_header\n");
-  const std::vector<uint32_t>& t = animation.triangles;
-  if (ascii && scalars != nullptr) {
-    const float* xyz = animation.frame(f);
-    for (uint32_t v = 0; v < animation.num_vertices; ++v) {
-      for (int k = 0; k < 3; ++k) {
-        AppendFloat(out, xyz[size_t{v} * 3 + k]);
-        out->push_back(' ');
-      }
-      AppendFloat(out, scalars[v]);
-      out->push_back('\n');
-    }
-  } else if (ascii) {
-    AppendVertexLines(animation.frame(f), animation.num_vertices, "", out);
-  }
-  if (ascii) {
-    for (size_t i = 0; i < t.size(); i += 3) {
-      out->append("3 ");
-      AppendUint(out, t[i]);
-      out->push_back(' ');
-      AppendUint(out, t[i + 1]);
-      out->push_back(' ');
-      AppendUint(out, t[i + 2]);
-      out->push_back('\n');
-    }
-    return;
-  }
-  const float* xyz = animation.frame(f);
-  for (uint32_t v = 0; v < animation.num_vertices; ++v) {
-    for (int k = 0; k < 3; ++k) AppendBinary(out, xyz[size_t{v} * 3 + k], little);
-    if (scalars != nullptr) AppendBinary(out, scalars[v], little);
-  }
-  for (size_t i = 0; i < t.size(); i += 3) {
-    out->push_back(3);
-    for (int k = 0; k < 3; ++k) AppendBinary(out, t[i + k], little);
-  }
-}
-
-void FormatFrame(const AnimatedMesh& animation, uint32_t f, MeshFormat format, std::string* out) {
-  out->clear();
-  switch (format) {
-    case MeshFormat::kObj:
-      FormatObj(animation, f, out);
-      break;
-    case MeshFormat::kOff:
-      FormatOff(animation, f, out);
-      break;
-    case MeshFormat::kPlyAscii:
-    case MeshFormat::kPlyBinaryLittleEndian:
-    case MeshFormat::kPlyBinaryBigEndian:
-      FormatPly(animation, f, format, out);
-      break;
-  }
 }
 
 Status WriteWholeFile(const std::string& path, const std::string& bytes) {
@@ -260,6 +111,7 @@ struct FolderFrames {
   uint32_t num_frames = 0;
   const std::vector<uint32_t>* triangles = nullptr;
   const std::vector<std::string>* frame_names = nullptr;
+  const MeshAttributes* attributes = nullptr;
   const FrameProducer* produce = nullptr;
 };
 
@@ -278,6 +130,9 @@ Status CheckFolderFrames(const FolderFrames& frames) {
   probe.triangles = *frames.triangles;
   probe.positions.assign(size_t{frames.num_vertices} * 3, 0.0f);
   Status status = ValidateAnimation(probe);
+  if (!status.ok()) return status;
+  status = base::CheckMeshAttributes(*frames.attributes, frames.num_vertices,
+                                     frames.triangles->data(), frames.triangles->size() / 3);
   if (!status.ok()) return status;
   return base::CheckFrameNames(*frames.frame_names);
 }
@@ -334,30 +189,31 @@ Status WriteFolder(const FolderFrames& frames, const std::string& dir, MeshForma
 
   const std::string extension = std::string(".") + MeshFormatExtension(format);
   const unsigned threads = EffectiveThreads(options.threads, frames.num_frames);
-  // Per worker: one frame (as a one-frame animation, for the formatters) and its bytes.
-  std::vector<AnimatedMesh> scratch(threads);
+  FileLayout layout;
+  PlanFileLayout(frames.num_vertices, *frames.triangles, *frames.attributes, format, &layout);
+  // Per worker: one frame's positions and its bytes.
+  std::vector<std::vector<float>> scratch(threads);
   std::vector<std::string> buffers(threads);
-  for (AnimatedMesh& one : scratch) {
-    one.num_vertices = frames.num_vertices;
-    one.num_frames = 1;
-    one.triangles = *frames.triangles;
-    one.positions.resize(size_t{frames.num_vertices} * 3);
-  }
+  for (std::vector<float>& positions : scratch) positions.resize(size_t{frames.num_vertices} * 3);
   status = ParallelFor(frames.num_frames, threads, [&](size_t item, unsigned worker) -> Status {
     const uint32_t f = static_cast<uint32_t>(item);
     const std::string name =
         frames.frame_names->empty() ? NumberedName(f, frames.num_frames) : (*frames.frame_names)[f];
-    AnimatedMesh& one = scratch[worker];
-    Status produced = (*frames.produce)(f, one.positions.data());
+    std::vector<float>& positions = scratch[worker];
+    Status produced = (*frames.produce)(f, positions.data());
     if (!produced.ok()) return produced;
-    for (size_t i = 0; i < one.positions.size(); ++i) {
-      if (!std::isfinite(one.positions[i])) {
+    for (size_t i = 0; i < positions.size(); ++i) {
+      if (!std::isfinite(positions[i])) {
         return Status(StatusCode::kInvalidArgument, "frame " + std::to_string(f) + ", vertex " +
                                                         std::to_string(i / 3) +
                                                         ": coordinate is not finite");
       }
     }
-    FormatFrame(one, 0, format, &buffers[worker]);
+    FrameData frame;
+    frame.num_vertices = frames.num_vertices;
+    frame.positions = positions.data();
+    frame.attributes = frames.attributes;
+    FormatFrame(frame, layout, format, &buffers[worker]);
     return WriteWholeFile((temp / (name + extension)).string(), buffers[worker]);
   });
   if (!status.ok()) {
@@ -449,13 +305,19 @@ Status WriteOneFile(const AnimatedMesh& animation, uint32_t frame, const std::st
   const fs::path target(path);
   if (fs::exists(target, ec) && !overwrite) return IoError(path + " exists (not overwritten)");
   if (fs::is_directory(target, ec)) return IoError(path + " is a folder");
-  std::string bytes;
-  if (ply) {
-    FormatPly(animation, frame, format, &bytes, scalars.empty() ? nullptr : scalars.data(),
-              scalar_name);
-  } else {
-    FormatFrame(animation, frame, format, &bytes);
+  FileLayout layout;
+  PlanFileLayout(animation.num_vertices, animation.triangles, animation.attributes, format,
+                 &layout);
+  FrameData data;
+  data.num_vertices = animation.num_vertices;
+  data.positions = animation.frame(frame);
+  data.attributes = &animation.attributes;
+  if (!scalars.empty()) {
+    data.scalars = scalars.data();
+    data.scalar_name = scalar_name;
   }
+  std::string bytes;
+  FormatFrame(data, layout, format, &bytes);
   const std::string temp = path + ".tmp-" + std::to_string(::getpid());
   Status status = WriteWholeFile(temp, bytes);
   if (!status.ok()) {
@@ -491,14 +353,15 @@ Status WriteAnimationFolder(const AnimatedMesh& animation, const std::string& di
   const Status valid = ValidateAnimation(animation);
   if (!valid.ok()) return valid;
   return WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
-                              animation.frame_names, mesh::CopyFramesOf(animation), dir, format,
-                              options);
+                              animation.frame_names, animation.attributes,
+                              mesh::CopyFramesOf(animation), dir, format, options);
 }
 
 Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,
                             const std::vector<uint32_t>& triangles,
                             const std::vector<std::string>& frame_names,
-                            const FrameProducer& produce, const std::string& dir, MeshFormat format,
+                            const MeshAttributes& attributes, const FrameProducer& produce,
+                            const std::string& dir, MeshFormat format,
                             const WriteOptions& options) {
   try {
     mesh::FolderFrames frames;
@@ -506,6 +369,7 @@ Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,
     frames.num_frames = num_frames;
     frames.triangles = &triangles;
     frames.frame_names = &frame_names;
+    frames.attributes = &attributes;
     frames.produce = &produce;
     return mesh::WriteFolder(frames, dir, format, options);
   } catch (const std::bad_alloc&) {

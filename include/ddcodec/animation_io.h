@@ -147,7 +147,20 @@ struct WriteOptions {
 // frame_names is empty, f zero-padded to max(4, digits(num_frames - 1)) ("0000.obj", ...).
 // Coordinates are written as the shortest decimal that reads back to the same float32
 // (std::to_chars), so ReadAnimationFolder returns bit-identical positions, the same triangles
-// and the same frame names. Binary PLY stores float32 x, y, z and "list uchar int".
+// and the same frame names. Binary PLY stores float32 x, y, z and "list uchar int" (uint
+// counts when a face has more than 255 corners).
+// Attributes, in every frame's file, as far as the format holds them:
+//   faces: the polygons (attributes.polygon_sizes), else the triangles; a polygon whose fan
+//     triangles disagree on a written attribute (texture coordinate fan; OBJ: group, material)
+//     is written as its triangles.
+//   OBJ: "mtllib" first, the vt table after the vertices, "g" / "usemtl" lines where the label
+//     changes (an empty group name as "g", which reads back as "default"), faces "a/ta".
+//   PLY: texture coordinates as vertex "float u, v" when every corner at a vertex has the
+//     same one, else as a face "list uchar float texcoord"; colours as "uchar red green blue
+//     [alpha]" (round(c * 255)) when every value is exactly k / 255, else as float.
+//   OFF: polygons only. Neither PLY nor OFF stores labels; OBJ and OFF store no colours.
+// So a folder ReadAnimationFolder read writes back (in its format) to one that reads back with
+// equal attributes, as long as OBJ names are single-spaced words without '#'.
 // All or nothing: files are written into a temporary sibling folder that is renamed to dir at
 // the end; on error nothing is left behind (missing parent folders are created, and removed
 // again on failure). An existing empty dir is replaced; an existing non-empty one only with
@@ -166,17 +179,20 @@ DDC_EXPORT Status WriteAnimationFolder(const AnimatedMesh& animation, const std:
 using FrameProducer = std::function<Status(uint32_t frame, float* positions)>;
 
 // WriteAnimationFolder for frames produced on demand (e.g. by ddc::FrameDecoder), so that the
-// whole animation is never held: one frame per writer thread at a time. The counts, triangles
-// and names must satisfy ValidateAnimation's rules; every produced coordinate must be finite.
-// Same files, names, guarantees and errors as the overload above.
+// whole animation is never held: one frame per writer thread at a time. The counts, triangles,
+// names and attributes must satisfy ValidateAnimation's rules ({} for no attributes); every
+// produced coordinate must be finite. Same files, names, guarantees and errors as the overload
+// above.
 DDC_EXPORT Status WriteAnimationFolder(uint32_t num_vertices, uint32_t num_frames,
                                        const std::vector<uint32_t>& triangles,
                                        const std::vector<std::string>& frame_names,
+                                       const MeshAttributes& attributes,
                                        const FrameProducer& produce, const std::string& dir,
                                        MeshFormat format, const WriteOptions& options = {});
 
 // Writes frame `frame` of an animation as one mesh file at `path` (any extension; the
-// content follows `format`), formatted as WriteAnimationFolder formats a frame. With
+// content follows `format`), formatted as WriteAnimationFolder formats a frame (with the
+// animation's attributes, so the base mesh of a point cache keeps them). With
 // vertex_scalars (num_vertices values) and a PLY format, each vertex also gets a
 // "property float <scalar_name>" after x, y, z (which ReadMeshFile skips). Written to a
 // temporary sibling and renamed, so `path` is either replaced whole or left as it was;

@@ -97,8 +97,8 @@ void WriteAnimationArrays(const std::string& dir, const PositionsArray& position
   options.threads = threads;
   const FrameProducer produce = CopyFramesOf(view);
   WriteWithoutGil([&] {
-    return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names, produce,
-                                dir, format, options);
+    return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names, {},
+                                produce, dir, format, options);
   });
 }
 

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Attributes through the OBJ, PLY and OFF readers: files written by hand here (known answers)
-// and the errors.
+// Attributes through the OBJ, PLY and OFF readers and writers: files written by hand here (known
+// answers), folders read, written and read again (every attribute equal), and the errors.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,8 +14,57 @@
 namespace ddc {
 namespace {
 
+using mesh::test::Exists;
 using mesh::test::TempDir;
 using mesh::test::WriteFile;
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+void ExpectSameAttributes(const MeshAttributes& a, const MeshAttributes& b) {
+  EXPECT_EQ(a.polygon_sizes, b.polygon_sizes);
+  EXPECT_EQ(a.texcoords, b.texcoords);
+  EXPECT_EQ(a.texcoord_indices, b.texcoord_indices);
+  EXPECT_EQ(a.color_channels, b.color_channels);
+  EXPECT_EQ(a.colors, b.colors);
+  EXPECT_EQ(a.face_groups, b.face_groups);
+  EXPECT_EQ(a.group_names, b.group_names);
+  EXPECT_EQ(a.face_materials, b.face_materials);
+  EXPECT_EQ(a.material_names, b.material_names);
+  EXPECT_EQ(a.material_library, b.material_library);
+}
+
+// Reads `dir`, writes it as `format`, reads the result: everything must come back.
+void ExpectFolderRoundTrip(const TempDir& temp, const std::string& dir, MeshFormat format,
+                           const std::string& out_name) {
+  const auto first = ReadAnimationFolder(dir);
+  ASSERT_TRUE(first.ok()) << first.status().ToString();
+  const std::string out = temp.Sub(out_name);
+  ASSERT_TRUE(WriteAnimationFolder(first.value().animation, out, format).ok());
+  const auto second = ReadAnimationFolder(out);
+  ASSERT_TRUE(second.ok()) << second.status().ToString();
+  std::string why;
+  EXPECT_TRUE(mesh::test::SameAnimation(first.value().animation, second.value().animation, &why))
+      << MeshFormatName(format) << ": " << why;
+  ExpectSameAttributes(first.value().animation.attributes, second.value().animation.attributes);
+}
+
+// ExpectFolderRoundTrip through each PLY encoding; returns the headers written (frame 0's).
+std::vector<std::string> PlyRoundTripHeaders(const TempDir& temp, const std::string& dir) {
+  std::vector<std::string> headers;
+  for (MeshFormat format : {MeshFormat::kPlyAscii, MeshFormat::kPlyBinaryLittleEndian,
+                            MeshFormat::kPlyBinaryBigEndian}) {
+    const std::string name = MeshFormatName(format);
+    ExpectFolderRoundTrip(temp, dir, format, name);
+    const std::string bytes = ReadBytes(temp.Sub(name + "/0.ply"));
+    headers.push_back(bytes.substr(0, bytes.find("end_header")));
+  }
+  return headers;
+}
 
 // Eight vertices: two quads (a texture seam between them at vertices 2 and 3), a triangle and
 // a pentagon; groups "left" / "right", materials "red" / "blue", a material library.
@@ -39,7 +90,7 @@ std::string ObjFrame(int f) {
          "f 4/4 3/6 6/3 7/7 -1/-1\n";
 }
 
-TEST(AttributeIoTest, ObjFolderGivesPolygonsTexturesGroupsAndMaterials) {
+TEST(AttributeIoTest, ObjFolderKeepsPolygonsTexturesGroupsAndMaterials) {
   TempDir temp;
   for (int f = 0; f < 3; ++f) WriteFile(temp.Sub("in/" + std::to_string(f) + ".obj"), ObjFrame(f));
   const auto read = ReadAnimationFolder(temp.Sub("in"));
@@ -60,6 +111,17 @@ TEST(AttributeIoTest, ObjFolderGivesPolygonsTexturesGroupsAndMaterials) {
   EXPECT_EQ(at.material_library, "scene.mtl");
   EXPECT_TRUE(at.colors.empty());
   EXPECT_TRUE(ValidateAnimation(a).ok());
+
+  ASSERT_TRUE(WriteAnimationFolder(a, temp.Sub("out"), MeshFormat::kObj).ok());
+  const std::string text = ReadBytes(temp.Sub("out/0.obj"));
+  for (const char* line : {"mtllib scene.mtl\n", "vt 0.75 0.75\n", "g left\nusemtl red\n",
+                           "f 1/1 2/2 3/3 4/4\ng right\nf 2/5 5/2 6/3 3/6\nusemtl blue\n",
+                           "f 4/4 3/6 6/3 7/7 8/8\n"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << " not in\n" << text;
+  }
+  ExpectFolderRoundTrip(temp, temp.Sub("in"), MeshFormat::kObj, "obj");
+  // A folder the writer made reads and writes back the same.
+  ExpectFolderRoundTrip(temp, temp.Sub("out"), MeshFormat::kObj, "obj-again");
 }
 
 TEST(AttributeIoTest, ObjGroupsComeFromObjectsWithoutGAndDefaultBeforeTheFirst) {
@@ -119,7 +181,7 @@ std::string PlyVertexAttributes(int f) {
          "4 0 1 2 3\n3 1 4 2\n";
 }
 
-TEST(AttributeIoTest, PlyVertexTexturesAndColours) {
+TEST(AttributeIoTest, PlyVertexTexturesAndColoursInEveryEncoding) {
   TempDir temp;
   for (int f = 0; f < 2; ++f) {
     WriteFile(temp.Sub("in/" + std::to_string(f) + ".ply"), PlyVertexAttributes(f));
@@ -135,6 +197,15 @@ TEST(AttributeIoTest, PlyVertexTexturesAndColours) {
   EXPECT_EQ(at.colors[0], 1.0f);
   EXPECT_EQ(at.colors[7], 128.0f / 255.0f);
   EXPECT_EQ(at.colors[19], 4.0f / 255.0f);
+  const std::vector<std::string> headers = PlyRoundTripHeaders(temp, temp.Sub("in"));
+  ASSERT_EQ(headers.size(), 3u);
+  for (const std::string& header : headers) {
+    EXPECT_NE(header.find("property float u\nproperty float v\nproperty uchar red\n"
+                          "property uchar green\nproperty uchar blue\nproperty uchar alpha\n"),
+              std::string::npos)
+        << header;
+    EXPECT_EQ(header.find("texcoord"), std::string::npos) << header;
+  }
 }
 
 // Per-corner "texcoord" lists (vertex 0 has two texture coordinates) and float colours.
@@ -148,7 +219,7 @@ const char kPlyFaceTexcoords[] =
     "4 0 1 2 3 8 0 0 1 0 1 1 0 1\n"
     "3 0 2 1 6 0.5 0.5 0.25 0.25 0 0\n";
 
-TEST(AttributeIoTest, PlyFaceTexcoordsAndFloatColours) {
+TEST(AttributeIoTest, PlyFaceTexcoordsAndFloatColoursInEveryEncoding) {
   TempDir temp;
   WriteFile(temp.Sub("in/0.ply"), kPlyFaceTexcoords);
   const auto read = ReadAnimationFolder(temp.Sub("in"));
@@ -160,9 +231,24 @@ TEST(AttributeIoTest, PlyFaceTexcoordsAndFloatColours) {
   EXPECT_EQ(at.texcoord_indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 4, 5, 6}));
   EXPECT_EQ(at.color_channels, 3u);
   EXPECT_EQ(at.colors, (std::vector<float>{0.3f, 0.5f, 1, 0, 0, 0, 1, 1, 1, 0.1f, 0.2f, 0.7f}));
+  const std::vector<std::string> headers = PlyRoundTripHeaders(temp, temp.Sub("in"));
+  ASSERT_EQ(headers.size(), 3u);
+  for (const std::string& header : headers) {
+    EXPECT_NE(header.find("property float red\n"), std::string::npos) << header;
+    EXPECT_NE(header.find("property list uchar float texcoord\n"), std::string::npos) << header;
+    EXPECT_EQ(header.find("property float u\n"), std::string::npos) << header;
+  }
+  // OBJ keeps the per-corner map and the polygons; it carries no colours.
+  ASSERT_TRUE(WriteAnimationFolder(read.value().animation, temp.Sub("obj"), MeshFormat::kObj).ok());
+  const auto obj = ReadAnimationFolder(temp.Sub("obj"));
+  ASSERT_TRUE(obj.ok()) << obj.status().ToString();
+  MeshAttributes without_colours = at;
+  without_colours.colors.clear();
+  without_colours.color_channels = 0;
+  ExpectSameAttributes(without_colours, obj.value().animation.attributes);
 }
 
-TEST(AttributeIoTest, OffPolygons) {
+TEST(AttributeIoTest, OffPolygonsRoundTrip) {
   TempDir temp;
   WriteFile(temp.Sub("in/0.off"),
             "OFF\n6 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0\n4 0 1 2 3\n3 1 4 2\n"
@@ -170,11 +256,81 @@ TEST(AttributeIoTest, OffPolygons) {
   const auto read = ReadAnimationFolder(temp.Sub("in"));
   ASSERT_TRUE(read.ok()) << read.status().ToString();
   EXPECT_EQ(read.value().animation.attributes.polygon_sizes, (std::vector<uint32_t>{4, 3, 5}));
-  // Without polygons there are no attributes.
+  ExpectFolderRoundTrip(temp, temp.Sub("in"), MeshFormat::kOff, "off");
+  EXPECT_NE(ReadBytes(temp.Sub("off/0.off")).find("\n4 0 1 2 3\n3 1 4 2\n5 0 1 4 5 2\n"),
+            std::string::npos);
+  // Without polygons the writer keeps writing triangles.
   WriteFile(temp.Sub("tri/0.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   const auto triangle = ReadAnimationFolder(temp.Sub("tri"));
   ASSERT_TRUE(triangle.ok()) << triangle.status().ToString();
   EXPECT_TRUE(triangle.value().animation.attributes.empty());
+}
+
+// A polygon whose triangles disagree on a label is written as its triangles.
+TEST(AttributeIoTest, PolygonWithMixedLabelsIsWrittenAsTriangles) {
+  AnimatedMesh a;
+  a.num_vertices = 4;
+  a.num_frames = 1;
+  a.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  a.triangles = {0, 1, 2, 0, 2, 3};
+  a.attributes.polygon_sizes = {4};
+  a.attributes.face_groups = {0, 1};
+  a.attributes.group_names = {"a", "b"};
+  ASSERT_TRUE(ValidateAnimation(a).ok());
+  TempDir temp;
+  ASSERT_TRUE(WriteMeshFile(a, 0, temp.Sub("m.obj"), MeshFormat::kObj).ok());
+  EXPECT_EQ(ReadBytes(temp.Sub("m.obj")),
+            "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\ng a\nf 1 2 3\ng b\nf 1 3 4\n");
+  const auto read = ReadMeshFile(temp.Sub("m.obj"));
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  EXPECT_TRUE(read.value().animation.attributes.polygon_sizes.empty());
+  EXPECT_EQ(read.value().animation.attributes.face_groups, a.attributes.face_groups);
+  // PLY writes no labels: the quad stays a quad there.
+  ASSERT_TRUE(WriteMeshFile(a, 0, temp.Sub("m.ply"), MeshFormat::kPlyAscii).ok());
+  const auto ply = ReadMeshFile(temp.Sub("m.ply"));
+  ASSERT_TRUE(ply.ok()) << ply.status().ToString();
+  EXPECT_EQ(ply.value().animation.attributes.polygon_sizes, (std::vector<uint32_t>{4}));
+}
+
+TEST(AttributeIoTest, FrameProducerWriterTakesAndChecksAttributes) {
+  TempDir temp;
+  WriteFile(temp.Sub("in/0.obj"), ObjFrame(0));
+  const auto read = ReadAnimationFolder(temp.Sub("in"));
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  const AnimatedMesh& a = read.value().animation;
+  const FrameProducer produce = [&a](uint32_t f, float* positions) {
+    std::copy_n(a.frame(f), size_t{a.num_vertices} * 3, positions);
+    return OkStatus();
+  };
+  ASSERT_TRUE(WriteAnimationFolder(a.num_vertices, a.num_frames, a.triangles, a.frame_names,
+                                   a.attributes, produce, temp.Sub("out"), MeshFormat::kObj)
+                  .ok());
+  const auto again = ReadAnimationFolder(temp.Sub("out"));
+  ASSERT_TRUE(again.ok()) << again.status().ToString();
+  ExpectSameAttributes(a.attributes, again.value().animation.attributes);
+  MeshAttributes bad = a.attributes;
+  bad.face_groups.pop_back();
+  const Status refused =
+      WriteAnimationFolder(a.num_vertices, a.num_frames, a.triangles, a.frame_names, bad, produce,
+                           temp.Sub("bad"), MeshFormat::kObj);
+  EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(refused.message().find("group labels"), std::string::npos) << refused.message();
+  EXPECT_FALSE(Exists(temp.Sub("bad")));
+}
+
+TEST(AttributeIoTest, PointCacheBaseMeshKeepsItsAttributes) {
+  TempDir temp;
+  WriteFile(temp.Sub("in/0.obj"), ObjFrame(0));
+  WriteFile(temp.Sub("in/1.obj"), ObjFrame(1));
+  const auto read = ReadAnimationFolder(temp.Sub("in"));
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  const AnimatedMesh& a = read.value().animation;
+  ASSERT_TRUE(WritePointCache(a, temp.Sub("a.pc2"), PointCacheFormat::kPc2).ok());
+  ASSERT_TRUE(WriteMeshFile(a, 0, temp.Sub("base.obj"), MeshFormat::kObj).ok());
+  const auto cached = ReadPointCache(temp.Sub("a.pc2"), temp.Sub("base.obj"));
+  ASSERT_TRUE(cached.ok()) << cached.status().ToString();
+  EXPECT_EQ(cached.value().animation.positions, a.positions);
+  ExpectSameAttributes(a.attributes, cached.value().animation.attributes);
 }
 
 void ExpectReadError(const TempDir& temp, const std::string& name, const std::string& text,

@@ -42,7 +42,7 @@ TEST(FrameProducerWriterTest, WritesTheSameFolderAsTheInMemoryOverloadCallingEac
   WriteOptions options;
   options.threads = 2;
   ASSERT_TRUE(WriteAnimationFolder(animation.num_vertices, animation.num_frames,
-                                   animation.triangles, animation.frame_names,
+                                   animation.triangles, animation.frame_names, {},
                                    CopyFrom(animation, &calls), dir.Sub("produced"),
                                    MeshFormat::kPlyBinaryLittleEndian, options)
                   .ok());
@@ -66,7 +66,7 @@ TEST(FrameProducerWriterTest, ProducerErrorAbortsAndLeavesNothing) {
   };
   const Status status =
       WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles, {},
-                           failing, dir.Sub("out"), MeshFormat::kObj);
+                           {}, failing, dir.Sub("out"), MeshFormat::kObj);
   EXPECT_EQ(status.code(), StatusCode::kCorruptData);
   EXPECT_NE(status.message().find("frame 5 is damaged"), std::string::npos) << status.message();
   EXPECT_TRUE(ListDir(dir.path()).empty());
@@ -82,7 +82,7 @@ TEST(FrameProducerWriterTest, NonFiniteProducedCoordinateIsRejectedNamingFrameAn
   };
   const Status status =
       WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles, {},
-                           nan_in_frame_2, dir.Sub("out"), MeshFormat::kOff);
+                           {}, nan_in_frame_2, dir.Sub("out"), MeshFormat::kOff);
   EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(status.message().find("frame 2, vertex 4"), std::string::npos) << status.message();
   EXPECT_TRUE(ListDir(dir.path()).empty());
@@ -96,14 +96,14 @@ TEST(FrameProducerWriterTest, RejectsBadLayoutsBeforeProducingAnything) {
   std::vector<uint32_t> bad_triangles = animation.triangles;
   bad_triangles[4] = animation.num_vertices;  // out of range
   EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, animation.num_frames, bad_triangles, {},
-                                 produce, dir.Sub("a"), MeshFormat::kObj)
+                                 {}, produce, dir.Sub("a"), MeshFormat::kObj)
                 .code(),
             StatusCode::kInvalidArgument);
   EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, animation.num_frames, animation.triangles,
-                                 {"only-one-name"}, produce, dir.Sub("b"), MeshFormat::kObj)
+                                 {"only-one-name"}, {}, produce, dir.Sub("b"), MeshFormat::kObj)
                 .code(),
             StatusCode::kInvalidArgument);
-  EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, 0, animation.triangles, {}, produce,
+  EXPECT_EQ(WriteAnimationFolder(animation.num_vertices, 0, animation.triangles, {}, {}, produce,
                                  dir.Sub("c"), MeshFormat::kObj)
                 .code(),
             StatusCode::kInvalidArgument);
