@@ -292,6 +292,46 @@ TEST(AttributeIoTest, PolygonWithMixedLabelsIsWrittenAsTriangles) {
   EXPECT_EQ(ply.value().animation.attributes.polygon_sizes, (std::vector<uint32_t>{4}));
 }
 
+// A face of more than 255 corners needs uint list counts in PLY.
+TEST(AttributeIoTest, PlyWritesWideCountsForLargePolygons) {
+  constexpr uint32_t kCorners = 300;
+  AnimatedMesh a;
+  a.num_vertices = kCorners;
+  a.num_frames = 1;
+  for (uint32_t v = 0; v < kCorners; ++v) {
+    a.positions.insert(a.positions.end(), {static_cast<float>(v % 17), static_cast<float>(v), 0});
+    a.attributes.texcoords.insert(a.attributes.texcoords.end(), {0.5f, static_cast<float>(v)});
+  }
+  for (uint32_t k = 1; k + 1 < kCorners; ++k) a.triangles.insert(a.triangles.end(), {0, k, k + 1});
+  a.triangles.insert(a.triangles.end(), {0, 2, 1});  // a second face at vertex 0, other texture
+  a.attributes.polygon_sizes = {kCorners, 3};
+  a.attributes.texcoord_indices = a.triangles;
+  a.attributes.texcoord_indices.back() = 5;
+  ASSERT_TRUE(ValidateAnimation(a).ok());
+  TempDir temp;
+  for (MeshFormat format : {MeshFormat::kPlyAscii, MeshFormat::kPlyBinaryBigEndian}) {
+    ASSERT_TRUE(WriteMeshFile(a, 0, temp.Sub("big.ply"), format, /*overwrite=*/true).ok());
+    const std::string bytes = ReadBytes(temp.Sub("big.ply"));
+    EXPECT_NE(bytes.find("property list uint int vertex_indices\n"
+                         "property list uint float texcoord\n"),
+              std::string::npos);
+    const auto read = ReadMeshFile(temp.Sub("big.ply"));
+    ASSERT_TRUE(read.ok()) << read.status().ToString();
+    EXPECT_EQ(read.value().animation.triangles, a.triangles);
+    EXPECT_EQ(read.value().animation.attributes.polygon_sizes, a.attributes.polygon_sizes);
+    // Per corner now: the same (u, v) at every corner, from a table of one pair per corner.
+    const MeshAttributes& back = read.value().animation.attributes;
+    ASSERT_EQ(back.texcoord_indices.size(), a.attributes.texcoord_indices.size());
+    for (size_t c = 0; c < back.texcoord_indices.size(); ++c) {
+      for (int k = 0; k < 2; ++k) {
+        ASSERT_EQ(back.texcoords[2 * back.texcoord_indices[c] + k],
+                  a.attributes.texcoords[2 * a.attributes.texcoord_indices[c] + k])
+            << "corner " << c;
+      }
+    }
+  }
+}
+
 TEST(AttributeIoTest, FrameProducerWriterTakesAndChecksAttributes) {
   TempDir temp;
   WriteFile(temp.Sub("in/0.obj"), ObjFrame(0));

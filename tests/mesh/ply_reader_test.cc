@@ -96,6 +96,56 @@ TEST(PlyReaderTest, ReadsBinaryBigEndian) {
   ExpectSquare(ReadMeshFile(dir.Sub("be.ply")), MeshFormat::kPlyBinaryBigEndian);
 }
 
+// Frame 0's attributes from binary data built here: uchar colours, a face texcoord list.
+std::string BinaryAttributePly(bool big_endian, float green_of_vertex_1) {
+  std::string s = std::string("ply\nformat ") +
+                  (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\nelement vertex 3\n"
+                  "property float x\nproperty float y\nproperty float z\n"
+                  "property uchar red\nproperty float green\nproperty uchar blue\n"
+                  "element face 1\nproperty list uchar int vertex_indices\n"
+                  "property list uchar float texcoord\nend_header\n";
+  const uint8_t red[3] = {0, 51, 255};
+  for (int v = 0; v < 3; ++v) {
+    for (int k = 0; k < 3; ++k) Put(&s, kPositions[3 * v + k], big_endian);
+    Put(&s, red[v], big_endian);
+    Put(&s, v == 1 ? green_of_vertex_1 : 0.25f, big_endian);
+    Put(&s, uint8_t{1}, big_endian);
+  }
+  Put(&s, uint8_t{3}, big_endian);
+  for (int32_t i : {0, 1, 2}) Put(&s, i, big_endian);
+  Put(&s, uint8_t{6}, big_endian);
+  for (float t : {0.0f, 0.5f, 1.0f, 0.5f, 0.25f, 0.75f}) Put(&s, t, big_endian);
+  return s;
+}
+
+TEST(PlyReaderTest, ReadsBinaryColoursAndFaceTexcoords) {
+  TempDir dir;
+  for (bool big_endian : {false, true}) {
+    WriteFile(dir.Sub("c.ply"), BinaryAttributePly(big_endian, 0.5f));
+    const auto read = ReadMeshFile(dir.Sub("c.ply"));
+    ASSERT_TRUE(read.ok()) << read.status().ToString();
+    const MeshAttributes& at = read.value().animation.attributes;
+    EXPECT_EQ(at.color_channels, 3u);
+    EXPECT_EQ(at.colors, (std::vector<float>{0, 0.25f, 1 / 255.0f, 51 / 255.0f, 0.5f, 1 / 255.0f, 1,
+                                             0.25f, 1 / 255.0f}));
+    EXPECT_EQ(at.texcoords, (std::vector<float>{0, 0.5f, 1, 0.5f, 0.25f, 0.75f}));
+    EXPECT_EQ(at.texcoord_indices, (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_TRUE(at.polygon_sizes.empty());
+    // Vertex 1's green (a float) outside [0, 1]: the item's first byte is named.
+    WriteFile(dir.Sub("bad.ply"), BinaryAttributePly(big_endian, 2.0f));
+    const auto bad = ReadMeshFile(dir.Sub("bad.ply"));
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.status().code(), StatusCode::kInvalidArgument);
+    const size_t header = BinaryAttributePly(big_endian, 0.5f).find("end_header\n") + 11;
+    EXPECT_NE(bad.status().message().find("bad.ply: vertex 1: colour 'green' is outside [0, 1] at "
+                                          "byte " +
+                                          std::to_string(header + 18)),
+              std::string::npos)
+        << bad.status().message();
+  }
+}
+
 TEST(PlyReaderTest, ReadsAscii) {
   TempDir dir;
   WriteFile(dir.Sub("a.ply"),
