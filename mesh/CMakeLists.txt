@@ -13,6 +13,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   animation_writer.cc
   face_sink.cc
   file_buffer.cc
+  frame_format.cc
   glb_writer.cc
   gltf_accessor.cc
   gltf_draco.cc
@@ -30,6 +31,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   pc2_format.cc
   ply_parser.cc
   point_cache_io.cc
+  polygon_attributes.cc
   procedural.cc
   sample_times.cc
   sampled_scene.cc
