@@ -153,6 +153,7 @@ ddc::Status WriteCacheAndBaseMesh(const ddc::FrameDecoder& decoder, uint32_t fir
   base.num_vertices = decoder.num_vertices();
   base.num_frames = 1;
   base.triangles = decoder.triangles();
+  base.attributes = decoder.attributes();
   base.positions.resize(size_t{base.num_vertices} * 3);
   if (ddc::Status s = decoder.DecodeFrames(first, 1, base.positions.data()); !s.ok()) return s;
   return ddc::WriteMeshFile(base, 0, temps[1], ddc::MeshFormat::kObj);
@@ -321,7 +322,8 @@ int Main(int argc, char** argv) {
     }
     written = ddc::cli::WriteFolderAtomically(output, force, [&](const std::string& temp) {
       return ddc::WriteAnimationFolder(decoder.num_vertices(), count, decoder.triangles(),
-                                       frame_names, {}, produce, temp, destination.mesh_format,
+                                       frame_names, decoder.attributes(), produce, temp,
+                                       destination.mesh_format,
                                        write_options);
     });
   });

@@ -67,6 +67,10 @@ if(TARGET ddenc AND TARGET dddec)
 endif()
 if(TARGET ddgen AND TARGET ddenc AND TARGET dddec AND TARGET ddmeshinfo AND TARGET ddmesh)
   # No data loss: --force, read-only folder, injected write failure, signals mid-write.
+  add_test(NAME attributes_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/attributes_cli_test.sh
+      $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/attributes_work)
+  set_tests_properties(attributes_cli PROPERTIES LABELS cli TIMEOUT 120)
   add_test(NAME no_data_loss_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_data_loss_test.sh
       $<TARGET_FILE_DIR:ddenc> ${CMAKE_CURRENT_BINARY_DIR}/no_data_loss_work)
