@@ -69,6 +69,9 @@ bool ReadName(const char*& p, const char* end, std::string* name) {
   }
 }
 
+// A corner of a face without texture coordinates, until the end of the file says what it gets.
+constexpr uint32_t kNoTexcoord = UINT32_MAX;
+
 // A texture coordinate reference of a face corner, resolved against the count read so far.
 // Forward references (a vt further down) are checked once the file is read.
 struct PendingTexcoord {
@@ -205,8 +208,13 @@ Status ParseObj(const char* data, size_t size, const std::string& name,
         uint32_t& first =
             polygon_texcoords.empty() ? first_line_without_texcoords : first_line_with_texcoords;
         if (first == 0) first = line;
-        out.corner_texcoords.insert(out.corner_texcoords.end(), polygon_texcoords.begin(),
-                                    polygon_texcoords.end());
+        if (polygon_texcoords.empty()) {
+          // Resolved at the end: a shared (0, 0) if other faces have texture coordinates.
+          out.corner_texcoords.insert(out.corner_texcoords.end(), polygon.size(), kNoTexcoord);
+        } else {
+          out.corner_texcoords.insert(out.corner_texcoords.end(), polygon_texcoords.begin(),
+                                      polygon_texcoords.end());
+        }
         groups.Label("default");
         objects.Label("default");
         materials.Label("");
@@ -274,13 +282,19 @@ Status ParseObj(const char* data, size_t size, const std::string& name,
                            " texture coordinates, indices 1-based)");
     }
   }
-  if (first_line_with_texcoords != 0 && first_line_without_texcoords != 0) {
-    return LineError(name, first_line_without_texcoords,
-                     "face without texture coordinates, but the face on line " +
-                         std::to_string(first_line_with_texcoords) +
-                         " has them (all faces or none)");
+  if (first_line_with_texcoords == 0) {
+    // No face uses the vt lines.
+    out.corner_texcoords.clear();
+    out.texcoords.clear();
+  } else if (first_line_without_texcoords != 0) {
+    // Some faces have texture coordinates and others none (e.g. an exporter's object without
+    // a UV map, "f 1//1"): those get one shared (0, 0), as importers commonly assign.
+    const auto shared = static_cast<uint32_t>(out.texcoords.size() / 2);
+    out.texcoords.insert(out.texcoords.end(), {0.0f, 0.0f});
+    for (uint32_t& t : out.corner_texcoords) {
+      if (t == kNoTexcoord) t = shared;
+    }
   }
-  if (out.corner_texcoords.empty()) out.texcoords.clear();  // no face uses the vt lines
   // Groups from "g"; from "o" when the file has no "g".
   LabelTrack& chosen = groups.seen ? groups : objects;
   if (chosen.seen) {

@@ -99,8 +99,9 @@ struct ReadOptions {
 //     OBJ: "vt u [v]" (v 0 when missing, w ignored) and the faces' "a/ta[/na]" references
 //       (1-based or negative, relative to the vt lines so far) give texcoords (the vt table as
 //       read) and texcoord_indices; a face must give a texture coordinate at all of its corners
-//       or at none, and a file's faces all or none (both are errors naming the line); vt lines
-//       no face uses are dropped. "g name ..." gives the groups (its words joined by one space;
+//       or at none (an error naming the line); when some faces have them and others none (an
+//       object without a UV map, "f 1//1"), those others' corners get one shared (0, 0)
+//       appended to the table; vt lines are dropped when no face uses them. "g name ..." gives the groups (its words joined by one space;
 //       "g" alone and faces before the first g: "default"); without any "g", "o" lines give
 //       them the same way. "usemtl name" gives the materials (faces before the first: name "");
 //       the first "mtllib" the material library. Names in order of first use, each once; a name

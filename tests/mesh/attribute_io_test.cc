@@ -383,6 +383,17 @@ void ExpectReadError(const TempDir& temp, const std::string& name, const std::st
       << read.status().message() << "\nexpected: " << expected;
 }
 
+TEST(AttributeIoTest, FacesWithoutTextureCoordinatesBesideOnesWithThemShareAZeroCoordinate) {
+  TempDir temp;
+  const std::string path = temp.path() + "/some.obj";
+  std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5 0.25\nf 1/1 2/1 3/1\nf 1 3 2\n";
+  const Result<AnimationReadResult> read = ReadMeshFile(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  const MeshAttributes& a = read.value().animation.attributes;
+  EXPECT_EQ(a.texcoords, (std::vector<float>{0.5f, 0.25f, 0.0f, 0.0f}));
+  EXPECT_EQ(a.texcoord_indices, (std::vector<uint32_t>{0, 0, 0, 1, 1, 1}));
+}
+
 TEST(AttributeIoTest, BadAttributesAreErrorsNamingFileAndLine) {
   TempDir temp;
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
@@ -394,8 +405,6 @@ TEST(AttributeIoTest, BadAttributesAreErrorsNamingFileAndLine) {
                   "zero.obj:5: texture coordinate index 0 out of range");
   ExpectReadError(temp, "mixed.obj", tri + "vt 0 0\nf 1/1 2 3/1\n",
                   "mixed.obj:5: face mixes corners with and without a texture coordinate");
-  ExpectReadError(temp, "some.obj", tri + "vt 0 0\nf 1/1 2/1 3/1\nf 1 3 2\n",
-                  "some.obj:6: face without texture coordinates, but the face on line 5 has them");
   ExpectReadError(temp, "vt.obj", tri + "vt 0 x\nf 1/1 2/1 3/1\n",
                   "vt.obj:4: texture expected a number, found 'x'");
   ExpectReadError(temp, "name.obj",
