@@ -306,7 +306,9 @@ int Main(int argc, char** argv) {
             ddc::GltfWriteOptions gltf_options;
             gltf_options.fps = fps;
             if (fps == 0) gltf_options.frame_times = frame_times;
-            return ddc::WriteGltfAnimation(decoder.num_vertices(), count, decoder.triangles(),
+            // No attributes yet: the decoder does not return them (the stream's attribute
+            // coding is being added).
+            return ddc::WriteGltfAnimation(decoder.num_vertices(), count, decoder.triangles(), {},
                                            produce, temps[0], gltf_options);
           });
       return;

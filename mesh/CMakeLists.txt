@@ -13,6 +13,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   animation_writer.cc
   face_sink.cc
   file_buffer.cc
+  glb_split.cc
   glb_writer.cc
   gltf_accessor.cc
   gltf_draco.cc
@@ -21,6 +22,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   gltf_reader.cc
   gltf_sampler.cc
   gltf_scene.cc
+  gltf_surface.cc
   gltf_tinygltf.cc
   mat4.cc
   mdd_format.cc

@@ -189,6 +189,7 @@ Result<AssimpScene> ReadAssimpScene(const aiScene& scene, const std::string& ani
       AssimpInstance instance;
       instance.node = static_cast<int>(i);
       instance.mesh = &mesh;
+      instance.mesh_index = mesh_index;
       instance.label = "mesh " + std::to_string(mesh_index) + " " + Quoted(mesh.mName);
       DDC_RETURN_IF_ERROR(
           ReadInstance(mesh, node_of_name, file + ": " + instance.label, &instance));

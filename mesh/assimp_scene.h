@@ -21,6 +21,7 @@ namespace ddc::mesh {
 struct AssimpInstance {
   int node = -1;  // index into AssimpScene::nodes
   const aiMesh* mesh = nullptr;
+  unsigned mesh_index = 0;                 // into aiScene::mMeshes
   std::string label;                       // "mesh 2 'Body'" for messages
   std::vector<uint32_t> triangles;         // into the mesh's vertices
   std::vector<int> bone_nodes;             // per aiBone: the node it follows

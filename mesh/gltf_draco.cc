@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // KHR_draco_mesh_compression primitives: the extension's buffer view decoded with Draco, its
-// POSITION attribute (named by the extension's unique attribute id) and faces read out. The
+// POSITION, TEXCOORD_0 and COLOR_0 attributes (named by the extension's unique attribute ids)
+// and faces read out. The
 // extension requires encoders to keep the vertex order morph targets refer to, so decoded
 // point i is the primitive's vertex i.
 #include <draco/compression/decode.h>
@@ -14,6 +15,41 @@
 #include "mesh/gltf_internal.h"
 
 namespace ddc::mesh {
+namespace {
+
+// The attribute the extension names `name` as floats, `components` per point (COLOR_0: 3 or 4,
+// told by the decoded attribute); normalized integers are mapped to [0, 1] by Draco. Absent:
+// empty, OK.
+Status ReadDracoAttribute(const draco::Mesh& mesh, const tinygltf::Value& extension,
+                          const char* name, int components, const std::string& where,
+                          std::vector<float>* out, uint32_t* channels) {
+  const tinygltf::Value& attributes = extension.Get("attributes");
+  if (!attributes.Has(name)) return OkStatus();
+  const int id = attributes.Get(name).GetNumberAsInt();
+  const draco::PointAttribute* attribute = mesh.GetAttributeByUniqueId(id);
+  const int found = attribute == nullptr ? 0 : attribute->num_components();
+  if (components == 0 && (found == 3 || found == 4)) components = found;
+  if (found != components) {
+    return InvalidArgument(where + ": " + name + " has no attribute with id " + std::to_string(id) +
+                           " of the right size");
+  }
+  out->resize(size_t{mesh.num_points()} * components);
+  for (uint32_t p = 0; p < mesh.num_points(); ++p) {
+    float* value = out->data() + size_t{p} * components;
+    const draco::AttributeValueIndex index = attribute->mapped_index(draco::PointIndex(p));
+    const bool converted = components == 2   ? attribute->ConvertValue<float, 2>(index, value)
+                           : components == 3 ? attribute->ConvertValue<float, 3>(index, value)
+                                             : attribute->ConvertValue<float, 4>(index, value);
+    if (!converted) {
+      return InvalidArgument(where + ": " + name + " value " + std::to_string(p) +
+                             " does not convert to float");
+    }
+  }
+  if (channels != nullptr) *channels = static_cast<uint32_t>(components);
+  return OkStatus();
+}
+
+}  // namespace
 
 Result<PrimitiveGeometry> DecodeDracoPrimitive(const tinygltf::Model& model,
                                                const tinygltf::Value& extension,
@@ -66,6 +102,16 @@ Result<PrimitiveGeometry> DecodeDracoPrimitive(const tinygltf::Model& model,
   for (uint32_t f = 0; f < mesh->num_faces(); ++f) {
     const draco::Mesh::Face& face = mesh->face(draco::FaceIndex(f));
     for (int c = 0; c < 3; ++c) geometry.triangles[size_t{f} * 3 + c] = face[c].value();
+  }
+  if (Status s = ReadDracoAttribute(*mesh, extension, "TEXCOORD_0", 2, where, &geometry.texcoords,
+                                    nullptr);
+      !s.ok()) {
+    return s;
+  }
+  if (Status s = ReadDracoAttribute(*mesh, extension, "COLOR_0", 0, where, &geometry.colors,
+                                    &geometry.color_channels);
+      !s.ok()) {
+    return s;
   }
   return geometry;
 }

@@ -34,12 +34,17 @@ Result<std::vector<float>> ReadFloatAccessor(const tinygltf::Model& model, int i
 Result<std::vector<uint32_t>> ReadUintAccessor(const tinygltf::Model& model, int index,
                                                const std::string& what);
 
-// A primitive's geometry: float32 positions (x, y, z per vertex) and triangle indices into them.
+// A primitive's geometry: float32 positions (x, y, z per vertex) and triangle indices into them;
+// TEXCOORD_0 (u, v as stored: origin top left) and COLOR_0 (color_channels per vertex) when the
+// primitive has them.
 struct PrimitiveGeometry {
   std::vector<float> positions;
   std::vector<uint32_t> triangles;
+  std::vector<float> texcoords;
+  std::vector<float> colors;
+  uint32_t color_channels = 0;
 };
-// Decodes a KHR_draco_mesh_compression primitive's POSITION and faces.
+// Decodes a KHR_draco_mesh_compression primitive's POSITION, faces, TEXCOORD_0 and COLOR_0.
 Result<PrimitiveGeometry> DecodeDracoPrimitive(const tinygltf::Model& model,
                                                const tinygltf::Value& extension,
                                                const std::string& what);

@@ -59,16 +59,17 @@ Result<AnimationReadResult> ReadGltfAnimation(const std::string& path,
     if (!times.ok()) return times.status();
 
     mesh::SceneGeometry geometry;
-    uint32_t group = 0;
     for (const mesh::GltfInstance& instance : scene.value().instances) {
       for (const mesh::GltfPrimitive& primitive : instance.primitives) {
-        for (uint32_t index : primitive.triangles) {
-          geometry.triangles.push_back(static_cast<uint32_t>(geometry.num_input + index));
-        }
-        geometry.face_group.insert(geometry.face_group.end(), primitive.triangles.size() / 3,
-                                   group);
-        geometry.num_input += primitive.num_vertices();
-        ++group;
+        mesh::ScenePart part;
+        part.triangles = &primitive.triangles;
+        part.num_vertices = primitive.num_vertices();
+        part.texcoords = primitive.texcoords.empty() ? nullptr : primitive.texcoords.data();
+        part.colors = primitive.colors.empty() ? nullptr : primitive.colors.data();
+        part.color_channels = primitive.color_channels;
+        part.group = primitive.group;
+        part.material = primitive.has_material ? &primitive.material : nullptr;
+        geometry.Add(part);
       }
     }
     return mesh::SampleScene(

@@ -31,6 +31,9 @@ Status ReadGeometry(const tinygltf::Model& model, const tinygltf::Primitive& pri
     if (!geometry.ok()) return geometry.status();
     out->positions = std::move(geometry.value().positions);
     out->triangles = std::move(geometry.value().triangles);
+    out->texcoords = std::move(geometry.value().texcoords);
+    out->colors = std::move(geometry.value().colors);
+    out->color_channels = geometry.value().color_channels;
   } else {
     const int position = AttributeOr(primitive.attributes, "POSITION");
     if (position < 0) return InvalidArgument(what + ": no POSITION attribute");
@@ -46,7 +49,9 @@ Status ReadGeometry(const tinygltf::Model& model, const tinygltf::Primitive& pri
       out->triangles.resize(out->num_vertices());
       for (uint32_t i = 0; i < out->num_vertices(); ++i) out->triangles[i] = i;
     }
+    DDC_RETURN_IF_ERROR(ReadSurfaceAttributes(model, primitive, what, out));
   }
+  FlipTexcoordsV(&out->texcoords);
   if (out->positions.size() % 3 != 0 || out->num_vertices() == 0) {
     return InvalidArgument(what + ": POSITION is not a non-empty VEC3 accessor");
   }
@@ -154,6 +159,13 @@ Result<GltfInstance> ReadInstance(const tinygltf::Model& model, int node_index,
     }
     GltfPrimitive out;
     DDC_RETURN_IF_ERROR(ReadGeometry(model, primitive, what, &out));
+    out.group = GltfGroupName(model, node.mesh, p);
+    if (primitive.material >= 0) {
+      Result<std::string> material = GltfMaterialName(model, primitive.material, what);
+      if (!material.ok()) return material.status();
+      out.material = std::move(material.value());
+      out.has_material = true;
+    }
     DDC_RETURN_IF_ERROR(ReadTargets(model, primitive, what, &out));
     if (node.skin >= 0) DDC_RETURN_IF_ERROR(ReadInfluences(model, primitive, what, &out));
     instance.primitives.push_back(std::move(out));

@@ -21,6 +21,12 @@ struct GltfPrimitive {
   std::vector<uint32_t> joints;             // num_vertices x influences (indices into skin)
   std::vector<float> weights;               // num_vertices x influences
   int influences = 0;                       // 0, 4 or 8
+  std::vector<float> texcoords;             // TEXCOORD_0 as (u, 1 - v): OBJ's origin; or empty
+  std::vector<float> colors;                // COLOR_0: num_vertices x color_channels, or empty
+  uint32_t color_channels = 0;              // 3 or 4 with colors
+  std::string group;                        // GltfGroupName
+  bool has_material = false;
+  std::string material;  // GltfMaterialName, when has_material
   uint32_t num_vertices() const { return static_cast<uint32_t>(positions.size() / 3); }
 };
 
@@ -50,6 +56,19 @@ struct GltfScene {
 // else a decimal index; empty = the first). `file` prefixes messages.
 Result<GltfScene> ReadGltfScene(const tinygltf::Model& model, const std::string& animation,
                                 const std::string& file);
+
+// TEXCOORD_0 (as stored) and COLOR_0 of a plain (not Draco) primitive into out, whose positions
+// are read: VEC2 / VEC3 or VEC4 accessors of one value per vertex, float or normalized integers.
+Status ReadSurfaceAttributes(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                             const std::string& what, GltfPrimitive* out);
+// v = 1 - v for every (u, v): glTF's texture origin is the top left, OBJ's the bottom left.
+void FlipTexcoordsV(std::vector<float>* texcoords);
+// Primitive p of mesh m's group: its extras' kGltfGroupExtra string, else the mesh's name
+// ("mesh<m>" when unnamed), followed by "/<p>" when the mesh has several primitives.
+std::string GltfGroupName(const tinygltf::Model& model, int mesh, size_t primitive);
+// The material's name, "material<i>" when unnamed; kInvalidArgument when it does not exist.
+Result<std::string> GltfMaterialName(const tinygltf::Model& model, int material,
+                                     const std::string& what);
 
 // Every instance's primitives' vertices at time t, concatenated, into out (3 per vertex).
 Status EvaluateScene(const tinygltf::Model& model, const GltfScene& scene, double t, float* out);

@@ -64,11 +64,10 @@ struct AnimationReadResult {
   AnimatedMesh animation;
   MeshReport report;
   // ReadGltfAnimation and ReadAssimpAnimation only (empty for every other reader):
-  // face_group[t] is the index, in reading order, of the glTF primitive (Assimp: the drawn
-  // mesh) triangle t came from; welded_vertex_of_input[i] is
-  // the vertex of `animation` that input vertex i (primitives' vertices concatenated in
-  // reading order) became, so a writer can give back every input vertex in its order.
-  std::vector<uint32_t> face_group;
+  // welded_vertex_of_input[i] is the vertex of `animation` that input vertex i (primitives'
+  // vertices concatenated in reading order) became, so a writer can give back every input
+  // vertex in its order. (Which primitive a triangle came from: animation.attributes'
+  // face_groups.)
   std::vector<uint32_t> welded_vertex_of_input;
 };
 
@@ -255,13 +254,30 @@ struct GltfWriteOptions {
 inline constexpr uint32_t kMaxGltfFrames = 2048;
 
 // Writes the animation as one binary glTF 2.0 file (.glb, any extension accepted) that
-// standard viewers play: one node, one mesh, one TRIANGLES primitive (indices UNSIGNED_SHORT
-// when V < 65536, else UNSIGNED_INT) whose POSITION is frame 0, and, for F > 1, F - 1 morph
-// targets (target f - 1 = frame f - frame 0, as float32) driven by one animation: a LINEAR
-// "weights" sampler with the frame times as key times (see GltfWriteOptions) and one-hot weights
-// (at key f only target f - 1 is 1; at key 0 all are 0), so that playback interpolates consecutive
-// frames linearly. mesh.weights are zeros. No normals, materials or names (viewers compute
-// normals). Precision: a viewer's position at key f, frame 0 + 1 * target, is computed in float32
+// standard viewers play: one node, one mesh, TRIANGLES primitives (indices UNSIGNED_SHORT
+// when the glTF vertices are fewer than 65536, else UNSIGNED_INT) whose POSITION is frame 0,
+// and, for F > 1, F - 1 morph targets (target f - 1 = frame f - frame 0, as float32) driven by
+// one animation: a LINEAR "weights" sampler with the frame times as key times (see
+// GltfWriteOptions) and one-hot weights (at key f only target f - 1 is 1; at key 0 all are 0),
+// so that playback interpolates consecutive frames linearly. mesh.weights are zeros. No
+// normals (viewers compute them).
+// Attributes (glTF is per vertex; the animation's static attributes, AnimatedMesh::attributes):
+//   glTF vertices: one per distinct (vertex, texture coordinate index) pair the corners use
+//     (texture seams split a vertex; a vertex no corner uses keeps one copy), in vertex
+//     order, so ReadGltfAnimation's welding gives the animation's vertices back in order;
+//     every frame's positions and displacements are expanded to them.
+//   TEXCOORD_0: float VEC2, v flipped to glTF's top-left origin (v = 1 - v in float32).
+//   COLOR_0: float VEC3 or VEC4 (color_channels).
+//   Primitives: one per (group, material) pair, in order of first appearance over the
+//     triangles (so triangles read back grouped by primitive); all share the vertex
+//     accessors (POSITION, TEXCOORD_0, COLOR_0, targets), each has its own indices. With group
+//     labels each primitive's extras hold {"ddcodec_group": "<group name>"}, which
+//     ReadGltfAnimation reads back as the group. Materials: one per non-empty material name
+//     ("name" and a default pbrMetallicRoughness); the name "" (no material) gives primitives
+//     without one. Names are written as UTF-8; bytes that are not UTF-8 are read as Latin-1.
+//   Not stored: polygons (glTF holds triangles only: they come back fan-triangulated, as the
+//     animation's triangles are) and material_library.
+// Precision: a viewer's position at key f, frame 0 + 1 * target, is computed in float32
 // and equals frame f bit for bit where a coordinate of frame f and of frame 0 are within a factor
 // 2 of each other (same sign: Sterbenz), and is otherwise within one ulp of the larger of the
 // two magnitudes (the displacement is frame f - frame 0 rounded to float32).
@@ -269,13 +285,14 @@ inline constexpr uint32_t kMaxGltfFrames = 2048;
 // All or nothing: written into a hidden temporary sibling, flushed and renamed into place;
 // without overwrite an existing path is never replaced (also one created meanwhile).
 // Memory: frames are written as produced, holding frame 0 and the current one; the JSON part,
-// the indices and the weights are built in memory.
+// the vertex split, the indices, texture coordinates, colours and the weights are built in
+// memory.
 // Errors:
-//   kInvalidArgument: ValidateAnimation fails; more than kMaxGltfFrames frames (the limit
-//     named); fps negative or not finite, frame times not one per frame, finite and
-//     increasing, or key times that repeat in float32 (fps too large, times too close); a
-//     file above the format's 4 GiB; a non-finite produced coordinate, or a displacement from
-//     frame 0 that overflows float32 (frame and vertex named).
+//   kInvalidArgument: ValidateAnimation fails (attributes included); more than kMaxGltfFrames
+//     frames (the limit named); fps negative or not finite, frame times not one per frame, finite
+//     and increasing, or key times that repeat in float32 (fps too large, times too close); a file
+//     above the format's 4 GiB; a non-finite produced coordinate, or a displacement from frame 0
+//     that overflows float32 (frame and vertex named).
 //   kIoError: the path exists and !options.overwrite, is a folder, its folder is missing, or
 //     it cannot be written (naming the path and the system error).
 // Thread-safe for distinct paths.
@@ -285,11 +302,13 @@ DDC_EXPORT Status WriteGltfAnimation(const AnimatedMesh& animation, const std::s
 // WriteGltfAnimation for frames produced on demand (e.g. by ddc::FrameDecoder): produce is
 // called once per frame, in frame order, on the calling thread; a non-OK status from it
 // aborts the write (nothing left behind) and is returned. triangles: 3 indices per triangle,
-// each below num_vertices; counts nonzero. Same content, guarantees and errors as above.
+// each below num_vertices; counts nonzero; attributes: valid for them (ddcodec/
+// mesh_attributes.h; kInvalidArgument "attributes: ..." otherwise), {} when there are none.
+// Same content, guarantees and errors as above.
 DDC_EXPORT Status WriteGltfAnimation(uint32_t num_vertices, uint32_t num_frames,
                                      const std::vector<uint32_t>& triangles,
-                                     const FrameProducer& produce, const std::string& path,
-                                     const GltfWriteOptions& options = {});
+                                     const MeshAttributes& attributes, const FrameProducer& produce,
+                                     const std::string& path, const GltfWriteOptions& options = {});
 
 struct GltfReadOptions {
   // The animation to sample: its name, or its decimal index when no animation has that name;
@@ -316,7 +335,29 @@ struct GltfReadOptions {
 //   rotations), STEP, CUBICSPLINE; times outside the keys clamp to the first / last key.
 //   Welding: input vertices whose positions are bit-identical (float32) in every frame become
 //   one vertex, so triangle soups get connectivity; welded vertices are numbered in order of
-//   first appearance. face_group and welded_vertex_of_input are filled (see above).
+//   first appearance. welded_vertex_of_input is filled (see above).
+//   Attributes (animation.attributes; static: read once, they do not depend on the time):
+//     texcoords: TEXCOORD_0 (float, or normalized unsigned byte / short), flipped to OBJ's
+//       bottom-left origin (v = 1 - v, in float32: exact for v in [0.5, 1] and for dyadic values
+//       such as k / 256), per triangle corner: a corner gets its input vertex's (u, v), so
+//       welded vertices of different UVs (seams) keep them apart; the table holds each distinct
+//       (u, v) once, in order of first use by a corner. Primitives without TEXCOORD_0 get (0, 0)
+//       when others have it.
+//     colors: COLOR_0 (VEC3 / VEC4, float or normalized unsigned byte / short), clamped into
+//       [0, 1]; color_channels is 4 when a primitive has RGBA, else 3; primitives without
+//       COLOR_0 are white (alpha 1). A welded vertex takes the colour of the first input
+//       vertex welded into it (input vertices of one position that disagree: the first wins).
+//     face_groups: per primitive: the primitive's extras "ddcodec_group" string (as
+//       WriteGltfAnimation writes it), else the mesh's name ("mesh<i>" when unnamed, i its
+//       index in the file), followed by "/<p>" (the primitive's index in its mesh) when the mesh
+//       has several primitives. A group is a name: primitives of equal names (a mesh drawn
+//       by two nodes, or one group written as several primitives) share it; group_names in
+//       order of first appearance.
+//     face_materials (when a drawn primitive has a material): its "name", "material<i>" when
+//       unnamed; faces of primitives without a material get the name "" (no material);
+//       material_names in order of first appearance. material_library stays empty.
+//     Control bytes in names become '_'. Draco primitives: TEXCOORD_0 and COLOR_0 as the
+//     extension names them. No polygons (glTF stores triangles only).
 //   frame_names is empty; frame_times are the sample times (seconds, as in the file); report is
 //   AnalyzeAnimation's of the welded mesh, with bytes_read.
 // Errors (each message names the file, and the element: "animation 'walk'", "mesh 0
@@ -377,9 +418,13 @@ struct AssimpReadOptions {
 //   are used as stored (not normalized); a vertex no bone weighs follows its node's global
 //   transform. Meshes without bones get their node's global transform.
 //   Not supported: vertex-keyframe channels (aiMeshAnim: an error), cameras, lights.
-//   Welding, face_group (here: the drawn mesh's index in drawing order) and
-//   welded_vertex_of_input as ReadGltfAnimation; frame_names is empty; report is
+//   Welding and welded_vertex_of_input as ReadGltfAnimation; frame_names is empty; report is
 //   AnalyzeAnimation's of the welded mesh, with bytes_read.
+//   Attributes as ReadGltfAnimation's, from each drawn aiMesh: texture coordinate channel 0
+//   (u, v: Assimp's origin is already the bottom left), colour channel 0 (always RGBA:
+//   color_channels 4), the group is the aiMesh's name ("mesh<i>" when unnamed, i its index in
+//   aiScene::mMeshes; meshes of one name share a group), the material its AI_MATKEY_NAME
+//   ("material<i>" when unnamed).
 // Errors (each message names the file, and the element: "animation 'walk' channel 3 'Hips'",
 // "mesh 2 'Body' bone 4 'Arm'", ...):
 //   kIoError: the file is missing or not a regular file.

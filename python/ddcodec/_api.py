@@ -118,9 +118,15 @@ def read_animation(path, *, mesh=None, animation=None, fps=None, threads=0):
     file as a one-frame animation. Polygons are fan-triangulated.
 
     Returns an Animation with ``report`` and, for glTF and Assimp scenes and MDD caches,
-    ``frame_times``; for glTF and Assimp the report also holds ``face_group`` (the
-    primitive of each triangle) and ``welded_vertex_of_input`` (the vertex each input vertex
-    became: coincident vertices are welded). Raises IoError (missing or unreadable path) or
+    ``frame_times``. ``report["attributes"]`` is what the input carries besides positions
+    (ddcodec/mesh_attributes.h; empty arrays for what it lacks): ``texcoords`` float32
+    (N, 2) and ``texcoord_indices`` uint32 (T, 3) (the (u, v) of each triangle corner),
+    ``colors`` float32 (V, 3 or 4), ``face_groups`` and ``face_materials`` uint32 (T,) into
+    the lists ``group_names`` and ``material_names``, ``polygon_sizes`` uint32 and
+    ``material_library`` str; glTF and Assimp fill texcoords, colours, groups (one per
+    primitive / mesh) and materials. For them the report also holds
+    ``welded_vertex_of_input`` (the vertex each input vertex became: coincident vertices are
+    welded). Raises IoError (missing or unreadable path) or
     InvalidInput (parse error, mismatched frames or point counts, NaN coordinate, ...),
     naming the file.
     """

@@ -31,15 +31,35 @@ py::tuple AnimationTuple(AnimatedMesh&& mesh) {
                         mesh.frame_names, mesh.frame_times);
 }
 
-// (positions, faces, frame_names, report, frame_times) of a reader's result; the glTF reader's
-// per-face primitive index and welding map join the report as int arrays when present.
+// ddc::MeshAttributes as a dict of numpy arrays (uint32 indices, float32 values; empty arrays
+// for what the input did not have) and lists of names.
+py::dict AttributesDict(MeshAttributes&& a) {
+  const auto count = [](size_t size, size_t width) {
+    return static_cast<py::ssize_t>(width == 0 ? 0 : size / width);
+  };
+  const size_t channels = a.color_channels;
+  py::dict d;
+  d["polygon_sizes"] = OwningArray(std::move(a.polygon_sizes), {count(a.polygon_sizes.size(), 1)});
+  d["texcoords"] = OwningArray(std::move(a.texcoords), {count(a.texcoords.size(), 2), 2});
+  d["texcoord_indices"] =
+      OwningArray(std::move(a.texcoord_indices), {count(a.texcoord_indices.size(), 3), 3});
+  d["colors"] = OwningArray(std::move(a.colors),
+                            {count(a.colors.size(), channels), static_cast<py::ssize_t>(channels)});
+  d["face_groups"] = OwningArray(std::move(a.face_groups), {count(a.face_groups.size(), 1)});
+  d["group_names"] = a.group_names;
+  d["face_materials"] =
+      OwningArray(std::move(a.face_materials), {count(a.face_materials.size(), 1)});
+  d["material_names"] = a.material_names;
+  d["material_library"] = a.material_library;
+  return d;
+}
+
+// (positions, faces, frame_names, report, frame_times) of a reader's result; the report holds
+// the attributes (AttributesDict) and, for the scene readers, the welding map as an int array.
 py::tuple ReadResultTuple(Result<AnimationReadResult>&& read) {
   AnimationReadResult result = ValueOrThrow(std::move(read));
   py::dict report = MeshReportDict(result.report);
-  if (!result.face_group.empty()) {
-    const auto n = static_cast<py::ssize_t>(result.face_group.size());
-    report["face_group"] = OwningArray(std::move(result.face_group), {n});
-  }
+  report["attributes"] = AttributesDict(std::move(result.animation.attributes));
   if (!result.welded_vertex_of_input.empty()) {
     const auto n = static_cast<py::ssize_t>(result.welded_vertex_of_input.size());
     report["welded_vertex_of_input"] = OwningArray(std::move(result.welded_vertex_of_input), {n});
@@ -139,7 +159,7 @@ void WriteGltfArrays(const std::string& path, const PositionsArray& positions,
   options.overwrite = overwrite;
   const AnimationView view = ViewOfArrays(positions, faces, nullptr);
   WriteWithoutGil([&] {
-    return WriteGltfAnimation(view.num_vertices, view.num_frames, TrianglesOf(view),
+    return WriteGltfAnimation(view.num_vertices, view.num_frames, TrianglesOf(view), {},
                               CopyFramesOf(view), path, options);
   });
 }
@@ -201,12 +221,12 @@ void RegisterAnimation(py::module_& m) {
         py::arg("faces").noconvert(), py::arg("frame_times"), py::arg("fps"), py::arg("overwrite"),
         "ddc::WriteGltfAnimation from arrays, one frame copied at a time.");
   m.def("read_gltf", &ReadGltfFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
-        "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with face_group "
+        "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with attributes "
         "and welded_vertex_of_input, frame_times)");
   m.def("is_gltf_path", &IsGltfPath, py::arg("path"), "ddc::IsGltfPath");
   m.def("read_assimp", &ReadAssimpFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
         "ddc::ReadAssimpAnimation -> (positions, faces, frame_names, report dict with "
-        "face_group and welded_vertex_of_input, frame_times)");
+        "attributes and welded_vertex_of_input, frame_times)");
   m.def("is_assimp_path", &IsAssimpPath, py::arg("path"), "ddc::IsAssimpPath");
   m.attr("has_assimp") = HasAssimpSupport();
   m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),

@@ -169,7 +169,11 @@ def test_gltf_input_is_what_ddenc_reads(tools, tmp_path, name):
     tools.run("ddenc", source, "-o", stream, "--quiet", "--fps", 10)
     anim = ddcodec.read_animation(source, fps=10)
     assert anim.report["welded_vertex_of_input"].max() == anim.num_vertices - 1
-    assert anim.report["face_group"].shape == (anim.num_triangles,)
+    attributes = anim.report["attributes"]
+    assert attributes["face_groups"].shape == (anim.num_triangles,)
+    assert attributes["face_groups"].max() < len(attributes["group_names"])
+    assert attributes["texcoord_indices"].shape == (anim.num_triangles, 3)
+    assert attributes["texcoord_indices"].max() < attributes["texcoords"].shape[0]
     assert ddcodec.encode(anim)[0] == stream.read_bytes()
     with pytest.raises(ddcodec.InvalidInput, match="walk"):
         ddcodec.read_animation(source, animation="walk")

@@ -13,7 +13,12 @@ ddc_add_gtest(NAME mesh_tests SOURCES
   point_cache_test.cc
   gltf_writer_test.cc
   gltf_test_builder.cc
-  gltf_reader_test.cc)
+  gltf_reader_test.cc
+  gltf_attributes_test.cc)
+# The Khronos glTF-Validator, where tests/apps' gltf_output_cli installs it (npm).
+target_compile_definitions(mesh_tests PRIVATE
+  DDC_GLTF_VALIDATOR_DIR="${CMAKE_BINARY_DIR}/gltf-validator"
+  DDC_VALIDATE_GLTF_JS="${PROJECT_SOURCE_DIR}/tests/apps/validate_gltf.js")
 target_sources(mesh_tests PRIVATE assimp_support_test.cc)
 if(DDC_WITH_ASSIMP)
   # Builds its scenes with Assimp's own types and exporter.

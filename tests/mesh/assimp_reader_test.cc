@@ -217,7 +217,8 @@ TEST(AssimpReader, ColladaSkinAndNodeAnimationMatchHandComputedPositions) {
     // The importer unwelds each quad into 6 vertices; welding gives back 4 per mesh.
     ASSERT_EQ(a.num_vertices, 8u);
     ASSERT_EQ(a.num_triangles(), 4u);
-    EXPECT_EQ(r.value().face_group, (std::vector<uint32_t>{0, 0, 1, 1}));
+    EXPECT_EQ(a.attributes.face_groups, (std::vector<uint32_t>{0, 0, 1, 1}));
+    EXPECT_EQ(a.attributes.group_names.size(), 2u);
     EXPECT_EQ(r.value().welded_vertex_of_input.size(), 12u);
     const double tolerance = 1e-5 * BoxDiagonal(a);
     for (uint32_t f = 0; f < a.num_frames; ++f) {

@@ -234,7 +234,13 @@ TEST(GltfReader, TriangleSoupIsWeldedWithAMapBack) {
   EXPECT_EQ(r.value().animation.num_vertices, 4u);
   EXPECT_EQ(r.value().welded_vertex_of_input, (std::vector<uint32_t>{0, 1, 2, 2, 1, 3}));
   EXPECT_EQ(r.value().animation.triangles, (std::vector<uint32_t>{0, 1, 2, 2, 1, 3}));
-  EXPECT_EQ(r.value().face_group, (std::vector<uint32_t>{0, 0}));
+  // One unnamed mesh of one primitive, no material, no TEXCOORD_0 or COLOR_0.
+  const MeshAttributes& attributes = r.value().animation.attributes;
+  EXPECT_EQ(attributes.face_groups, (std::vector<uint32_t>{0, 0}));
+  EXPECT_EQ(attributes.group_names, (std::vector<std::string>{"mesh0"}));
+  EXPECT_TRUE(attributes.face_materials.empty());
+  EXPECT_TRUE(attributes.texcoord_indices.empty());
+  EXPECT_TRUE(attributes.colors.empty());
   EXPECT_EQ(r.value().report.num_components, 1u);
   EXPECT_NEAR(r.value().animation.frame(1)[3 * 3 + 2], 1, kTolerance);
 }

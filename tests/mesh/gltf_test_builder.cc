@@ -74,6 +74,18 @@ int GltfBuilder::AddUint16(const std::vector<uint16_t>& values, const std::strin
   return static_cast<int>(json_["accessors"].size()) - 1;
 }
 
+int GltfBuilder::AddNormalizedUint8(const std::vector<uint8_t>& values, const std::string& type) {
+  const size_t width = type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4;
+  nlohmann::json accessor;
+  accessor["bufferView"] = AddView(values.data(), values.size());
+  accessor["componentType"] = 5121;
+  accessor["normalized"] = true;
+  accessor["count"] = values.size() / width;
+  accessor["type"] = type;
+  json_["accessors"].push_back(accessor);
+  return static_cast<int>(json_["accessors"].size()) - 1;
+}
+
 int GltfBuilder::AddSparseVec3(size_t count, const std::vector<uint16_t>& indices,
                                const std::vector<float>& values) {
   nlohmann::json accessor;

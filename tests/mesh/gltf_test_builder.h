@@ -21,6 +21,8 @@ class GltfBuilder {
   // A sparse FLOAT VEC3 accessor of `count` zeros with values substituted at indices.
   int AddSparseVec3(size_t count, const std::vector<uint16_t>& indices,
                     const std::vector<float>& values);
+  // A normalized UNSIGNED_BYTE accessor of `type` ("VEC2", "VEC3", "VEC4": TEXCOORD_0, COLOR_0).
+  int AddNormalizedUint8(const std::vector<uint8_t>& values, const std::string& type);
   // A normalized SHORT VEC3 accessor (a morph target's quantized displacements).
   int AddNormalizedShortVec3(const std::vector<int16_t>& values);
 

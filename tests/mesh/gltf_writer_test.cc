@@ -230,7 +230,7 @@ TEST(GltfWriterTest, FrameTimesAreTheKeyTimes) {
   options = {};
   options.frame_times = {1.0, 3.0, 4.0};
   ASSERT_TRUE(WriteGltfAnimation(
-                  anim.num_vertices, anim.num_frames, anim.triangles,
+                  anim.num_vertices, anim.num_frames, anim.triangles, {},
                   [&](uint32_t f, float* out) {
                     std::copy_n(anim.frame(f), anim.num_vertices * 3, out);
                     return OkStatus();
@@ -289,7 +289,7 @@ TEST(GltfWriterTest, LargeMeshesUseUnsignedIntIndicesAndStreamFrames) {
     return OkStatus();
   };
   TempDir dir;
-  ASSERT_TRUE(WriteGltfAnimation(vertices, frames, triangles, produce, dir.Sub("l.glb")).ok());
+  ASSERT_TRUE(WriteGltfAnimation(vertices, frames, triangles, {}, produce, dir.Sub("l.glb")).ok());
   EXPECT_EQ(produced, frames);
   const Glb glb = Glb::Parse(ReadBytes(dir.Sub("l.glb")));
   EXPECT_EQ(glb.gltf["accessors"][0]["componentType"], 5125);
@@ -306,7 +306,8 @@ TEST(GltfWriterTest, RefusalsWriteNothing) {
     ADD_FAILURE() << "produced";
     return OkStatus();
   };
-  Status s = WriteGltfAnimation(anim.num_vertices, kMaxGltfFrames + 1, anim.triangles, never, path);
+  Status s =
+      WriteGltfAnimation(anim.num_vertices, kMaxGltfFrames + 1, anim.triangles, {}, never, path);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("2048"), std::string::npos) << s.message();
   for (const double fps : {-1.0, std::nan(""), 1e300}) {
@@ -327,7 +328,7 @@ TEST(GltfWriterTest, RefusalsWriteNothing) {
     std::fill_n(positions, 3 * 100, 0.0f);
     return f == 2 ? Status(StatusCode::kCorruptData, "bad frame") : OkStatus();
   };
-  EXPECT_EQ(WriteGltfAnimation(anim.num_vertices, 3, anim.triangles, failing, path).code(),
+  EXPECT_EQ(WriteGltfAnimation(anim.num_vertices, 3, anim.triangles, {}, failing, path).code(),
             StatusCode::kCorruptData);
   AnimatedMesh nan = anim;
   nan.positions[nan.positions.size() - 1] = std::nanf("");
