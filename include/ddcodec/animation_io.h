@@ -424,7 +424,7 @@ struct AssimpReadOptions {
 //   (u, v: Assimp's origin is already the bottom left), colour channel 0 (always RGBA:
 //   color_channels 4), the group is the aiMesh's name ("mesh<i>" when unnamed, i its index in
 //   aiScene::mMeshes; meshes of one name share a group), the material its AI_MATKEY_NAME
-//   ("material<i>" when unnamed).
+//   ("material<i>" when unnamed). No polygons: Triangulate splits them on import.
 // Errors (each message names the file, and the element: "animation 'walk' channel 3 'Hips'",
 // "mesh 2 'Body' bone 4 'Arm'", ...):
 //   kIoError: the file is missing or not a regular file.

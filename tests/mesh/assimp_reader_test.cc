@@ -395,6 +395,46 @@ TEST(AssimpReader, AgreesWithTheGltfReaderOnFox) {
   ExpectSameAsGltf(path, 0);
 }
 
+// A strip of two triangles over 2 frames with a texture seam at vertex 2, RGBA colours, two
+// groups and two materials, written by WriteGltfAnimation: Assimp's glTF importer and
+// ReadGltfAnimation read the same texture coordinates (both with OBJ's bottom-left origin),
+// colours and materials.
+TEST(AssimpReader, AgreesWithTheGltfReaderOnAttributes) {
+  AnimatedMesh strip;
+  strip.num_vertices = 4;
+  strip.num_frames = 2;
+  strip.triangles = {0, 1, 2, 2, 1, 3};
+  strip.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 2, 1, 1, 1};
+  strip.frame_times = {0, 1};
+  MeshAttributes& m = strip.attributes;
+  m.texcoords = {0, 0, 0.5f, 0, 0, 0.5f, 1, 0.5f, 1, 1};
+  m.texcoord_indices = {0, 1, 2, 3, 1, 4};
+  m.color_channels = 4;
+  m.colors = {1, 0, 0, 1, 0, 1, 0, 0.5f, 0, 0, 1, 1, 0.25f, 0.5f, 0.75f, 1};
+  m.face_groups = {0, 1};
+  m.group_names = {"left", "right"};
+  m.face_materials = {0, 1};
+  m.material_names = {"red", "blue"};
+  test::TempDir dir;
+  ASSERT_TRUE(WriteGltfAnimation(strip, dir.Sub("strip.glb")).ok());
+  auto gltf = ReadGltfAnimation(dir.Sub("strip.glb"));
+  ASSERT_TRUE(gltf.ok()) << gltf.status().message();
+  auto assimp = ReadAssimpAnimation(dir.Sub("strip.glb"));
+  ASSERT_TRUE(assimp.ok()) << assimp.status().message();
+  const MeshAttributes& g = gltf.value().animation.attributes;
+  const MeshAttributes& a = assimp.value().animation.attributes;
+  EXPECT_EQ(assimp.value().animation.triangles, gltf.value().animation.triangles);
+  EXPECT_EQ(test::CornerTexcoords(a), test::CornerTexcoords(g));
+  EXPECT_EQ(test::CornerTexcoords(a), test::CornerTexcoords(m));
+  EXPECT_EQ(a.color_channels, 4u);
+  EXPECT_EQ(a.colors, m.colors);
+  EXPECT_EQ(test::FaceNames(a.face_materials, a.material_names),
+            (std::vector<std::string>{"red", "blue"}));
+  // Groups: one per aiMesh (one per primitive here), named as Assimp names them.
+  ASSERT_EQ(a.face_groups.size(), 2u);
+  EXPECT_NE(a.face_groups[0], a.face_groups[1]);
+}
+
 TEST(AssimpReader, BadInputNamesTheFile) {
   test::TempDir dir;
   test::WriteFile(dir.Sub("x.fbx"), std::string("\x01\x02garbage, not a scene\xff\xfe", 24));

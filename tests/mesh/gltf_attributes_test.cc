@@ -27,23 +27,8 @@ namespace {
 using nlohmann::json;
 using test::GltfBuilder;
 
-// Each corner's (u, v), 2 floats per corner in triangle order: what texcoord_indices mean,
-// whatever the table's layout.
-std::vector<float> CornerTexcoords(const MeshAttributes& a) {
-  std::vector<float> out;
-  for (const uint32_t entry : a.texcoord_indices) {
-    out.push_back(a.texcoords[2 * size_t{entry}]);
-    out.push_back(a.texcoords[2 * size_t{entry} + 1]);
-  }
-  return out;
-}
-
-std::vector<std::string> FaceNames(const std::vector<uint32_t>& labels,
-                                   const std::vector<std::string>& names) {
-  std::vector<std::string> out;
-  for (const uint32_t label : labels) out.push_back(names.at(label));
-  return out;
-}
+using test::CornerTexcoords;
+using test::FaceNames;
 
 // Two triangles stored unwelded in two primitives of the mesh "body": p0 p1 p2 | p2 p1 p3,
 // p1 and p2 in both. Primitive 0: float TEXCOORD_0 and RGBA COLOR_0, material "skin";

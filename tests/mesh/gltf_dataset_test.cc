@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // ReadGltfAnimation on the shared real files (../shared/datasets/gltf): Flamingo.glb (a
 // Draco-compressed base mesh with 14 morph targets) and Fox.glb (a skinned, unwelded triangle
-// soup). Skips visibly when they are absent.
+// soup), their attributes, and Fox through WriteGltfAnimation and back. Skips visibly when
+// they are absent.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "ddcodec/animation_io.h"
+#include "tests/mesh/mesh_test_util.h"
 #include "tests/support/test_paths.h"
 
 namespace ddc::mesh {
@@ -47,6 +50,14 @@ TEST(GltfDataset, FlamingoDecodesItsDracoMeshAndMorphs) {
     moved = std::max(moved, double{std::fabs(a.frame(0)[i] - a.frame(a.num_frames / 2)[i])});
   }
   EXPECT_GT(moved, 1.0);
+  // TEXCOORD_0 decoded from the Draco buffer; one material, one group.
+  const MeshAttributes& m = a.attributes;
+  EXPECT_EQ(m.texcoord_indices.size(), 3 * size_t{a.num_triangles()});
+  EXPECT_FALSE(m.texcoords.empty());
+  EXPECT_EQ(m.group_names, (std::vector<std::string>{"Mesh_0"}));
+  EXPECT_EQ(m.material_names, (std::vector<std::string>{"Material_0"}));
+  EXPECT_EQ(m.face_materials, std::vector<uint32_t>(a.num_triangles(), 0));
+  EXPECT_TRUE(m.colors.empty());
 }
 
 TEST(GltfDataset, FoxIsSkinnedAndWelded) {
@@ -63,6 +74,42 @@ TEST(GltfDataset, FoxIsSkinnedAndWelded) {
   EXPECT_GT(result.animation.num_frames, 100u);  // a 16 s animation at 10 fps
   ExpectSane(result.animation, 10000);
   EXPECT_LT(result.report.num_components, 576u);  // welding connected the soup
+  const MeshAttributes& m = result.animation.attributes;
+  EXPECT_EQ(m.texcoord_indices.size(), 3 * 576u);
+  EXPECT_GT(m.texcoords.size() / 2, 1u);
+  for (float value : m.texcoords) ASSERT_TRUE(value >= -1 && value <= 2) << value;
+  EXPECT_EQ(m.group_names, (std::vector<std::string>{"Mesh"}));
+  EXPECT_EQ(m.material_names, (std::vector<std::string>{"fox_material"}));
+  EXPECT_EQ(m.face_groups, std::vector<uint32_t>(576, 0));
+}
+
+// Fox -> .glb -> glTF: the welded vertices come back in order, the texture coordinates per
+// corner and the labels exactly, the positions within the writer's one-ulp displacement
+// rounding (animation_io.h).
+TEST(GltfDataset, FoxRoundTripsThroughTheGlbWriterWithItsAttributes) {
+  const std::string path = SharedGltf("Fox.glb");
+  if (path.empty()) GTEST_SKIP() << "../shared/datasets/gltf/Fox.glb is absent";
+  GltfReadOptions options;
+  options.fps = 2;
+  auto first = ReadGltfAnimation(path, options);
+  ASSERT_TRUE(first.ok()) << first.status().message();
+  const AnimatedMesh& a = first.value().animation;
+  test::TempDir dir;
+  ASSERT_TRUE(WriteGltfAnimation(a, dir.Sub("fox.glb")).ok());
+  auto second = ReadGltfAnimation(dir.Sub("fox.glb"));
+  ASSERT_TRUE(second.ok()) << second.status().message();
+  const AnimatedMesh& b = second.value().animation;
+  ASSERT_EQ(b.num_vertices, a.num_vertices);
+  ASSERT_EQ(b.num_frames, a.num_frames);
+  EXPECT_EQ(b.triangles, a.triangles);
+  for (size_t i = 0; i < a.positions.size(); ++i) {
+    ASSERT_NEAR(b.positions[i], a.positions[i], 1e-3) << "float " << i;
+  }
+  EXPECT_EQ(test::CornerTexcoords(b.attributes), test::CornerTexcoords(a.attributes));
+  EXPECT_EQ(test::FaceNames(b.attributes.face_groups, b.attributes.group_names),
+            test::FaceNames(a.attributes.face_groups, a.attributes.group_names));
+  EXPECT_EQ(test::FaceNames(b.attributes.face_materials, b.attributes.material_names),
+            test::FaceNames(a.attributes.face_materials, a.attributes.material_names));
 }
 
 }  // namespace

@@ -100,4 +100,20 @@ bool SameAnimation(const AnimatedMesh& a, const AnimatedMesh& b, std::string* wh
   return true;
 }
 
+std::vector<float> CornerTexcoords(const MeshAttributes& attributes) {
+  std::vector<float> out;
+  for (const uint32_t entry : attributes.texcoord_indices) {
+    out.push_back(attributes.texcoords.at(2 * size_t{entry}));
+    out.push_back(attributes.texcoords.at(2 * size_t{entry} + 1));
+  }
+  return out;
+}
+
+std::vector<std::string> FaceNames(const std::vector<uint32_t>& labels,
+                                   const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const uint32_t label : labels) out.push_back(names.at(label));
+  return out;
+}
+
 }  // namespace ddc::mesh::test

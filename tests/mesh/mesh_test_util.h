@@ -38,6 +38,13 @@ AnimatedMesh TwoTriangleAnimation();
 // On a difference, *why says where.
 bool SameAnimation(const AnimatedMesh& a, const AnimatedMesh& b, std::string* why);
 
+// Each triangle corner's (u, v), 2 floats per corner in triangle order: what the attributes'
+// texcoord_indices mean, whatever their table's layout.
+std::vector<float> CornerTexcoords(const MeshAttributes& attributes);
+// Each face's name: names[labels[t]] (face_groups / group_names, face_materials / ...).
+std::vector<std::string> FaceNames(const std::vector<uint32_t>& labels,
+                                   const std::vector<std::string>& names);
+
 }  // namespace ddc::mesh::test
 
 #endif  // DDC_TESTS_MESH_MESH_TEST_UTIL_H_
