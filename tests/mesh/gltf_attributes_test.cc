@@ -179,6 +179,19 @@ json GlbJson(const std::string& bytes) {
   return json::parse(bytes.substr(20, word(12)));
 }
 
+void ExpectSameAttributes(const AnimatedMesh& a, const AnimatedMesh& b) {
+  EXPECT_EQ(b.num_vertices, a.num_vertices);
+  EXPECT_EQ(b.positions, a.positions);
+  EXPECT_EQ(b.triangles, a.triangles);
+  EXPECT_EQ(CornerTexcoords(b.attributes), CornerTexcoords(a.attributes));
+  EXPECT_EQ(b.attributes.color_channels, a.attributes.color_channels);
+  EXPECT_EQ(b.attributes.colors, a.attributes.colors);
+  EXPECT_EQ(FaceNames(b.attributes.face_groups, b.attributes.group_names),
+            FaceNames(a.attributes.face_groups, a.attributes.group_names));
+  EXPECT_EQ(FaceNames(b.attributes.face_materials, b.attributes.material_names),
+            FaceNames(a.attributes.face_materials, a.attributes.material_names));
+}
+
 TEST(GltfAttributes, WriterSplitsSeamsAndWritesOnePrimitivePerGroupAndMaterial) {
   test::TempDir dir;
   const AnimatedMesh a = AttributedStrip();
@@ -201,33 +214,13 @@ TEST(GltfAttributes, WriterSplitsSeamsAndWritesOnePrimitivePerGroupAndMaterial) 
             "VEC2");
   EXPECT_EQ(gltf["accessors"][primitives[0]["attributes"]["COLOR_0"].get<int>()]["type"], "VEC3");
 
-  // Read back: the same vertices in order, triangles, corners, colours and labels.
+  // Read back: the same vertices in order, triangles, corners, colours and labels (the
+  // Latin-1 byte now UTF-8).
   auto r = ReadGltfAnimation(dir.Sub("strip.glb"));
   ASSERT_TRUE(r.ok()) << r.status().message();
-  const AnimatedMesh& b = r.value().animation;
-  ASSERT_EQ(b.num_vertices, a.num_vertices);
-  EXPECT_EQ(b.positions, a.positions);
-  EXPECT_EQ(b.triangles, a.triangles);
-  EXPECT_EQ(CornerTexcoords(b.attributes), CornerTexcoords(a.attributes));
-  EXPECT_EQ(b.attributes.colors, a.attributes.colors);
-  EXPECT_EQ(b.attributes.color_channels, 3u);
-  EXPECT_EQ(FaceNames(b.attributes.face_groups, b.attributes.group_names),
-            (std::vector<std::string>{"left", "ri\"ght\xc3\xa9"}));
-  EXPECT_EQ(FaceNames(b.attributes.face_materials, b.attributes.material_names),
-            (std::vector<std::string>{"red", ""}));
-}
-
-void ExpectSameAttributes(const AnimatedMesh& a, const AnimatedMesh& b) {
-  EXPECT_EQ(b.num_vertices, a.num_vertices);
-  EXPECT_EQ(b.positions, a.positions);
-  EXPECT_EQ(b.triangles, a.triangles);
-  EXPECT_EQ(CornerTexcoords(b.attributes), CornerTexcoords(a.attributes));
-  EXPECT_EQ(b.attributes.color_channels, a.attributes.color_channels);
-  EXPECT_EQ(b.attributes.colors, a.attributes.colors);
-  EXPECT_EQ(FaceNames(b.attributes.face_groups, b.attributes.group_names),
-            FaceNames(a.attributes.face_groups, a.attributes.group_names));
-  EXPECT_EQ(FaceNames(b.attributes.face_materials, b.attributes.material_names),
-            FaceNames(a.attributes.face_materials, a.attributes.material_names));
+  AnimatedMesh expected = a;
+  expected.attributes.group_names[1] = "ri\"ght\xc3\xa9";
+  ExpectSameAttributes(expected, r.value().animation);
 }
 
 TEST(GltfAttributes, GltfToGlbToGltfKeepsPositionsAttributesAndGroups) {
