@@ -60,10 +60,15 @@ Result<AnimationReadResult> ReadGltfAnimation(const std::string& path,
 
     mesh::SceneGeometry geometry;
     for (const mesh::GltfInstance& instance : scene.value().instances) {
+      std::vector<uint64_t> first_vertex;  // per primitive of the instance
       for (const mesh::GltfPrimitive& primitive : instance.primitives) {
+        first_vertex.push_back(geometry.num_input);
         mesh::ScenePart part;
         part.triangles = &primitive.triangles;
         part.num_vertices = primitive.num_vertices();
+        if (primitive.shares >= 0) {
+          part.vertices_from = static_cast<int64_t>(first_vertex[primitive.shares]);
+        }
         part.texcoords = primitive.texcoords.empty() ? nullptr : primitive.texcoords.data();
         part.colors = primitive.colors.empty() ? nullptr : primitive.colors.data();
         part.color_channels = primitive.color_channels;

@@ -23,6 +23,38 @@ int AttributeOr(const std::map<std::string, int>& attributes, const std::string&
   return it == attributes.end() ? -1 : it->second;
 }
 
+// Whole triangles, each index below num_vertices.
+Status CheckTriangles(const std::vector<uint32_t>& triangles, uint32_t num_vertices,
+                      const std::string& what) {
+  if (triangles.size() % 3 != 0 || triangles.empty()) {
+    return InvalidArgument(what + ": " + std::to_string(triangles.size()) +
+                           " indices do not make whole triangles");
+  }
+  for (uint32_t index : triangles) {
+    if (index >= num_vertices) {
+      return InvalidArgument(what + ": index " + std::to_string(index) + " out of range (" +
+                             std::to_string(num_vertices) + " vertices)");
+    }
+  }
+  return OkStatus();
+}
+
+// A plain primitive's triangles over num_vertices vertices: its indices, else 0, 1, 2, ...
+Status ReadIndices(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                   uint32_t num_vertices, const std::string& what,
+                   std::vector<uint32_t>* triangles) {
+  if (primitive.indices >= 0) {
+    Result<std::vector<uint32_t>> indices =
+        ReadUintAccessor(model, primitive.indices, what + " indices");
+    if (!indices.ok()) return indices.status();
+    *triangles = std::move(indices.value());
+  } else {
+    triangles->resize(num_vertices);
+    for (uint32_t i = 0; i < num_vertices; ++i) (*triangles)[i] = i;
+  }
+  return CheckTriangles(*triangles, num_vertices, what);
+}
+
 Status ReadGeometry(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
                     const std::string& what, GltfPrimitive* out) {
   const auto draco = primitive.extensions.find("KHR_draco_mesh_compression");
@@ -40,32 +72,33 @@ Status ReadGeometry(const tinygltf::Model& model, const tinygltf::Primitive& pri
     Result<std::vector<float>> positions = ReadFloatAccessor(model, position, what + " POSITION");
     if (!positions.ok()) return positions.status();
     out->positions = std::move(positions.value());
-    if (primitive.indices >= 0) {
-      Result<std::vector<uint32_t>> indices =
-          ReadUintAccessor(model, primitive.indices, what + " indices");
-      if (!indices.ok()) return indices.status();
-      out->triangles = std::move(indices.value());
-    } else {
-      out->triangles.resize(out->num_vertices());
-      for (uint32_t i = 0; i < out->num_vertices(); ++i) out->triangles[i] = i;
-    }
     DDC_RETURN_IF_ERROR(ReadSurfaceAttributes(model, primitive, what, out));
   }
   FlipTexcoordsV(&out->texcoords);
   if (out->positions.size() % 3 != 0 || out->num_vertices() == 0) {
     return InvalidArgument(what + ": POSITION is not a non-empty VEC3 accessor");
   }
-  if (out->triangles.size() % 3 != 0 || out->triangles.empty()) {
-    return InvalidArgument(what + ": " + std::to_string(out->triangles.size()) +
-                           " indices do not make whole triangles");
+  if (draco != primitive.extensions.end()) {
+    return CheckTriangles(out->triangles, out->num_vertices(), what);
   }
-  for (uint32_t index : out->triangles) {
-    if (index >= out->num_vertices()) {
-      return InvalidArgument(what + ": index " + std::to_string(index) + " out of range (" +
-                             std::to_string(out->num_vertices()) + " vertices)");
+  return ReadIndices(model, primitive, out->num_vertices(), what, &out->triangles);
+}
+
+// An earlier primitive of the mesh whose vertices this one draws: the same attribute and morph
+// target accessors, neither Draco-compressed (as WriteGltfAnimation writes one primitive per
+// material). -1: none.
+int SharedVertices(const tinygltf::Mesh& mesh, size_t p) {
+  const auto is_draco = [&](size_t k) {
+    return mesh.primitives[k].extensions.count("KHR_draco_mesh_compression") != 0;
+  };
+  if (is_draco(p)) return -1;
+  for (size_t q = 0; q < p; ++q) {
+    if (!is_draco(q) && mesh.primitives[q].attributes == mesh.primitives[p].attributes &&
+        mesh.primitives[q].targets == mesh.primitives[p].targets) {
+      return static_cast<int>(q);
     }
   }
-  return OkStatus();
+  return -1;
 }
 
 Status ReadTargets(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
@@ -158,7 +191,15 @@ Result<GltfInstance> ReadInstance(const tinygltf::Model& model, int node_index,
                              " (all primitives of a mesh must have the same count)");
     }
     GltfPrimitive out;
-    DDC_RETURN_IF_ERROR(ReadGeometry(model, primitive, what, &out));
+    out.shares = SharedVertices(mesh, p);
+    if (out.shares >= 0) {
+      DDC_RETURN_IF_ERROR(ReadIndices(
+          model, primitive, instance.primitives[out.shares].num_vertices(), what, &out.triangles));
+    } else {
+      DDC_RETURN_IF_ERROR(ReadGeometry(model, primitive, what, &out));
+      DDC_RETURN_IF_ERROR(ReadTargets(model, primitive, what, &out));
+      if (node.skin >= 0) DDC_RETURN_IF_ERROR(ReadInfluences(model, primitive, what, &out));
+    }
     out.group = GltfGroupName(model, node.mesh, p);
     if (primitive.material >= 0) {
       Result<std::string> material = GltfMaterialName(model, primitive.material, what);
@@ -166,8 +207,6 @@ Result<GltfInstance> ReadInstance(const tinygltf::Model& model, int node_index,
       out.material = std::move(material.value());
       out.has_material = true;
     }
-    DDC_RETURN_IF_ERROR(ReadTargets(model, primitive, what, &out));
-    if (node.skin >= 0) DDC_RETURN_IF_ERROR(ReadInfluences(model, primitive, what, &out));
     instance.primitives.push_back(std::move(out));
   }
   return instance;

@@ -24,7 +24,11 @@ struct GltfPrimitive {
   std::vector<float> texcoords;             // TEXCOORD_0 as (u, 1 - v): OBJ's origin; or empty
   std::vector<float> colors;                // COLOR_0: num_vertices x color_channels, or empty
   uint32_t color_channels = 0;              // 3 or 4 with colors
-  std::string group;                        // GltfGroupName
+  // >= 0: an earlier primitive of the instance with the same vertex accessors, whose
+  // vertices `triangles` index; this one then has no vertices of its own (nothing above
+  // `triangles` is read), so shared vertices are evaluated and welded once.
+  int shares = -1;
+  std::string group;  // GltfGroupName
   bool has_material = false;
   std::string material;  // GltfMaterialName, when has_material
   uint32_t num_vertices() const { return static_cast<uint32_t>(positions.size() / 3); }

@@ -86,8 +86,9 @@ MeshAttributes SceneAttributes(SceneGeometry& geometry,
 
 void SceneGeometry::Add(const ScenePart& part) {
   const size_t first = static_cast<size_t>(num_input);
+  const uint64_t base = part.vertices_from >= 0 ? static_cast<uint64_t>(part.vertices_from) : first;
   for (const uint32_t index : *part.triangles) {
-    triangles.push_back(static_cast<uint32_t>(num_input + index));
+    triangles.push_back(static_cast<uint32_t>(base + index));
   }
   num_input += part.num_vertices;
   const size_t num_faces = part.triangles->size() / 3;

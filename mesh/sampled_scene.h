@@ -21,6 +21,9 @@ namespace ddc::mesh {
 struct ScenePart {
   const std::vector<uint32_t>* triangles = nullptr;  // 3 per triangle, into the part's vertices
   uint32_t num_vertices = 0;
+  // >= 0: the part adds no vertices (num_vertices 0) and its triangles index the input
+  // vertices from this one on (a glTF primitive drawing an earlier one's vertices).
+  int64_t vertices_from = -1;
   const float* texcoords = nullptr;  // num_vertices x (u, v), origin bottom left as OBJ; or null
   const float* colors = nullptr;     // num_vertices x color_channels, or null
   uint32_t color_channels = 0;       // 3 or 4 when colors is set

@@ -65,9 +65,10 @@ struct AnimationReadResult {
   MeshReport report;
   // ReadGltfAnimation and ReadAssimpAnimation only (empty for every other reader):
   // welded_vertex_of_input[i] is the vertex of `animation` that input vertex i (primitives'
-  // vertices concatenated in reading order) became, so a writer can give back every input
-  // vertex in its order. (Which primitive a triangle came from: animation.attributes'
-  // face_groups.)
+  // vertices concatenated in reading order; a glTF primitive with the same attribute and
+  // target accessors as an earlier one of its mesh draws that one's vertices and adds none)
+  // became, so a writer can give back every input vertex in its order. (Which primitive a triangle
+  // came from: animation.attributes' face_groups.)
   std::vector<uint32_t> welded_vertex_of_input;
 };
 

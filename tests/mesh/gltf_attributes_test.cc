@@ -218,6 +218,8 @@ TEST(GltfAttributes, WriterSplitsSeamsAndWritesOnePrimitivePerGroupAndMaterial) 
   // Latin-1 byte now UTF-8).
   auto r = ReadGltfAnimation(dir.Sub("strip.glb"));
   ASSERT_TRUE(r.ok()) << r.status().message();
+  // The second primitive draws the first one's vertices: read once, not once per primitive.
+  EXPECT_EQ(r.value().welded_vertex_of_input.size(), 6u);
   AnimatedMesh expected = a;
   expected.attributes.group_names[1] = "ri\"ght\xc3\xa9";
   ExpectSameAttributes(expected, r.value().animation);
