@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // WriteGltfAnimation: a binary glTF 2.0 file whose morph targets, one per frame after the
-// first, are played by a one-hot LINEAR weights animation.
+// first, are played by a one-hot LINEAR weights animation; the attributes as glb_split.h lays
+// them out (split vertices, one primitive per group and material, all sharing the vertex
+// accessors).
 //
 // GLB puts the JSON chunk before the binary one, but the POSITION min/max the spec requires
 // for every target are only known once all frames are seen. Every such bound is therefore
