@@ -14,6 +14,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   face_sink.cc
   file_buffer.cc
   frame_format.cc
+  glb_split.cc
   glb_writer.cc
   gltf_accessor.cc
   gltf_draco.cc
@@ -22,6 +23,7 @@ ddc_add_layer(NAME mesh DEPENDS base SOURCES
   gltf_reader.cc
   gltf_sampler.cc
   gltf_scene.cc
+  gltf_surface.cc
   gltf_tinygltf.cc
   mat4.cc
   mdd_format.cc
