@@ -307,10 +307,8 @@ int Main(int argc, char** argv) {
             ddc::GltfWriteOptions gltf_options;
             gltf_options.fps = fps;
             if (fps == 0) gltf_options.frame_times = frame_times;
-            // No attributes yet: the decoder does not return them (the stream's attribute
-            // coding is being added).
-            return ddc::WriteGltfAnimation(decoder.num_vertices(), count, decoder.triangles(), {},
-                                           produce, temps[0], gltf_options);
+            return ddc::WriteGltfAnimation(decoder.num_vertices(), count, decoder.triangles(),
+                                           decoder.attributes(), produce, temps[0], gltf_options);
           });
       return;
     }
@@ -325,8 +323,7 @@ int Main(int argc, char** argv) {
     written = ddc::cli::WriteFolderAtomically(output, force, [&](const std::string& temp) {
       return ddc::WriteAnimationFolder(decoder.num_vertices(), count, decoder.triangles(),
                                        frame_names, decoder.attributes(), produce, temp,
-                                       destination.mesh_format,
-                                       write_options);
+                                       destination.mesh_format, write_options);
     });
   });
   if (!written.ok()) return ddc::cli::Fail(kTool, written, Phase::kWriteOutput);
