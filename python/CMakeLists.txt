@@ -6,6 +6,7 @@ pybind11_add_module(_ddcodec MODULE
   src/module.cc
   src/status_error.cc
   src/arrays.cc
+  src/attributes_dict.cc
   src/options_binding.cc
   src/encode_binding.cc
   src/decode_binding.cc

@@ -15,11 +15,20 @@ Reading and writing
     read_animation("a.fbx")         FBX, Collada, ... through Assimp (if has_assimp)
     read_animation(cache, mesh=m)   a PC2/MDD point cache with its base mesh
     write_animation(folder, anim)   one file per frame (OBJ, PLY, OFF), all or nothing
-    write_point_cache(path, anim)   a PC2/MDD point cache (Blender, 3ds Max)
+    write_point_cache(path, anim)   a PC2/MDD point cache (Blender, 3ds Max); mesh=base.obj
+                                    also writes its base mesh
     write_gltf(path, anim)          a .glb with the frames as morph targets (web viewers),
                                     at the animation's frame_times (or fps=N)
     procedural(kind, frames=60)     generated animations: tube, cloth, two-component, sphere
                                     (what ddgen writes)
+
+Attributes
+    anim.attributes                 what the mesh carries besides positions, the same in every
+                                    frame: polygons, texture coordinates per corner, vertex
+                                    colours, group and material labels and names, the material
+                                    library (layout: empty_attributes()). Readers fill it,
+                                    encode stores it, decode returns it, writers write it (or
+                                    give attributes= a dict to any of them).
 
 Encoding (ddenc)
     data, stats = encode(positions, faces)          preset 'balanced'
@@ -29,7 +38,7 @@ Encoding (ddenc)
     encode(anim, basis_size=55, basis_bits=14, delta_step=0.002)
   Keywords: every ddc::EncoderOptions field (laplacian, basis_size, target_pca_kg,
   basis_bits, delta_step, delta_bits, anchor_count, weight_bits, dd_ridge,
-  average_frame_bits, keep_order, threads) and every ddc::RateControlOptions field
+  average_frame_bits, keep_order, texcoord_bits, color_bits, threads) and every ddc::RateControlOptions field
   (target + value, or target_bpfv / target_kg / target_sted; tolerance, minimize, effort,
   search_basis_size, search_basis_bits, search_anchors, max_trials, metrics). A preset fills
   the fields not given; with a target, rate control searches the basis size, basis bits,
@@ -57,14 +66,14 @@ must not be modified until the call returns.
 from ._errors import (CorruptStream, Error, InternalError, InvalidInput, IoError,
                       LimitExceeded, NumericalFailure, ResourceExhausted, StatusCode,
                       TruncatedStream, UnsupportedVersion)
-from ._api import (Animation, FrameDecoder, compare, decode, encode, inspect, laplacians, peek,
-                   presets, procedural, read_animation, write_animation, write_gltf,
-                   write_point_cache)
+from ._api import (Animation, FrameDecoder, compare, decode, empty_attributes, encode, inspect,
+                   laplacians, peek, presets, procedural, read_animation, write_animation,
+                   write_gltf, write_point_cache)
 from ._ddcodec import (DecoderLimits, EncoderOptions, MetricOptions, RateControlOptions,
                        StedOptions, __version__, has_assimp, mesh_formats, procedural_kinds)
 
 __all__ = [
-    "Animation", "FrameDecoder", "compare", "decode", "encode", "inspect", "laplacians", "peek",
+    "Animation", "FrameDecoder", "compare", "decode", "empty_attributes", "encode", "inspect", "laplacians", "peek",
     "presets", "procedural", "read_animation", "write_animation", "write_gltf",
     "write_point_cache",
     "DecoderLimits",

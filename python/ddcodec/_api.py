@@ -8,8 +8,9 @@ import numpy as np
 
 from . import _ddcodec
 from ._errors import InvalidInput
-from ._arguments import (assign_fields, faces_array, frame_index, frame_names_list,
-                         frame_times_list, positions_array, split_keywords, stream_bytes)
+from ._arguments import (assign_fields, attributes_dict, faces_array, frame_index,
+                         frame_names_list, frame_times_list, positions_array, split_keywords,
+                         stream_bytes)
 
 _ALL_FRAMES = 2**32 - 1  # DecodeFrames' "every frame"
 _TARGET_KEYWORDS = {"target_bpfv": "bpfv", "target_kg": "kg", "target_sted": "sted"}
@@ -18,21 +19,24 @@ _TARGET_KEYWORDS = {"target_bpfv": "bpfv", "target_kg": "kg", "target_sted": "st
 class Animation:
     """An animated triangle mesh: ``positions`` float32 (F, V, 3), ``faces`` int32 (T, 3),
     ``frame_names`` (one str per frame, or empty), ``frame_times`` (float64 (F,): when each
-    frame is shown, in seconds, increasing; or empty (0,) when unknown) and, when read from
-    files, ``report`` (what the reader found: counts, components, boundary and non-manifold
-    edges).
+    frame is shown, in seconds, increasing; or empty (0,) when unknown), ``attributes``
+    (what the mesh carries besides positions, the same in every frame: a dict, see
+    empty_attributes(); its arrays are empty when there are none) and, when read from files,
+    ``report`` (what the reader found: counts, components, boundary and non-manifold edges).
 
     Unpacks as ``positions, faces = animation``.
     """
 
-    __slots__ = ("positions", "faces", "frame_names", "frame_times", "report")
+    __slots__ = ("positions", "faces", "frame_names", "frame_times", "report", "attributes")
 
-    def __init__(self, positions, faces, frame_names=(), report=None, frame_times=()):
+    def __init__(self, positions, faces, frame_names=(), report=None, frame_times=(),
+                 attributes=None):
         self.positions = positions
         self.faces = faces
         self.frame_names = list(frame_names)
         self.frame_times = np.asarray(frame_times, dtype=np.float64).reshape(-1)
         self.report = report
+        self.attributes = empty_attributes() if attributes is None else attributes
 
     @property
     def num_frames(self):
@@ -55,6 +59,28 @@ class Animation:
     def __repr__(self):
         return (f"Animation({self.num_frames} frames x {self.num_vertices} vertices, "
                 f"{self.num_triangles} triangles)")
+
+
+def empty_attributes():
+    """The attributes dict of a mesh that has none (the layout of ddc::MeshAttributes,
+    ddcodec/mesh_attributes.h, keys its field names): ``polygon_sizes`` uint32 (P,) (the
+    input's polygons, when some had more than 3 corners: their fans c0 ci ci+1 are the
+    triangles in order), ``texcoords`` float32 (N, 2) and ``texcoord_indices`` uint32 (T, 3)
+    (the (u, v) of each triangle corner), ``colors`` float32 (V, 3 or 4) in [0, 1],
+    ``face_groups`` and ``face_materials`` uint32 (T,) indexing the lists of str
+    ``group_names`` and ``material_names``, and ``material_library`` (OBJ mtllib) str."""
+    return {"polygon_sizes": np.empty(0, np.uint32), "texcoords": np.empty((0, 2), np.float32),
+            "texcoord_indices": np.empty((0, 3), np.uint32),
+            "colors": np.empty((0, 0), np.float32), "face_groups": np.empty(0, np.uint32),
+            "group_names": [], "face_materials": np.empty(0, np.uint32), "material_names": [],
+            "material_library": ""}
+
+
+def _attributes_argument(positions, attributes):
+    """The attributes dict checked (attributes_dict): as given, else an Animation's own."""
+    if attributes is None and isinstance(positions, Animation):
+        attributes = positions.attributes
+    return attributes_dict(attributes)
 
 
 def _animation_arguments(positions, faces, frame_names):
@@ -117,14 +143,13 @@ def read_animation(path, *, mesh=None, animation=None, fps=None, threads=0):
     (.pc2, .mdd) with ``mesh=`` the base mesh file that gives the connectivity; or one mesh
     file as a one-frame animation. Polygons are fan-triangulated.
 
-    Returns an Animation with ``report`` and, for glTF and Assimp scenes and MDD caches,
-    ``frame_times``. ``report["attributes"]`` is what the input carries besides positions
-    (ddcodec/mesh_attributes.h; empty arrays for what it lacks): ``texcoords`` float32
-    (N, 2) and ``texcoord_indices`` uint32 (T, 3) (the (u, v) of each triangle corner),
-    ``colors`` float32 (V, 3 or 4), ``face_groups`` and ``face_materials`` uint32 (T,) into
-    the lists ``group_names`` and ``material_names``, ``polygon_sizes`` uint32 and
-    ``material_library`` str; glTF and Assimp fill texcoords, colours, groups (one per
-    primitive / mesh) and materials. For them the report also holds
+    Returns an Animation with ``report``, ``attributes`` and, for glTF and Assimp scenes and
+    MDD caches, ``frame_times``. ``attributes`` is what the input carries besides positions
+    (layout: empty_attributes(); empty arrays for what it lacks), from frame 0's file (later
+    frames' attributes are neither read nor compared): OBJ fills polygons, texcoords, groups,
+    materials and the material library, PLY polygons, texcoords and colours, OFF polygons;
+    glTF and Assimp fill texcoords, colours, groups (one per primitive / mesh) and
+    materials. For them the report also holds
     ``welded_vertex_of_input`` (the vertex each input vertex became: coincident vertices are
     welded). Raises IoError (missing or unreadable path) or
     InvalidInput (parse error, mismatched frames or point counts, NaN coordinate, ...),
@@ -137,8 +162,7 @@ def read_animation(path, *, mesh=None, animation=None, fps=None, threads=0):
         if mesh is not None:
             raise ValueError(f"{path}: mesh= is for point caches; a scene file has its own")
         chosen = "" if animation is None else str(animation)
-        positions, faces, names, report, times = scene_reader(path, chosen, float(fps or 0))
-        return Animation(positions, faces, names, report, times)
+        return Animation(*scene_reader(path, chosen, float(fps or 0)))
     if animation is not None or fps is not None:
         raise ValueError(f"{path}: animation= and fps= are for glTF files (.glb, .gltf) and "
                          "scenes read with Assimp (.fbx, .dae, ...)")
@@ -149,62 +173,83 @@ def read_animation(path, *, mesh=None, animation=None, fps=None, threads=0):
                          "file)")
     else:
         read = _ddcodec.read_animation(path, threads)
-    positions, faces, names, report, times = read
-    return Animation(positions, faces, names, report, times)
+    return Animation(*read)
 
 
-def write_point_cache(path, positions, *, format=None, frame_times=None, overwrite=False):
+def write_point_cache(path, positions, faces=None, *, format=None, frame_times=None,
+                      mesh=None, mesh_format="obj", attributes=None, overwrite=False):
     """Writes the positions (an array or an Animation) as a point cache for Blender or 3ds
     Max: ``format`` 'pc2' or 'mdd', by default from the path's extension. Positions are stored
-    as float32 exactly; the connectivity is not (write a base mesh with write_animation or
-    keep the original). MDD stores ``frame_times`` (default: an Animation's own; without
-    times frame f is at f / 30 s); PC2 counts frames. All or nothing; an existing file is
-    replaced only with ``overwrite=True``."""
+    as float32 exactly; the connectivity is not: with ``mesh=`` (a path) the base mesh is
+    written there too, frame 0 with the faces and ``attributes`` (default: an Animation's
+    own) in ``mesh_format`` (obj, ply, ply-ascii, ply-be, off), which read_point_cache(path,
+    mesh=...) reads back. MDD stores ``frame_times`` (default: an Animation's own; without
+    times frame f is at f / 30 s); PC2 counts frames. All or nothing: the mesh is written
+    first and removed again when the cache fails; an existing file is replaced only with
+    ``overwrite=True``."""
     frame_times = _frame_times_argument(positions, frame_times)
-    if isinstance(positions, Animation):
-        positions = positions.positions
+    attributes = _attributes_argument(positions, attributes)
+    positions, faces, _ = _animation_arguments(positions, faces, None)
     positions = positions_array(positions)
     times = frame_times_list(frame_times, positions.shape[0])
     if format is not None and not isinstance(format, str):
         raise TypeError(f"format: expected str, got {type(format).__name__}")
-    _ddcodec.write_point_cache(str(path), positions, times, format or "", bool(overwrite))
+    if not isinstance(mesh_format, str):
+        raise TypeError(f"mesh_format: expected str, got {type(mesh_format).__name__}")
+    if mesh is None:
+        faces = np.empty((0, 3), np.uint32)
+        attributes = None
+    else:
+        faces = faces_array(faces)
+    _ddcodec.write_point_cache(str(path), positions, times, format or "", bool(overwrite),
+                               "" if mesh is None else str(mesh), faces, attributes,
+                               mesh_format)
 
 
-def write_gltf(path, positions, faces=None, *, fps=None, frame_times=None, overwrite=False):
+def write_gltf(path, positions, faces=None, *, fps=None, frame_times=None, attributes=None,
+               overwrite=False):
     """Writes the animation (an Animation, or positions and faces) as one binary glTF 2.0
     file (.glb) that three.js, Blender and the Khronos viewer play: frame 0 as the mesh, each
     later frame as a morph target, one weights animation whose key times are ``frame_times``
     (default: an Animation's own; moved to start at 0 when the first is negative), or frame f
-    at f / ``fps`` s when fps is given or there are no times (default 30). At most 2048 frames
+    at f / ``fps`` s when fps is given or there are no times (default 30). ``attributes``
+    (default: an Animation's own) become texture coordinates, colours, one primitive per group
+    and materials (ddcodec/animation_io.h: WriteGltfAnimation). At most 2048 frames
     (InvalidInput beyond; use write_point_cache). All or nothing; an existing file is replaced
     only with ``overwrite=True``."""
     frame_times = _frame_times_argument(positions, frame_times)
+    attributes = _attributes_argument(positions, attributes)
     positions, faces, _ = _animation_arguments(positions, faces, None)
     positions = positions_array(positions)
     faces = faces_array(faces)
     if fps is not None and not float(fps) > 0:  # 0 would mean "the frame times" in C++
         raise InvalidInput(f"fps {fps} is not finite and positive")
     times = [] if fps is not None else frame_times_list(frame_times, positions.shape[0])
-    _ddcodec.write_gltf(str(path), positions, faces, times, float(fps or 0), bool(overwrite))
+    _ddcodec.write_gltf(str(path), positions, faces, attributes, times, float(fps or 0),
+                        bool(overwrite))
 
 
-def write_animation(folder, positions, faces=None, *, frame_names=None, format="obj",
-                    overwrite=False, threads=0):
+def write_animation(folder, positions, faces=None, *, frame_names=None, attributes=None,
+                    format="obj", overwrite=False, threads=0):
     """Writes one mesh file per frame into ``folder`` (format: obj, ply, ply-ascii, ply-be,
     off), named by ``frame_names`` or 0000, 0001, ...; read_animation returns the same
-    positions bit for bit. All or nothing: on error no file is left behind. An existing
-    non-empty folder is replaced only with ``overwrite=True``.
+    positions bit for bit. ``attributes`` are written in every file as far as the format
+    holds them (ddcodec/animation_io.h: the polygons; OBJ vt, g, usemtl and mtllib; PLY
+    texture coordinates and colours), so a folder read_animation read writes back to one that
+    reads back with equal attributes. All or nothing: on error no file is left behind. An
+    existing non-empty folder is replaced only with ``overwrite=True``.
 
-    ``positions`` may be an Animation (its faces and frame names are then used).
+    ``positions`` may be an Animation (its faces, frame names and attributes are then used).
     """
+    attributes = _attributes_argument(positions, attributes)
     positions, faces, frame_names = _animation_arguments(positions, faces, frame_names)
     positions = positions_array(positions)
     faces = faces_array(faces)
     names = frame_names_list(frame_names, positions.shape[0])
     if not isinstance(format, str):
         raise TypeError(f"format: expected str, got {type(format).__name__}")
-    _ddcodec.write_animation(str(folder), positions, faces, names, format, bool(overwrite),
-                             threads)
+    _ddcodec.write_animation(str(folder), positions, faces, names, attributes, format,
+                             bool(overwrite), threads)
 
 
 def procedural(kind, frames=60, resolution=0, seed=1):
@@ -247,14 +292,19 @@ def _rate_control(targets, rc_fields, encoder_fields, options):
     return rc
 
 
-def encode(positions, faces=None, *, frame_names=None, frame_times=None, preset=None,
-           target_bpfv=None, target_kg=None, target_sted=None, **options):
+def encode(positions, faces=None, *, frame_names=None, frame_times=None, attributes=None,
+           preset=None, target_bpfv=None, target_kg=None, target_sted=None, **options):
     """Encodes an animation into one .ddm stream, as ddenc does.
 
-    ``positions``: float32/float64 (F, V, 3) or an Animation (then ``faces`` and
-    ``frame_names`` and ``frame_times`` default to its own). ``faces``: integer (T, 3).
-    ``frame_names``, ``frame_times`` (seconds, one per frame, increasing): stored in the
-    stream, returned by decode.
+    ``positions``: float32/float64 (F, V, 3) or an Animation (then ``faces``,
+    ``frame_names``, ``frame_times`` and ``attributes`` default to its own). ``faces``:
+    integer (T, 3). ``frame_names``, ``frame_times`` (seconds, one per frame, increasing) and
+    ``attributes`` (a dict laid out as empty_attributes(), keys may be left out): stored in
+    the stream, returned by decode. Texture coordinates are quantized to ``texcoord_bits``
+    (default 12; 0 keeps float32 exactly), colours to ``color_bits`` (default 8); polygons and
+    labels are exact. A bad attributes dict raises TypeError / ValueError naming the key, or
+    InvalidInput naming the element (an index out of range, a colour outside [0, 1], sizes
+    that do not fit the mesh).
 
     Fixed parameters: ``preset`` ('small', 'balanced' (default) or 'high') fills every preset
     field not given. Rate control: one of ``target_bpfv``, ``target_kg``, ``target_sted`` (or
@@ -265,12 +315,14 @@ def encode(positions, faces=None, *, frame_names=None, frame_times=None, preset=
     names (see help(ddcodec)).
 
     Returns ``(data, stats)``: the stream as bytes and a dict of what the encoder reports
-    (total_bytes, total_bpfv, sections, timings, basis_size, anchor_count, kg, ...; with rate
+    (total_bytes, total_bpfv, sections, timings, basis_size, anchor_count, kg,
+    polygons_triangulated (input polygons that decode as their triangles), ...; with rate
     control also stats['rate_control']: target_met, trials, quality, the options that
     reproduce the stream). Deterministic: the same arguments give the same bytes as ddenc
     with the same options, whatever ``threads``.
     """
     frame_times = _frame_times_argument(positions, frame_times)
+    attributes = _attributes_argument(positions, attributes)
     positions, faces, frame_names = _animation_arguments(positions, faces, frame_names)
     positions = positions_array(positions)
     faces = faces_array(faces)
@@ -303,22 +355,24 @@ def encode(positions, faces=None, *, frame_names=None, frame_times=None, preset=
                                                 set(encoder_fields), positions.shape[1],
                                                 encoder_options)
         rate_control = None
-    return _ddcodec.encode(positions, faces, names, times, encoder_options, rate_control)
+    return _ddcodec.encode(positions, faces, names, times, attributes, encoder_options,
+                           rate_control)
 
 
 def decode(data, first_frame=0, frame_count=None, *, limits=None):
     """Decodes a .ddm stream (bytes-like) into an Animation (positions float32 (F, V, 3),
-    faces int32 (T, 3), frame_names, frame_times); only frames [first_frame, first_frame + frame_count)
-    when frame_count is given. ``limits``: a DecoderLimits or a dict of its fields.
+    faces int32 (T, 3), frame_names, frame_times, attributes: the stream's, laid out as
+    empty_attributes(); with polygons the faces are their fans); only frames
+    [first_frame, first_frame + frame_count) when frame_count is given. ``limits``: a DecoderLimits or a dict of its fields.
 
     Safe on any bytes: a malformed stream raises CorruptStream (TruncatedStream,
     UnsupportedVersion) or LimitExceeded, never crashes.
     """
     data = stream_bytes(data)
     count = _ALL_FRAMES if frame_count is None else frame_count
-    positions, faces, names, times = _ddcodec.decode(data, first_frame, count,
-                                                     _decoder_limits(limits))
-    return Animation(positions, faces, names, frame_times=times)
+    positions, faces, names, times, attributes = _ddcodec.decode(data, first_frame, count,
+                                                                 _decoder_limits(limits))
+    return Animation(positions, faces, names, frame_times=times, attributes=attributes)
 
 
 class FrameDecoder:
@@ -361,6 +415,12 @@ class FrameDecoder:
     def frame_times(self):
         """The times stored by the encoder (float64 (F,), seconds), or an empty array."""
         return np.asarray(self._decoder.frame_times, dtype=np.float64)
+
+    @property
+    def attributes(self):
+        """The attributes stored by the encoder, for ``faces`` (a new dict laid out as
+        empty_attributes() on each call; empty arrays when the stream has none)."""
+        return self._decoder.attributes
 
     def frame(self, index):
         """Frame ``index`` (negative counts from the end) as float32 (V, 3)."""

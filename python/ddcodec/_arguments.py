@@ -27,6 +27,20 @@ def positions_array(value, name="positions"):
     return np.ascontiguousarray(array, dtype=np.float32)
 
 
+def _index_values(array, name):
+    """Checks that an integer array's values are 0-based uint32 indices (naming the row)."""
+    if array.dtype.kind not in "iu":
+        raise TypeError(f"{name}: expected integer indices, got {array.dtype}")
+    if array.size:
+        low, high = int(array.min()), int(array.max())
+        if low < 0:
+            row = int(np.argwhere(array < 0)[0][0])
+            raise ValueError(f"{name}: index {low} in row {row} is negative (indices are "
+                             "0-based)")
+        if high > _UINT32_MAX:
+            raise ValueError(f"{name}: index {high} does not fit 32 bits")
+
+
 def faces_array(value, name="faces"):
     """uint32 C-contiguous (T, 3) from any integer array-like of non-negative indices."""
     if value is None:
@@ -36,17 +50,82 @@ def faces_array(value, name="faces"):
         raise TypeError(f"{name}: expected integer vertex indices, got {array.dtype}")
     if array.ndim != 2 or array.shape[1] != 3:
         raise ValueError(f"{name}: expected shape (triangles, 3), got {array.shape}")
-    if array.size:
-        low, high = int(array.min()), int(array.max())
-        if low < 0:
-            row = int(np.argwhere(array < 0)[0][0])
-            raise ValueError(f"{name}: index {low} in row {row} is negative (indices are "
-                             "0-based)")
-        if high > _UINT32_MAX:
-            raise ValueError(f"{name}: index {high} does not fit 32 bits")
+    _index_values(array, name)
     if array.dtype == np.int32 and array.flags.c_contiguous:
         return array.view(np.uint32)  # the same bits: every index is non-negative
     return np.ascontiguousarray(array, dtype=np.uint32)
+
+
+# The keys of an attributes dict (ddc::MeshAttributes' fields): index arrays and their
+# columns (0: one dimension), value arrays and theirs (None: 3 or 4 channels), name lists.
+_ATTRIBUTE_INDICES = {"polygon_sizes": 0, "texcoord_indices": 3, "face_groups": 0,
+                      "face_materials": 0}
+_ATTRIBUTE_VALUES = {"texcoords": 2, "colors": None}
+_ATTRIBUTE_NAMES = ("group_names", "material_names")
+ATTRIBUTE_KEYS = ("polygon_sizes", "texcoords", "texcoord_indices", "colors", "face_groups",
+                  "group_names", "face_materials", "material_names", "material_library")
+
+
+def _attribute_array(array, name, columns):
+    """`array` of shape (n,) (columns 0), (n, columns) or (n, 3 | 4) (columns None)."""
+    if array.size == 0:
+        return
+    if columns == 0:
+        ok, expected = array.ndim == 1, "(n,)"
+    elif columns is None:
+        ok, expected = array.ndim == 2 and array.shape[1] in (3, 4), "(vertices, 3 or 4)"
+    else:
+        ok, expected = array.ndim == 2 and array.shape[1] == columns, f"(n, {columns})"
+    if not ok:
+        raise ValueError(f"{name}: expected shape {expected}, got {array.shape}")
+
+
+def attributes_dict(value, name="attributes"):
+    """An attributes dict (keys ATTRIBUTE_KEYS, any may be missing) with uint32 / float32
+    C-contiguous arrays, lists of str and a str; None stays None (no attributes). Kinds, shapes
+    and signs are checked here, naming the key; the rest of the contract (sizes against the
+    mesh, indices in range, colours in [0, 1], names without control bytes) by the library,
+    whose InvalidInput names the element."""
+    if value is None:
+        return None
+    if not isinstance(value, dict):
+        raise TypeError(f"{name}: expected a dict (keys {', '.join(ATTRIBUTE_KEYS)}), got "
+                        f"{type(value).__name__}")
+    unknown = sorted(set(value) - set(ATTRIBUTE_KEYS))
+    if unknown:
+        raise ValueError(f"{name}: unknown key {unknown[0]!r} (valid: "
+                         f"{', '.join(ATTRIBUTE_KEYS)})")
+    checked = {}
+    for key, item in value.items():
+        where = f"{name}: {key}"
+        if item is None:
+            continue
+        if key in _ATTRIBUTE_INDICES:
+            array = np.asarray(item)
+            if array.size == 0:
+                array = array.astype(np.uint32)
+            _index_values(array, where)
+            _attribute_array(array, where, _ATTRIBUTE_INDICES[key])
+            checked[key] = np.ascontiguousarray(array, dtype=np.uint32)
+        elif key in _ATTRIBUTE_VALUES:
+            array = np.asarray(item)
+            if array.size and array.dtype.kind not in "fiu":
+                raise TypeError(f"{where}: expected numbers, got {array.dtype}")
+            _attribute_array(array, where, _ATTRIBUTE_VALUES[key])
+            checked[key] = np.ascontiguousarray(array, dtype=np.float32)
+        elif key in _ATTRIBUTE_NAMES:
+            if isinstance(item, str):
+                raise TypeError(f"{where}: expected a list of str, got one str")
+            names = list(item)
+            for i, n in enumerate(names):
+                if not isinstance(n, str):
+                    raise TypeError(f"{where}[{i}]: expected str, got {type(n).__name__}")
+            checked[key] = names
+        elif not isinstance(item, str):
+            raise TypeError(f"{where}: expected str, got {type(item).__name__}")
+        else:
+            checked[key] = item
+    return checked
 
 
 def frame_names_list(value, num_frames):

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "arrays.h"
+#include "attributes_dict.h"
 #include "bindings.h"
 #include "ddcodec/animation_io.h"
 #include "ddcodec/procedural.h"
@@ -31,41 +32,19 @@ py::tuple AnimationTuple(AnimatedMesh&& mesh) {
                         mesh.frame_names, mesh.frame_times);
 }
 
-// ddc::MeshAttributes as a dict of numpy arrays (uint32 indices, float32 values; empty arrays
-// for what the input did not have) and lists of names.
-py::dict AttributesDict(MeshAttributes&& a) {
-  const auto count = [](size_t size, size_t width) {
-    return static_cast<py::ssize_t>(width == 0 ? 0 : size / width);
-  };
-  const size_t channels = a.color_channels;
-  py::dict d;
-  d["polygon_sizes"] = OwningArray(std::move(a.polygon_sizes), {count(a.polygon_sizes.size(), 1)});
-  d["texcoords"] = OwningArray(std::move(a.texcoords), {count(a.texcoords.size(), 2), 2});
-  d["texcoord_indices"] =
-      OwningArray(std::move(a.texcoord_indices), {count(a.texcoord_indices.size(), 3), 3});
-  d["colors"] = OwningArray(std::move(a.colors),
-                            {count(a.colors.size(), channels), static_cast<py::ssize_t>(channels)});
-  d["face_groups"] = OwningArray(std::move(a.face_groups), {count(a.face_groups.size(), 1)});
-  d["group_names"] = a.group_names;
-  d["face_materials"] =
-      OwningArray(std::move(a.face_materials), {count(a.face_materials.size(), 1)});
-  d["material_names"] = a.material_names;
-  d["material_library"] = a.material_library;
-  return d;
-}
-
-// (positions, faces, frame_names, report, frame_times) of a reader's result; the report holds
-// the attributes (AttributesDict) and, for the scene readers, the welding map as an int array.
+// (positions, faces, frame_names, report, frame_times, attributes) of a reader's result; the
+// report holds, for the scene readers, the welding map as an int array.
 py::tuple ReadResultTuple(Result<AnimationReadResult>&& read) {
   AnimationReadResult result = ValueOrThrow(std::move(read));
   py::dict report = MeshReportDict(result.report);
-  report["attributes"] = AttributesDict(std::move(result.animation.attributes));
+  py::dict attributes = AttributesDict(std::move(result.animation.attributes));
   if (!result.welded_vertex_of_input.empty()) {
     const auto n = static_cast<py::ssize_t>(result.welded_vertex_of_input.size());
     report["welded_vertex_of_input"] = OwningArray(std::move(result.welded_vertex_of_input), {n});
   }
   py::tuple animation = AnimationTuple(std::move(result.animation));
-  return py::make_tuple(animation[0], animation[1], animation[2], report, animation[3]);
+  return py::make_tuple(animation[0], animation[1], animation[2], report, animation[3],
+                        attributes);
 }
 
 // A folder of frames, or one mesh file as a one-frame animation.
@@ -108,8 +87,10 @@ void WriteWithoutGil(const std::function<Status()>& write) {
 
 void WriteAnimationArrays(const std::string& dir, const PositionsArray& positions,
                           const FacesArray& faces, const std::vector<std::string>& frame_names,
-                          const std::string& format_name, bool overwrite, unsigned threads) {
+                          const py::object& attributes_dict, const std::string& format_name,
+                          bool overwrite, unsigned threads) {
   const MeshFormat format = ValueOrThrow(ParseMeshFormat(format_name));
+  const MeshAttributes attributes = AttributesOf(attributes_dict);
   const AnimationView view = ViewOfArrays(positions, faces, nullptr);
   const std::vector<uint32_t> triangles = TrianglesOf(view);
   WriteOptions options;
@@ -117,8 +98,8 @@ void WriteAnimationArrays(const std::string& dir, const PositionsArray& position
   options.threads = threads;
   const FrameProducer produce = CopyFramesOf(view);
   WriteWithoutGil([&] {
-    return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names, {},
-                                produce, dir, format, options);
+    return WriteAnimationFolder(view.num_vertices, view.num_frames, triangles, frame_names,
+                                attributes, produce, dir, format, options);
   });
 }
 
@@ -133,33 +114,62 @@ py::tuple ReadPointCacheFiles(const std::string& cache_path, const std::string& 
   return ReadResultTuple(std::move(read));
 }
 
+// Frame 0 of the caller's arrays with their attributes: the base mesh of a point cache.
+AnimatedMesh FirstFrameOf(const AnimationView& view, MeshAttributes&& attributes) {
+  AnimatedMesh mesh;
+  mesh.num_vertices = view.num_vertices;
+  mesh.num_frames = 1;
+  mesh.positions.assign(view.frame(0), view.frame(0) + size_t{view.num_vertices} * 3);
+  mesh.triangles = TrianglesOf(view);
+  mesh.attributes = std::move(attributes);
+  return mesh;
+}
+
 // The cache from the caller's positions, one frame copied at a time; format "" = from the
-// path's extension.
+// path's extension. With mesh_path non-empty, first the base mesh (frame 0, faces, attributes)
+// in mesh_format; it is removed again when the cache cannot be written.
 void WritePointCacheArray(const std::string& path, const PositionsArray& positions,
                           const std::vector<double>& frame_times, const std::string& format_name,
-                          bool overwrite) {
+                          bool overwrite, const std::string& mesh_path, const FacesArray& faces,
+                          const py::object& attributes_dict, const std::string& mesh_format) {
   const PointCacheFormat format = ValueOrThrow(
       format_name.empty() ? PointCacheFormatForPath(path) : ParsePointCacheFormat(format_name));
-  const FacesArray no_faces(std::vector<py::ssize_t>{0, 3});
-  const AnimationView view = ViewOfArrays(positions, no_faces, nullptr);
+  const AnimationView view = ViewOfArrays(positions, faces, nullptr);
   const FrameProducer produce = CopyFramesOf(view);
+  if (mesh_path.empty()) {
+    WriteWithoutGil([&] {
+      return WritePointCache(view.num_vertices, view.num_frames, produce, path, format, overwrite,
+                             frame_times);
+    });
+    return;
+  }
+  const MeshFormat base_format = ValueOrThrow(ParseMeshFormat(mesh_format));
+  const AnimatedMesh base = FirstFrameOf(view, AttributesOf(attributes_dict));
   WriteWithoutGil([&] {
-    return WritePointCache(view.num_vertices, view.num_frames, produce, path, format, overwrite,
-                           frame_times);
+    Status status = WriteMeshFile(base, 0, mesh_path, base_format, overwrite);
+    if (!status.ok()) return status;
+    status = WritePointCache(view.num_vertices, view.num_frames, produce, path, format, overwrite,
+                             frame_times);
+    if (!status.ok()) {
+      std::error_code ignored;
+      std::filesystem::remove(mesh_path, ignored);
+    }
+    return status;
   });
 }
 
 // The glTF binary from the caller's arrays, one frame copied at a time.
 void WriteGltfArrays(const std::string& path, const PositionsArray& positions,
-                     const FacesArray& faces, const std::vector<double>& frame_times, double fps,
-                     bool overwrite) {
+                     const FacesArray& faces, const py::object& attributes_dict,
+                     const std::vector<double>& frame_times, double fps, bool overwrite) {
   GltfWriteOptions options;
   options.fps = fps;
   options.frame_times = frame_times;
   options.overwrite = overwrite;
   const AnimationView view = ViewOfArrays(positions, faces, nullptr);
+  const MeshAttributes attributes = AttributesOf(attributes_dict);
   WriteWithoutGil([&] {
-    return WriteGltfAnimation(view.num_vertices, view.num_frames, TrianglesOf(view), {},
+    return WriteGltfAnimation(view.num_vertices, view.num_frames, TrianglesOf(view), attributes,
                               CopyFramesOf(view), path, options);
   });
 }
@@ -205,28 +215,32 @@ py::tuple MakeProcedural(const std::string& kind_name, uint32_t frames, uint32_t
 void RegisterAnimation(py::module_& m) {
   m.def("read_animation", &ReadAnimationPath, py::arg("path"), py::arg("threads"),
         "read_animation(folder or mesh file, threads) -> (positions, faces, frame_names, "
-        "report dict, frame_times)");
+        "report dict, frame_times, attributes dict)");
   m.def("write_animation", &WriteAnimationArrays, py::arg("dir"), py::arg("positions").noconvert(),
-        py::arg("faces").noconvert(), py::arg("frame_names"), py::arg("format"),
-        py::arg("overwrite"), py::arg("threads"),
+        py::arg("faces").noconvert(), py::arg("frame_names"), py::arg("attributes"),
+        py::arg("format"), py::arg("overwrite"), py::arg("threads"),
         "ddc::WriteAnimationFolder from arrays, one frame copied at a time.");
   m.def("read_point_cache", &ReadPointCacheFiles, py::arg("cache"), py::arg("mesh"),
         py::arg("threads"),
         "read_point_cache(PC2/MDD file, base mesh file, threads) -> (positions, faces, "
-        "frame_names, report dict, frame_times)");
+        "frame_names, report dict, frame_times, attributes dict)");
   m.def("write_point_cache", &WritePointCacheArray, py::arg("path"),
         py::arg("positions").noconvert(), py::arg("frame_times"), py::arg("format"),
-        py::arg("overwrite"), "ddc::WritePointCache from an array, one frame copied at a time.");
+        py::arg("overwrite"), py::arg("mesh"), py::arg("faces").noconvert(),
+        py::arg("attributes"), py::arg("mesh_format"),
+        "ddc::WritePointCache from an array, one frame copied at a time; with mesh non-empty "
+        "first ddc::WriteMeshFile of frame 0 with the faces and attributes.");
   m.def("write_gltf", &WriteGltfArrays, py::arg("path"), py::arg("positions").noconvert(),
-        py::arg("faces").noconvert(), py::arg("frame_times"), py::arg("fps"), py::arg("overwrite"),
+        py::arg("faces").noconvert(), py::arg("attributes"), py::arg("frame_times"),
+        py::arg("fps"), py::arg("overwrite"),
         "ddc::WriteGltfAnimation from arrays, one frame copied at a time.");
   m.def("read_gltf", &ReadGltfFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
-        "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with attributes "
-        "and welded_vertex_of_input, frame_times)");
+        "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with "
+        "welded_vertex_of_input, frame_times, attributes dict)");
   m.def("is_gltf_path", &IsGltfPath, py::arg("path"), "ddc::IsGltfPath");
   m.def("read_assimp", &ReadAssimpFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
         "ddc::ReadAssimpAnimation -> (positions, faces, frame_names, report dict with "
-        "attributes and welded_vertex_of_input, frame_times)");
+        "welded_vertex_of_input, frame_times, attributes dict)");
   m.def("is_assimp_path", &IsAssimpPath, py::arg("path"), "ddc::IsAssimpPath");
   m.attr("has_assimp") = HasAssimpSupport();
   m.def("procedural", &MakeProcedural, py::arg("kind"), py::arg("frames"), py::arg("resolution"),

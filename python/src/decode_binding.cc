@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "arrays.h"
+#include "attributes_dict.h"
 #include "bindings.h"
 #include "ddcodec/decoder.h"
 #include "ddcodec/inspect.h"
@@ -31,7 +32,8 @@ py::tuple DecodeBytes(const py::bytes& data, uint32_t first_frame, uint32_t fram
   const uint32_t frames = mesh.num_frames;
   const uint32_t vertices = mesh.num_vertices;
   return py::make_tuple(PositionsToArray(std::move(mesh.positions), frames, vertices), faces,
-                        mesh.frame_names, mesh.frame_times);
+                        mesh.frame_names, mesh.frame_times,
+                        AttributesDict(std::move(mesh.attributes)));
 }
 
 FrameDecoder OpenFrameDecoder(const py::bytes& data, const DecoderLimits& limits) {
@@ -131,6 +133,10 @@ void BindFrameDecoder(py::module_& m) {
                              [](const FrameDecoder& d) { return FacesToArray(d.triangles()); })
       .def_property_readonly("frame_names", &FrameDecoder::frame_names)
       .def_property_readonly("frame_times", &FrameDecoder::frame_times)
+      .def_property_readonly(
+          "attributes",
+          [](const FrameDecoder& d) { return AttributesDict(MeshAttributes(d.attributes())); },
+          "The stream's attributes as a dict (a copy on each call).")
       .def("decode_frames", &DecodeFrameRange, py::arg("first"), py::arg("count"),
            "Frames [first, first + count) as a float32 (count, V, 3) array.");
 }
@@ -141,7 +147,8 @@ void RegisterDecode(py::module_& m) {
   m.def("decode", &DecodeBytes, py::arg("data"), py::arg("first_frame"), py::arg("frame_count"),
         py::arg("limits"),
         "decode(bytes, first_frame, frame_count (~0: all), DecoderLimits) -> "
-        "(positions float32 (F, V, 3), faces int32 (T, 3), frame_names, frame_times)");
+        "(positions float32 (F, V, 3), faces int32 (T, 3), frame_names, frame_times, "
+        "attributes dict)");
   m.def("peek", &PeekBytes, py::arg("data"), "The stream header as a dict.");
   m.def("inspect", &InspectBytes, py::arg("data"), py::arg("limits"),
         "What `ddinfo --json` prints of a stream, less 'file' and the --verify fields.");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "arrays.h"
+#include "attributes_dict.h"
 #include "bindings.h"
 #include "ddcodec/encoder.h"
 #include "ddcodec/rate_control.h"
@@ -26,10 +27,13 @@ py::bytes BytesOf(const std::vector<uint8_t>& bytes) {
 
 py::tuple EncodeArrays(const PositionsArray& positions, const FacesArray& faces,
                        const std::vector<std::string>& frame_names,
-                       const std::vector<double>& frame_times, const EncoderOptions& options,
+                       const std::vector<double>& frame_times, const py::object& attributes_dict,
+                       const EncoderOptions& options,
                        const std::optional<RateControlOptions>& rate_control) {
   AnimationView view = ViewOfArrays(positions, faces, frame_names.empty() ? nullptr : &frame_names);
   view.frame_times = &frame_times;
+  const MeshAttributes attributes = AttributesOf(attributes_dict);
+  view.attributes = &attributes;  // ValidateAnimation (in Encode) checks them against the mesh
   if (!rate_control) {
     Result<EncodedStream> encoded = [&] {
       py::gil_scoped_release release;
@@ -62,10 +66,11 @@ py::tuple EncodeArrays(const PositionsArray& positions, const FacesArray& faces,
 void RegisterEncode(py::module_& m) {
   // noconvert: an array of another dtype or layout is refused, never silently copied.
   m.def("encode", &EncodeArrays, py::arg("positions").noconvert(), py::arg("faces").noconvert(),
-        py::arg("frame_names"), py::arg("frame_times"), py::arg("options"), py::arg("rate_control"),
+        py::arg("frame_names"), py::arg("frame_times"), py::arg("attributes"), py::arg("options"),
+        py::arg("rate_control"),
         "encode(positions float32 (F, V, 3) C-contiguous, faces uint32 (T, 3) C-contiguous, "
-        "frame_names, frame_times (seconds, or empty), EncoderOptions, RateControlOptions or "
-        "None) -> (bytes, stats dict)");
+        "frame_names, frame_times (seconds, or empty), attributes dict or None, EncoderOptions, "
+        "RateControlOptions or None) -> (bytes, stats dict)");
 }
 
 }  // namespace ddc::python

@@ -49,6 +49,9 @@ void BindEncoderOptions(py::module_& m) {
           },
           "the input order the decoder gives back: all, vertices (faces in the coder's order) "
           "or none")
+      .Field("texcoord_bits", &EncoderOptions::texcoord_bits,
+             "bits per texture coordinate, 1..24; 0: exact float32")
+      .Field("color_bits", &EncoderOptions::color_bits, "bits per colour channel, 1..16")
       .Field("threads", &EncoderOptions::threads, "worker threads; 0: all cores")
       .Finish();
   m.def(

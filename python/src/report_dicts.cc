@@ -46,6 +46,7 @@ py::dict EncodeStatsDict(const EncodeStats& s) {
   d["pca_kg"] = s.pca_kg;
   d["kg"] = s.kg;
   d["dd_ridge_used"] = s.dd_ridge_used;
+  d["polygons_triangulated"] = s.polygons_triangulated;
   return d;
 }
 

@@ -157,7 +157,7 @@ def test_point_cache_round_trip(tube, tmp_path):
 def test_read_reports_the_attributes(tube, tmp_path):
     # A folder of OBJ frames written from arrays: no attributes, empty arrays of the right shape.
     ddcodec.write_animation(tmp_path / "folder", tube)
-    empty = ddcodec.read_animation(tmp_path / "folder").report["attributes"]
+    empty = ddcodec.read_animation(tmp_path / "folder").attributes
     assert empty["texcoords"].shape == (0, 2) and empty["texcoords"].dtype == np.float32
     assert empty["texcoord_indices"].shape == (0, 3)
     assert empty["colors"].shape == (0, 0)
@@ -165,7 +165,7 @@ def test_read_reports_the_attributes(tube, tmp_path):
     assert empty["material_library"] == ""
     # A glTF file: one group (the written file's unnamed mesh 0) over every face.
     ddcodec.write_gltf(tmp_path / "tube.glb", tube)
-    attributes = ddcodec.read_animation(tmp_path / "tube.glb").report["attributes"]
+    attributes = ddcodec.read_animation(tmp_path / "tube.glb").attributes
     assert attributes["face_groups"].dtype == np.uint32
     np.testing.assert_array_equal(attributes["face_groups"], np.zeros(tube.num_triangles))
     assert attributes["group_names"] == ["mesh0"]

@@ -30,7 +30,7 @@ def test_every_public_function_class_and_method_has_a_docstring():
 def test_help_reads_like_the_cli_section():
     text = pydoc.render_doc(ddcodec, renderer=pydoc.plaintext)
     for function in ("read_animation", "write_animation", "procedural", "encode", "decode",
-                     "FrameDecoder", "compare", "inspect", "peek"):
+                     "FrameDecoder", "compare", "inspect", "peek", "empty_attributes"):
         assert function in ddcodec.__doc__, function
     for keyword in ddcodec.EncoderOptions._fields + ("target_bpfv", "target_kg", "preset"):
         assert keyword in ddcodec.__doc__, keyword
@@ -41,7 +41,7 @@ def test_keywords_are_the_cxx_field_names():
     assert ddcodec.EncoderOptions._fields == (
         "laplacian", "basis_size", "target_pca_kg", "basis_bits", "delta_step", "delta_bits",
         "anchor_count", "weight_bits", "dd_ridge", "average_frame_bits", "keep_order",
-        "threads")
+        "texcoord_bits", "color_bits", "threads")
     assert "max_trials" in ddcodec.RateControlOptions._fields
     assert [p["name"] for p in ddcodec.presets()] == ["small", "balanced", "high"]
     assert "dd" in ddcodec.laplacians() and "mv-average" in ddcodec.laplacians()

@@ -169,7 +169,7 @@ def test_gltf_input_is_what_ddenc_reads(tools, tmp_path, name):
     tools.run("ddenc", source, "-o", stream, "--quiet", "--fps", 10)
     anim = ddcodec.read_animation(source, fps=10)
     assert anim.report["welded_vertex_of_input"].max() == anim.num_vertices - 1
-    attributes = anim.report["attributes"]
+    attributes = anim.attributes
     assert attributes["face_groups"].shape == (anim.num_triangles,)
     assert attributes["face_groups"].max() < len(attributes["group_names"])
     assert attributes["texcoord_indices"].shape == (anim.num_triangles, 3)
