@@ -12,8 +12,8 @@ set(ddc_python_test_environment
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
   "DDC_APPS_DIR=${PROJECT_BINARY_DIR}/apps"
   "PYTHONDONTWRITEBYTECODE=1")
-foreach(test_file IN ITEMS test_tools_parity test_arrays test_threads test_errors test_example
-    test_documentation)
+foreach(test_file IN ITEMS test_tools_parity test_arrays test_attributes test_threads test_errors
+    test_example test_documentation)
   add_test(NAME python_${test_file}
     COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider
       "${CMAKE_CURRENT_SOURCE_DIR}/${test_file}.py"
