@@ -485,7 +485,9 @@ def inspect(data, *, verify=False, limits=None):
     bpfv, the header, the encoder options stored (metadata), frame_names, frame_times and
     every chunk's
     offset, bytes and bpfv. Verifies the container's checksums; with ``verify=True`` also
-    decodes every frame (adds 'decoded' and 'decode_seconds')."""
+    decodes every frame (adds 'decoded', 'decode_seconds' and, as ddinfo --verify, the counts
+    of the stream's 'attributes': polygons, texcoords, color_channels, groups, materials and
+    the material_library)."""
     data = stream_bytes(data)
     limits = _decoder_limits(limits)
     report = _ddcodec.inspect(data, limits)
@@ -497,4 +499,9 @@ def inspect(data, *, verify=False, limits=None):
             decoder.decode_frames(first, min(block, decoder.num_frames - first))
         report["decoded"] = True
         report["decode_seconds"] = time.monotonic() - start
+        a = decoder.attributes
+        report["attributes"] = {
+            "polygons": len(a["polygon_sizes"]), "texcoords": len(a["texcoords"]),
+            "color_channels": a["colors"].shape[1], "groups": len(a["group_names"]),
+            "materials": len(a["material_names"]), "material_library": a["material_library"]}
     return report

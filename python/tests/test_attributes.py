@@ -3,6 +3,8 @@
 read, for OBJ (polygons, texture coordinates per corner, groups, materials, material library)
 and PLY (colours); and bad attributes dicts refused with a message naming the key."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -98,6 +100,17 @@ def test_obj_attributes_through_the_stream_and_back_to_obj(obj_animation, tmp_pa
     back = ddcodec.read_animation(tmp_path / "out")
     assert_attributes_equal(back.attributes, want)
     np.testing.assert_array_equal(corner_texcoords(back.attributes), corner_texcoords(want))
+
+
+def test_encode_and_inspect_are_what_ddenc_and_ddinfo_give(tools, tmp_path):
+    write_obj_folder(tmp_path / "in")
+    stream = tmp_path / "a.ddm"
+    tools.run("ddenc", tmp_path / "in", "-o", stream, "--quiet")
+    data, _ = ddcodec.encode(ddcodec.read_animation(tmp_path / "in"))
+    assert data == stream.read_bytes()
+    printed = json.loads(tools.run("ddinfo", stream, "--json", "--verify"))
+    assert printed["attributes"]["materials"] == 2  # the stream holds them
+    assert ddcodec.inspect(data, verify=True)["attributes"] == printed["attributes"]
 
 
 def test_quantized_texcoords_are_within_half_a_step(obj_animation):
