@@ -2,6 +2,7 @@
 """The functions of the ddcodec package (documented in the package docstring and each
 function's own)."""
 
+import os
 import time
 
 import numpy as np
@@ -201,6 +202,8 @@ def write_point_cache(path, positions, faces=None, *, format=None, frame_times=N
         attributes = None
     else:
         faces = faces_array(faces)
+        if os.path.abspath(str(mesh)) == os.path.abspath(str(path)):
+            raise ValueError(f"mesh: {mesh} would be both the point cache and its base mesh")
     _ddcodec.write_point_cache(str(path), positions, times, format or "", bool(overwrite),
                                "" if mesh is None else str(mesh), faces, attributes,
                                mesh_format)

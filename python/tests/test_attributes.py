@@ -177,6 +177,8 @@ def test_point_cache_writes_its_base_mesh(obj_animation, tmp_path):
     with pytest.raises(ddcodec.IoError):
         ddcodec.write_point_cache(tmp_path / "a.pc2", obj_animation, mesh=tmp_path / "b.obj")
     assert not (tmp_path / "b.obj").exists()
+    with pytest.raises(ValueError, match="both the point cache and its base mesh"):
+        ddcodec.write_point_cache(tmp_path / "d.pc2", obj_animation, mesh=tmp_path / "d.pc2")
     ddcodec.write_point_cache(tmp_path / "c.mdd", obj_animation.positions)  # no mesh: no faces
     assert (tmp_path / "c.mdd").exists()
 
