@@ -107,10 +107,10 @@ Status DecodeTexcoords(bitstream::RangeDecoder* dec, const TexcoordParameters& p
                        std::vector<uint32_t>* indices, std::vector<float>* table) {
   bitstream::AdaptiveBitModel in_list;
   bitstream::AdaptiveBitModel is_new;
-  bitstream::AdaptiveIntegerModel delta[2];
-  int64_t previous[2] = {0, 0};
-  uint32_t previous_bits[2] = {0, 0};
+  bitstream::AdaptiveIntegerModel residual[2];
+  uint32_t previous[2] = {0, 0};
   const int64_t max_q = (int64_t{1} << p.bits) - 1;
+  std::vector<uint32_t> codes(size_t{p.count} * 2, 0);
   std::vector<std::vector<uint32_t>> seen(num_vertices);
   indices->assign(triangles.size(), 0);
   table->assign(size_t{p.count} * 2, 0.0f);
@@ -130,21 +130,20 @@ Status DecodeTexcoords(bitstream::RangeDecoder* dec, const TexcoordParameters& p
     if (can_be_new && (must_be_new || is_new.Decode(*dec) != 0)) {
       index = next_new++;
       for (int k = 0; k < 2; ++k) {
-        const int32_t d = delta[k].Decode(*dec);
+        const uint32_t code = PredictTexcoordCode(indices->data(), c, codes, previous, k) +
+                              static_cast<uint32_t>(residual[k].Decode(*dec));
+        codes[2 * size_t{index} + k] = code;
+        previous[k] = code;
         if (p.bits > 0) {
-          const int64_t q = previous[k] + d;
-          DDC_FAIL_IF(q < 0 || q > max_q, kCorruptData,
+          DDC_FAIL_IF(code > max_q, kCorruptData,
                       "texture coordinate " + std::to_string(index) + " is out of range");
-          previous[k] = q;
           (*table)[2 * size_t{index} + k] =
-              static_cast<float>(p.origin[k] + static_cast<double>(q) * p.step[k]);
+              static_cast<float>(p.origin[k] + static_cast<double>(code) * p.step[k]);
         } else {
-          const uint32_t bits = previous_bits[k] + static_cast<uint32_t>(d);
           float value;
-          std::memcpy(&value, &bits, sizeof value);
+          std::memcpy(&value, &code, sizeof value);
           DDC_FAIL_IF(!std::isfinite(value), kCorruptData,
                       "texture coordinate " + std::to_string(index) + " is not finite");
-          previous_bits[k] = bits;
           (*table)[2 * size_t{index} + k] = value;
         }
       }

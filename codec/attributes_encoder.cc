@@ -168,12 +168,26 @@ void EncodeTexcoords(const MeshAttributes& attributes, const TriangleMap& map,
     for (const double s : step) header->WriteU64(DoubleToBits(s));
   }
 
+  // Every used coordinate's code: its quantized integer, or its float32 bit pattern.
   const int64_t max_q = (int64_t{1} << bits) - 1;
+  std::vector<uint32_t> codes(used.size() * 2);
+  for (size_t i = 0; i < used.size(); ++i) {
+    for (int k = 0; k < 2; ++k) {
+      const float value = attributes.texcoords[2 * size_t{used[i]} + k];
+      uint32_t code;
+      if (bits > 0) {
+        code = static_cast<uint32_t>(std::clamp<int64_t>(
+            std::llround((static_cast<double>(value) - origin[k]) / step[k]), 0, max_q));
+      } else {
+        std::memcpy(&code, &value, sizeof code);
+      }
+      codes[2 * i + k] = code;
+    }
+  }
   bitstream::AdaptiveBitModel in_list;
   bitstream::AdaptiveBitModel is_new;
-  bitstream::AdaptiveIntegerModel delta[2];
-  int64_t previous[2] = {0, 0};
-  uint32_t previous_bits[2] = {0, 0};
+  bitstream::AdaptiveIntegerModel residual[2];
+  uint32_t previous[2] = {0, 0};
   std::vector<std::vector<uint32_t>> seen(num_vertices);
   uint32_t next_new = 0;
   for (size_t c = 0; c < corner.size(); ++c) {
@@ -191,18 +205,10 @@ void EncodeTexcoords(const MeshAttributes& attributes, const TriangleMap& map,
     if (fresh) {
       ++next_new;
       for (int k = 0; k < 2; ++k) {
-        const float value = attributes.texcoords[2 * size_t{used[index]} + k];
-        if (bits > 0) {
-          const int64_t q = std::clamp<int64_t>(
-              std::llround((static_cast<double>(value) - origin[k]) / step[k]), 0, max_q);
-          delta[k].Encode(*enc, static_cast<int32_t>(q - previous[k]));
-          previous[k] = q;
-        } else {
-          uint32_t value_bits;
-          std::memcpy(&value_bits, &value, sizeof value_bits);
-          delta[k].Encode(*enc, static_cast<int32_t>(value_bits - previous_bits[k]));
-          previous_bits[k] = value_bits;
-        }
+        const uint32_t code = codes[2 * size_t{index} + k];
+        const uint32_t predicted = PredictTexcoordCode(corner.data(), c, codes, previous, k);
+        residual[k].Encode(*enc, static_cast<int32_t>(code - predicted));
+        previous[k] = code;
       }
     } else {
       enc->EncodeBits(index, IndexBits(next_new));

@@ -4,7 +4,9 @@
 #ifndef DDC_CODEC_ATTRIBUTES_SHARED_H_
 #define DDC_CODEC_ATTRIBUTES_SHARED_H_
 
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace ddc::codec {
 
@@ -32,6 +34,21 @@ inline int IndexBits(uint32_t count) {
   int bits = 0;
   while (bits < 32 && (uint64_t{1} << bits) < count) ++bits;
   return bits;
+}
+
+// The prediction of a new texture coordinate's code on axis k (a quantized integer, or a float32
+// bit pattern) at corner c, from the codes of the triangle's earlier corners, whose indices are
+// known: corner 0 of a triangle predicts from the previous new coordinate (previous[k]), corner
+// 1 from corner 0, corner 2 from the midpoint of corners 0 and 1 (FORMAT.md).
+inline uint32_t PredictTexcoordCode(const uint32_t* corner_index, size_t c,
+                                    const std::vector<uint32_t>& codes, const uint32_t* previous,
+                                    int k) {
+  const size_t first = c - c % 3;
+  if (c == first) return previous[k];
+  const uint64_t a = codes[2 * size_t{corner_index[first]} + k];
+  if (c == first + 1) return static_cast<uint32_t>(a);
+  const uint64_t b = codes[2 * size_t{corner_index[first + 1]} + k];
+  return static_cast<uint32_t>((a + b) >> 1);
 }
 
 }  // namespace ddc::codec

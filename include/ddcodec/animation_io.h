@@ -101,12 +101,12 @@ struct ReadOptions {
 //       read) and texcoord_indices; a face must give a texture coordinate at all of its corners
 //       or at none (an error naming the line); when some faces have them and others none (an
 //       object without a UV map, "f 1//1"), those others' corners get one shared (0, 0)
-//       appended to the table; vt lines are dropped when no face uses them. "g name ..." gives the groups (its words joined by one space;
-//       "g" alone and faces before the first g: "default"); without any "g", "o" lines give
-//       them the same way. "usemtl name" gives the materials (faces before the first: name "");
-//       the first "mtllib" the material library. Names in order of first use, each once; a name
-//       holding a control byte is an error. Files without g/o (usemtl) have no group (material)
-//       labels. OBJ "v x y z r g b" colours are not read.
+//       appended to the table; vt lines are dropped when no face uses them. "g name ..." gives the
+//       groups (its words joined by one space; "g" alone and faces before the first g: "default");
+//       without any "g", "o" lines give them the same way. "usemtl name" gives the materials (faces
+//       before the first: name ""); the first "mtllib" the material library. Names in order of
+//       first use, each once; a name holding a control byte is an error. Files without g/o (usemtl)
+//       have no group (material) labels. OBJ "v x y z r g b" colours are not read.
 //     PLY: vertex "u v", "s t" or "texture_u texture_v" (any scalar type) give a per-vertex
 //       texture map; a face list "texcoord" (2 values per corner, MeshLab's) a per-corner one,
 //       which wins over the per-vertex one; vertex "red green blue [alpha]" of type uchar

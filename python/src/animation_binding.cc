@@ -43,8 +43,7 @@ py::tuple ReadResultTuple(Result<AnimationReadResult>&& read) {
     report["welded_vertex_of_input"] = OwningArray(std::move(result.welded_vertex_of_input), {n});
   }
   py::tuple animation = AnimationTuple(std::move(result.animation));
-  return py::make_tuple(animation[0], animation[1], animation[2], report, animation[3],
-                        attributes);
+  return py::make_tuple(animation[0], animation[1], animation[2], report, animation[3], attributes);
 }
 
 // A folder of frames, or one mesh file as a one-frame animation.
@@ -226,14 +225,13 @@ void RegisterAnimation(py::module_& m) {
         "frame_names, report dict, frame_times, attributes dict)");
   m.def("write_point_cache", &WritePointCacheArray, py::arg("path"),
         py::arg("positions").noconvert(), py::arg("frame_times"), py::arg("format"),
-        py::arg("overwrite"), py::arg("mesh"), py::arg("faces").noconvert(),
-        py::arg("attributes"), py::arg("mesh_format"),
+        py::arg("overwrite"), py::arg("mesh"), py::arg("faces").noconvert(), py::arg("attributes"),
+        py::arg("mesh_format"),
         "ddc::WritePointCache from an array, one frame copied at a time; with mesh non-empty "
         "first ddc::WriteMeshFile of frame 0 with the faces and attributes.");
   m.def("write_gltf", &WriteGltfArrays, py::arg("path"), py::arg("positions").noconvert(),
-        py::arg("faces").noconvert(), py::arg("attributes"), py::arg("frame_times"),
-        py::arg("fps"), py::arg("overwrite"),
-        "ddc::WriteGltfAnimation from arrays, one frame copied at a time.");
+        py::arg("faces").noconvert(), py::arg("attributes"), py::arg("frame_times"), py::arg("fps"),
+        py::arg("overwrite"), "ddc::WriteGltfAnimation from arrays, one frame copied at a time.");
   m.def("read_gltf", &ReadGltfFile, py::arg("path"), py::arg("animation"), py::arg("fps"),
         "ddc::ReadGltfAnimation -> (positions, faces, frame_names, report dict with "
         "welded_vertex_of_input, frame_times, attributes dict)");

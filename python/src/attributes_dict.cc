@@ -33,7 +33,7 @@ std::vector<T> Values(const py::dict& d, const char* key, int columns, uint32_t*
   const auto a = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(d[key]);
   if (!a) ThrowValue(key, "expected an array of numbers");
   if (a.size() == 0) return {};
-  const bool shaped = columns == 0   ? a.ndim() == 1
+  const bool shaped = columns == 0  ? a.ndim() == 1
                       : columns < 0 ? a.ndim() == 2
                                     : a.ndim() == 2 && a.shape(1) == columns;
   if (!shaped) {
