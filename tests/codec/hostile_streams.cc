@@ -199,12 +199,16 @@ void StreamParts::SetFrameTimesValue(const std::string& value) {
   Find(codec::ChunkId::kMetadata)->payload = bitstream::EncodeMetadata({{"frame_times", value}});
 }
 
-StreamParts SmallStreamParts(uint32_t frames) {
+namespace {
+
+// SmallStreamParts's tube, changed by `decorate` (when given) before it is encoded.
+StreamParts TubeStreamParts(uint32_t frames, void (*decorate)(AnimatedMesh*)) {
   ProceduralOptions options;
   options.frames = frames;
   options.resolution = 3;
   Result<AnimatedMesh> animation = MakeProceduralAnimation(ProceduralKind::kTube, options);
   Require(animation.ok(), "animation");
+  if (decorate != nullptr) decorate(&animation.value());
   EncoderOptions encoder;
   encoder.laplacian = LaplacianKind::kTutte;
   encoder.basis_size = 2;
@@ -213,6 +217,10 @@ StreamParts SmallStreamParts(uint32_t frames) {
   Require(encoded.ok(), "encode: " + encoded.status().ToString());
   return PartsOf(encoded.value().bytes);
 }
+
+}  // namespace
+
+StreamParts SmallStreamParts(uint32_t frames) { return TubeStreamParts(frames, nullptr); }
 
 namespace {
 
@@ -241,19 +249,7 @@ void AddOrderFlagStreams(std::vector<HostileStream>* out) {
 
 // The small tube with one kind of attribute, encoded; its attributes chunk's payload to patch.
 StreamParts AttributeStreamParts(void (*decorate)(AnimatedMesh*)) {
-  ProceduralOptions options;
-  options.frames = 4;
-  options.resolution = 3;
-  Result<AnimatedMesh> animation = MakeProceduralAnimation(ProceduralKind::kTube, options);
-  Require(animation.ok(), "animation");
-  decorate(&animation.value());
-  EncoderOptions encoder;
-  encoder.laplacian = LaplacianKind::kTutte;
-  encoder.basis_size = 2;
-  encoder.threads = 1;
-  Result<EncodedStream> encoded = Encode(animation.value(), encoder);
-  Require(encoded.ok(), "encode: " + encoded.status().ToString());
-  StreamParts parts = PartsOf(encoded.value().bytes);
+  StreamParts parts = TubeStreamParts(4, decorate);
   Require(parts.Find(codec::ChunkId::kAttributes) != nullptr, "attributes chunk");
   return parts;
 }
