@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "base/mesh_attributes.h"
 #include "base/status_builders.h"
 #include "base/status_macros.h"
 #include "bitstream/byte_io.h"
@@ -70,11 +71,8 @@ Result<std::vector<std::string>> ReadNames(bitstream::ByteReader* in, const char
   for (uint64_t i = 0; i < count; ++i) {
     DDC_ASSIGN_OR_RETURN(const bitstream::ByteSpan name, in->ReadBlob());
     names.emplace_back(reinterpret_cast<const char*>(name.data), name.size);
-    for (const char ch : names.back()) {
-      const auto byte = static_cast<unsigned char>(ch);
-      DDC_FAIL_IF(byte < 0x20 || byte == 0x7F, kCorruptData,
-                  std::string(what) + " name " + std::to_string(i) + " holds a control byte");
-    }
+    DDC_FAIL_IF(!base::IsValidLabelName(names.back()), kCorruptData,
+                std::string(what) + " name " + std::to_string(i) + " holds a control byte");
   }
   return names;
 }
@@ -237,11 +235,8 @@ Result<DecodedAttributes> DecodeAttributes(const uint8_t* data, size_t size, uin
   if (content & kHasMaterialLibrary) {
     DDC_ASSIGN_OR_RETURN(const bitstream::ByteSpan library, in.ReadBlob());
     a.material_library.assign(reinterpret_cast<const char*>(library.data), library.size);
-    for (const char ch : a.material_library) {
-      const auto byte = static_cast<unsigned char>(ch);
-      DDC_FAIL_IF(byte < 0x20 || byte == 0x7F, kCorruptData,
-                  "material library name holds a control byte");
-    }
+    DDC_FAIL_IF(!base::IsValidLabelName(a.material_library), kCorruptData,
+                "material library name holds a control byte");
   }
 
   bitstream::RangeDecoder dec(in.current(), in.remaining());

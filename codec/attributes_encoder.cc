@@ -62,10 +62,8 @@ std::vector<uint8_t> DiagonalFlags(const std::vector<uint32_t>& decoded, const C
                                    const std::vector<uint64_t>& diagonals) {
   std::vector<uint8_t> flags(edges.first.size(), 0);
   for (size_t i = 0; i < edges.first.size(); ++i) {
-    const uint32_t corner_edge = edges.first[i];
-    const uint32_t a = decoded[corner_edge];
-    const uint32_t b = decoded[3 * (corner_edge / 3) + (corner_edge % 3 + 1) % 3];
-    const uint64_t key = (uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+    const uint64_t key =
+        EdgeKey(CornerEdgeFrom(decoded, edges.first[i]), CornerEdgeTo(decoded, edges.first[i]));
     flags[i] = std::binary_search(diagonals.begin(), diagonals.end(), key) ? 1 : 0;
   }
   return flags;
@@ -95,7 +93,7 @@ std::vector<uint8_t> PolygonFlags(const MeshAttributes& attributes,
       const uint32_t apex = map.new_of_input[corners[0]];
       for (uint32_t i = 2; i + 1 < sizes[p]; ++i) {
         const uint32_t other = map.new_of_input[corners[i]];
-        diagonals.push_back((uint64_t{std::min(apex, other)} << 32) | std::max(apex, other));
+        diagonals.push_back(EdgeKey(apex, other));
       }
     }
     std::sort(diagonals.begin(), diagonals.end());

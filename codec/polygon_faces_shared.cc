@@ -8,14 +8,6 @@
 namespace ddc::codec {
 namespace {
 
-uint32_t CornerEdgeFrom(const std::vector<uint32_t>& triangles, uint32_t corner_edge) {
-  return triangles[corner_edge];
-}
-uint32_t CornerEdgeTo(const std::vector<uint32_t>& triangles, uint32_t corner_edge) {
-  const uint32_t t = corner_edge / 3;
-  return triangles[3 * t + (corner_edge % 3 + 1) % 3];
-}
-
 uint32_t FindRoot(std::vector<uint32_t>* parent, uint32_t x) {
   while ((*parent)[x] != x) {
     (*parent)[x] = (*parent)[(*parent)[x]];
@@ -120,7 +112,7 @@ CodedEdges FindCodedEdges(const std::vector<uint32_t>& triangles) {
     const uint32_t a = CornerEdgeFrom(triangles, i);
     const uint32_t b = CornerEdgeTo(triangles, i);
     if (a == b) continue;  // a degenerate triangle's collapsed side is never coded
-    keyed.emplace_back((uint64_t{std::min(a, b)} << 32) | std::max(a, b), i);
+    keyed.emplace_back(EdgeKey(a, b), i);
   }
   std::sort(keyed.begin(), keyed.end());
   CodedEdges edges;

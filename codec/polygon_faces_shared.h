@@ -12,6 +12,19 @@
 
 namespace ddc::codec {
 
+// An undirected edge {a, b} as one sortable key.
+inline uint64_t EdgeKey(uint32_t a, uint32_t b) {
+  return (uint64_t{a < b ? a : b} << 32) | (a < b ? b : a);
+}
+
+// Corner edge 3t + e runs from corner e of triangle t to corner (e + 1) mod 3.
+inline uint32_t CornerEdgeFrom(const std::vector<uint32_t>& triangles, uint32_t corner_edge) {
+  return triangles[corner_edge];
+}
+inline uint32_t CornerEdgeTo(const std::vector<uint32_t>& triangles, uint32_t corner_edge) {
+  return triangles[corner_edge - corner_edge % 3 + (corner_edge % 3 + 1) % 3];
+}
+
 // The corner edges (t, e) of the triangles that are coded with one diagonal flag each: edge e
 // of triangle t runs from corner e to corner (e + 1) mod 3. An undirected edge is coded when
 // exactly two corner edges have it, in opposite directions (a manifold, consistently oriented
